@@ -5,5 +5,13 @@ rbso_add_library(core
     src/world.cpp
     src/signal_field.cpp
     src/rng.cpp
+    src/params.cpp
+    src/file_io.cpp
+    src/map_io.cpp
+    src/scenario.cpp
+    src/map_generator.cpp
+    src/svg.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS Boost::headers yaml-cpp nlohmann_json::nlohmann_json)
+# Boost.Geometry's rescale policy trips g++ 12's -Wmaybe-uninitialized inside Boost's own code.
+set_source_files_properties(src/geometry.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

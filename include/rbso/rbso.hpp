@@ -4,7 +4,13 @@
 
 #include "rbso/collision/collision_world.hpp"
 #include "rbso/core/error.hpp"
+#include "rbso/core/file_io.hpp"
+#include "rbso/core/map_generator.hpp"
+#include "rbso/core/map_io.hpp"
+#include "rbso/core/params.hpp"
+#include "rbso/core/scenario.hpp"
 #include "rbso/core/geometry.hpp"
 #include "rbso/core/rng.hpp"
 #include "rbso/core/signal_field.hpp"
+#include "rbso/core/svg.hpp"
 #include "rbso/core/world.hpp"

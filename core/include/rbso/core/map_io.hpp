@@ -1,0 +1,37 @@
+#pragma once
+/// @file
+/// Reading and writing maps. The native format is YAML (DESIGN.md "Map (native)"):
+///   name: paper-1000
+///   bounds: {min: [0, 0], max: [1000, 1000]}
+///   obstacles:
+///     - rect: {min: [120, 340], max: [210, 410]}
+///     - polygon: [[500, 500], [560, 520], [540, 600]]
+///     - circle: {center: [800, 200], radius: 40}
+///   targets: [[x, y], ...]        # optional
+///   robot_starts: [[x, y], ...]   # optional
+/// Every key but `obstacles` entries' shape has a default (name: file stem, bounds: 1000 x 1000,
+/// no obstacles, no targets). Errors name file, line and key.
+
+#include "rbso/core/world.hpp"
+
+#include <string>
+
+namespace rbso {
+
+/// Reads a map file of any supported format.
+/// @throws MapFormatError "<file>:<line>: <key>: <what>" for anything unreadable or invalid:
+/// missing file, directory, empty or binary file, bad YAML, unknown key, wrong type, non-finite
+/// number, empty or inverted box, degenerate or self-intersecting polygon, target or robot start
+/// inside an obstacle or outside the bounds.
+World loadMap(const std::string& path);
+
+/// Parses native map YAML text; `file` names it in messages.
+World parseMap(const std::string& yamlText, const std::string& file);
+
+/// The world as native map YAML; parseMap(mapToYaml(w)) == w (numbers keep full precision).
+std::string mapToYaml(const World& world);
+
+/// Writes mapToYaml(world) to `path` atomically (temporary file + rename).
+void saveMap(const World& world, const std::string& path);
+
+}  // namespace rbso

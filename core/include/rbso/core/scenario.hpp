@@ -1,0 +1,91 @@
+#pragma once
+/// @file
+/// A mission scenario (DESIGN.md "Scenario"): the world plus swarm, targets, signal and mission
+/// settings, and the raw settings of the pluggable components (strategy, planner, allocation),
+/// which those components bind and check themselves through their ParamSets.
+
+#include "rbso/core/params.hpp"
+#include "rbso/core/signal_field.hpp"
+#include "rbso/core/world.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace rbso {
+
+/// Where robots start.
+struct SwarmStart {
+  bool random = true;             ///< uniformly in free space (when no `around` and no positions)
+  Vec2 around{0.0, 0.0};          ///< deployment point, used when `aroundSet`
+  bool aroundSet = false;
+  double spread = 50.0;           ///< units, > 0: robots start within this distance of `around`
+  std::vector<Vec2> positions;    ///< listed starts, one per robot, when not empty
+};
+
+/// The swarm: homogeneous disc robots.
+struct SwarmConfig {
+  int robots = 20;      ///< N, >= 1
+  double radius = 5.0;  ///< robot disc radius r, units, > 0
+  double speed = 10.0;  ///< max speed v, units/s, > 0
+  SwarmStart start;
+};
+
+/// Where targets are.
+struct TargetsConfig {
+  int random = 10;             ///< number of targets placed in free space, when `listed` is empty
+  std::vector<Vec2> listed;    ///< explicit targets (the map's own targets when it lists some)
+};
+
+/// Time and step budgets of a mission (SPEC section 3).
+struct MissionConfig {
+  double dt = 0.1;                 ///< time step, s, > 0
+  int maxSteps = 20000;            ///< T_g: the mission's step budget, >= 1
+  int maxStepsPerIteration = 500;  ///< m_s: steps per iteration at most, >= 1
+};
+
+/// A component's raw settings; `name` selects the implementation from its registry.
+struct ComponentConfig {
+  std::string name;
+  ParamEntries params;  ///< everything but `name`, bound later by the component
+};
+
+/// A complete scenario. Defaults are the paper's (Table 2).
+struct Scenario {
+  std::string file;      ///< the scenario file ("" when built in code)
+  std::string mapFile;   ///< the map file as written in the scenario ("" when embedded)
+  World world;
+  std::uint64_t seed = 1;
+  SwarmConfig swarm;
+  TargetsConfig targets;
+  SignalParams signal;
+  MissionConfig mission;
+  ComponentConfig strategy{"rbso", {}};
+  ComponentConfig planner{"bug", {}};
+  ComponentConfig allocation{"hungarian", {}};  ///< `name` is the key `solver`
+};
+
+/// Reads a scenario file. Its map is a file relative to the scenario's folder (`map: x.yaml`) or
+/// embedded (`map: {bounds: ..., obstacles: ...}`). `overrides` ("swarm.robots=30", ...) apply
+/// after the file, as if written in it.
+/// @throws ConfigError / MapFormatError "<file>:<line>: <key>: <what>" for any bad input:
+/// unknown keys, wrong types, values out of range, a missing map, listed targets or starts in
+/// obstacles or outside the bounds.
+Scenario loadScenario(const std::string& path, const std::vector<ParamEntry>& overrides = {});
+
+/// Parses scenario YAML text; `file` names it in messages and anchors a relative map path.
+Scenario parseScenario(const std::string& yamlText, const std::string& file,
+                       const std::vector<ParamEntry>& overrides = {});
+
+/// The fully resolved settings, every key with its value, as (dotted key, YAML text) pairs in a
+/// fixed order: swarm.*, targets.*, signal.*, mission.*, then the components' raw entries.
+std::vector<std::pair<std::string, std::string>> resolvedSettings(const Scenario& scenario);
+
+/// The scenario as YAML with its map embedded; parseScenario(scenarioToYaml(s)) reproduces s.
+std::string scenarioToYaml(const Scenario& scenario);
+
+/// True when the file at `path` is a scenario (has a `swarm`, `mission`, `map`, ... key) rather
+/// than a map. Used by the `rbso map` verbs, which accept both.
+bool looksLikeScenario(const std::string& path);
+
+}  // namespace rbso

@@ -1,0 +1,56 @@
+#pragma once
+/// @file
+/// A minimal SVG canvas in world coordinates (y up; the canvas flips it), and the picture of a
+/// world that `rbso map render` and `rbso run --render` start from.
+
+#include "rbso/core/world.hpp"
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace rbso {
+
+/// An SVG document whose drawing calls take world coordinates. Sizes given to the calls are in
+/// world units unless named `px` (pixels on the page, independent of zoom).
+class SvgCanvas {
+ public:
+  /// @param view the world rectangle shown; @param widthPx the picture's width in pixels (height
+  /// follows the aspect ratio); a small margin is added around `view`.
+  SvgCanvas(const Rect& view, double widthPx = 800.0);
+
+  void rect(const Rect& r, const std::string& style);
+  void circle(const Vec2& center, double radius, const std::string& style);
+  void polygon(const std::vector<Vec2>& ring, const std::string& style);
+  void polyline(const std::vector<Vec2>& points, const std::string& style);
+  void line(const Vec2& a, const Vec2& b, const std::string& style);
+  /// Text anchored at a world point, font size in pixels.
+  void text(const Vec2& at, const std::string& content, double sizePx, const std::string& style = "");
+  /// Draws any obstacle shape.
+  void shape(const Shape& shape, const std::string& style);
+  /// World units per pixel, for styles that want fixed-pixel strokes.
+  double unitsPerPixel() const { return scale_inv_; }
+
+  /// The complete document.
+  std::string str() const;
+
+ private:
+  double x(double wx) const;
+  double y(double wy) const;
+  Rect view_;
+  double widthPx_, heightPx_, scale_, scale_inv_, marginPx_;
+  std::ostringstream body_;
+};
+
+/// What to draw on top of a world's obstacles.
+struct WorldPictureOptions {
+  double robotRadius = 5.0;   ///< radius of the robot-start circles, units
+  double targetRadius = 5.0;  ///< radius of target dots, units
+  std::string title;          ///< shown at the top when not empty
+};
+
+/// The world as an SVG: bounds, obstacles (black), targets (green dots), robot starts (hollow
+/// circles), with a title and a scale bar.
+std::string renderWorldSvg(const World& world, const WorldPictureOptions& options = {});
+
+}  // namespace rbso

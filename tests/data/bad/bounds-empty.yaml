@@ -1,0 +1,2 @@
+# expect: 2: bounds: box is empty or inverted
+bounds: {min: [0, 0], max: [0, 100]}

@@ -1,0 +1,2 @@
+# expect: 2: bounds.max: missing
+bounds: {min: [0, 0]}

@@ -1,0 +1,2 @@
+# expect: 2: bounds: expected a mapping
+bounds: [0, 0, 100, 100]

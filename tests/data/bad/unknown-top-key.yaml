@@ -1,0 +1,3 @@
+# expect: 3: colour: unknown key
+name: x
+colour: red
