@@ -2,7 +2,9 @@
 
 #include "rbso/core/error.hpp"
 #include "rbso/core/file_io.hpp"
+#include "rbso/core/map_generator.hpp"
 #include "rbso/core/map_io.hpp"
+#include "rbso/core/placement.hpp"
 #include "rbso/core/scenario.hpp"
 #include "rbso/core/svg.hpp"
 
@@ -23,6 +25,16 @@ struct MapArgs {
   std::string out;
 };
 
+struct GenerateArgs {
+  std::string out;
+  std::string name = "random-rects";
+  std::uint64_t seed = 1;
+  std::vector<double> size{1000.0, 1000.0};
+  RectMapSpec spec;
+  int targets = 0;
+  double clearance = 5.0;
+};
+
 /// A map file, or a scenario file (then its map with its listed targets and robot starts).
 struct LoadedMap {
   World world;
@@ -34,9 +46,10 @@ LoadedMap loadMapOrScenario(const std::string& path) {
   LoadedMap m;
   if (looksLikeScenario(path)) {
     const Scenario s = loadScenario(path);
+    const Placement placed = placeEntities(s);  // the mission's own placement for this seed
     m.world = s.world;
-    m.world.targets = s.targets.listed;
-    m.world.robotStarts = s.swarm.start.positions;
+    m.world.targets = placed.targets;
+    m.world.robotStarts = placed.robotStarts;
     m.fromScenario = true;
     m.robotRadius = s.swarm.radius;
   } else {
@@ -102,6 +115,24 @@ int render(const MapArgs& args) {
   return 0;
 }
 
+int generate(GenerateArgs args) {
+  args.spec.bounds = Rect{{0.0, 0.0}, {args.size[0], args.size[1]}};
+  Rng rng(args.seed);
+  World world;
+  try {
+    validate(args.spec.bounds);
+    world = generateRectMap(args.spec, rng);
+    world.targets = sampleFreePoints(world, args.targets, args.clearance, 2.0 * args.clearance, rng);
+  } catch (const GeometryError& ex) {
+    throw ConfigError({"command line", 0}, "map generate", ex.what());
+  }
+  world.name = args.name;
+  saveMap(world, args.out);
+  std::cout << "wrote " << args.out << " (" << world.obstacles.size() << " rectangles, "
+            << world.targets.size() << " targets, seed " << args.seed << ")\n";
+  return 0;
+}
+
 }  // namespace
 
 void select(std::function<int()> action) { g_action = std::move(action); }
@@ -129,6 +160,22 @@ void addMapCommands(CLI::App& app) {
   addFile(renderCmd);
   renderCmd->add_option("--out", args->out, "output SVG file")->required();
   renderCmd->callback([args] { select([args] { return render(*args); }); });
+
+  auto gen = std::make_shared<GenerateArgs>();
+  CLI::App* genCmd = map->add_subcommand("generate", "Write a seeded paper-style map: random rectangles");
+  genCmd->add_option("--out", gen->out, "output map file (native YAML)")->required();
+  genCmd->add_option("--name", gen->name, "map name")->capture_default_str();
+  genCmd->add_option("--seed", gen->seed, "random seed")->capture_default_str();
+  genCmd->add_option("--size", gen->size, "bounds width and height, units")->expected(2)->capture_default_str();
+  genCmd->add_option("--count", gen->spec.count, "number of rectangles")->capture_default_str();
+  genCmd->add_option("--min-size", gen->spec.minSize, "smallest rectangle side, units")->capture_default_str();
+  genCmd->add_option("--max-size", gen->spec.maxSize, "largest rectangle side, units")->capture_default_str();
+  genCmd->add_option("--min-gap", gen->spec.minGap, "clearance between rectangles and to the edge, units")
+      ->capture_default_str();
+  genCmd->add_option("--targets", gen->targets, "targets to list in the map, placed in free space")
+      ->capture_default_str();
+  genCmd->add_option("--clearance", gen->clearance, "free radius around each target, units")->capture_default_str();
+  genCmd->callback([gen] { select([gen] { return generate(*gen); }); });
 }
 
 }  // namespace rbso::cli

@@ -9,6 +9,7 @@ rbso_add_library(core
     src/file_io.cpp
     src/map_io.cpp
     src/scenario.cpp
+    src/placement.cpp
     src/map_generator.cpp
     src/svg.cpp
   PUBLIC_DEPS Eigen3::Eigen

@@ -17,3 +17,19 @@ add_executable(rbso_unit_tests
 target_link_libraries(rbso_unit_tests PRIVATE rbso::rbso GTest::gtest_main GTest::gmock rbso_warnings)
 target_compile_definitions(rbso_unit_tests PRIVATE ${RBSO_TEST_DEFINITIONS})
 gtest_discover_tests(rbso_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Integration tests: the CLI as a user runs it.
+add_executable(rbso_integration_tests apps/cli_test.cpp)
+target_link_libraries(rbso_integration_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json rbso_warnings)
+target_compile_definitions(rbso_integration_tests PRIVATE ${RBSO_TEST_DEFINITIONS} RBSO_BINARY="$<TARGET_FILE:rbso>")
+add_dependencies(rbso_integration_tests rbso)
+gtest_discover_tests(rbso_integration_tests PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+
+# The installed package works from an outside project: install into a temporary prefix, then
+# configure, build and run tests/consumer against it.
+add_test(NAME InstalledPackage.ConsumerBuildsAndRuns
+         COMMAND ${CMAKE_COMMAND}
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(InstalledPackage.ConsumerBuildsAndRuns PROPERTIES LABELS integration TIMEOUT 900)

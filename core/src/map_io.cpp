@@ -135,6 +135,8 @@ World parseMap(const std::string& yamlText, const std::string& file) {
 }
 
 World loadMap(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) readTextFile(path, "map", true);  // says why not
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext != ".yaml" && ext != ".yml") {
     throw MapFormatError({path, 0}, "format",

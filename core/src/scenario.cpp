@@ -241,13 +241,15 @@ std::string scenarioToYaml(const Scenario& scenario) {
 }
 
 bool looksLikeScenario(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return false;  // the map reader reports what is wrong
   try {
     const YAML::Node root = YAML::LoadFile(path);
     if (!root.IsMap()) return false;
     for (const char* key : {"map", "swarm", "mission", "seed", "signal", "strategy", "planner", "allocation"}) {
       if (root[key]) return true;
     }
-  } catch (const YAML::Exception&) {
+  } catch (const std::exception&) {  // not YAML, unreadable: not a scenario; the map reader explains
   }
   return false;
 }

@@ -92,9 +92,9 @@ double SvgCanvas::y(double wy) const { return view_.min.y() + view_.max.y() - wy
 
 void SvgCanvas::rect(const Rect& r, const std::string& style) {
   const int d = decimalsFor(scale_inv_);
-  body_ << "<rect x=\"" << fmt(x(r.min.x()), d) << "\" y=\"" << fmt(y(r.max.y()), d) << "\" width=\""
-        << fmt(r.width(), d) << "\" height=\"" << fmt(r.height(), d) << "\"" << styleAttr(style)
-        << "/>\n";
+  body_ << "<rect x=\"" << fmt(x(r.min.x()), d) << "\" y=\"" << fmt(y(r.max.y()), d)
+        << "\" width=\"" << fmt(r.width(), d) << "\" height=\"" << fmt(r.height(), d) << "\""
+        << styleAttr(style) << "/>\n";
 }
 
 void SvgCanvas::circle(const Vec2& center, double radius, const std::string& style) {
@@ -160,8 +160,8 @@ std::string SvgCanvas::str() const {
   const std::string vx = fmt(view_.min.x() - m, d), vy = fmt(view_.min.y() - m, d);
   const std::string vw = fmt(view_.width() + 2.0 * m, d), vh = fmt(view_.height() + 2.0 * m, d);
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << fmt(widthPx_, 2)
-      << "\" height=\"" << fmt(heightPx_, 2) << "\" viewBox=\"" << vx << ' ' << vy << ' ' << vw << ' '
-      << vh << "\">\n";
+      << "\" height=\"" << fmt(heightPx_, 2) << "\" viewBox=\"" << vx << ' ' << vy << ' ' << vw
+      << ' ' << vh << "\">\n";
   out << "<rect x=\"" << vx << "\" y=\"" << vy << "\" width=\"" << vw << "\" height=\"" << vh
       << "\" fill=\"white\"/>\n";
   out << body_.str();

@@ -8,6 +8,7 @@
 #include "rbso/core/map_generator.hpp"
 #include "rbso/core/map_io.hpp"
 #include "rbso/core/params.hpp"
+#include "rbso/core/placement.hpp"
 #include "rbso/core/scenario.hpp"
 #include "rbso/core/geometry.hpp"
 #include "rbso/core/rng.hpp"

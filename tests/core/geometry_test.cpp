@@ -61,7 +61,8 @@ TEST(Shapes, DistancesMatchHandComputedValues) {
   EXPECT_DOUBLE_EQ(distance(Rect{{0, 0}, {1, 1}}, {0.5, 0.5}), 0.0);
   EXPECT_DOUBLE_EQ(distance(Circle{{0, 0}, 1}, {3, 4}), 4.0);
   const Shape l = Polygon({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
-  EXPECT_NEAR(distance(l, {2, 2}), std::sqrt(2.0), 1e-12);  // nearest is the inner corner (1, 1)
+  EXPECT_NEAR(distance(l, {2, 2}), 1.0, 1e-12);  // nearest points (2, 1) and (1, 2)
+  EXPECT_NEAR(distance(l, {3, 3}), std::sqrt(5.0), 1e-12);  // nearest is the corner (2, 1)
   EXPECT_DOUBLE_EQ(segmentDistance(Rect{{0, 0}, {1, 1}}, {-1, 2}, {2, 2}), 1.0);
   EXPECT_DOUBLE_EQ(segmentDistance(Rect{{0, 0}, {1, 1}}, {-1, 0.5}, {2, 0.5}), 0.0);  // crosses
   EXPECT_DOUBLE_EQ(segmentDistance(Circle{{0, 0}, 1}, {-5, 3}, {5, 3}), 2.0);

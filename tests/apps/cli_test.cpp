@@ -1,0 +1,165 @@
+// Runs the rbso executable as a user would and checks exit codes and messages.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch() {
+  const fs::path dir = fs::temp_directory_path() / ("rbso_cli_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+Outcome runRbso(const std::string& args) {
+  const fs::path dir = scratch();
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = std::string("'") + RBSO_BINARY + "' " + args + " >'" + out.string() + "' 2>'" +
+                          err.string() + "' </dev/null";
+  const int status = std::system(cmd.c_str());
+  Outcome o;
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  o.out = slurp(out);
+  o.err = slurp(err);
+  return o;
+}
+
+int lineCount(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+const fs::path kSource = RBSO_SOURCE_DIR;
+
+// Every malformed file under tests/data/bad names its expected "<line>: <key>: <what>" in its
+// first line ("# expect: ..."); the CLI must exit 2 with exactly one line "<file>:" + that.
+TEST(CliBadInput, EveryMalformedFileExitsTwoWithItsMessage) {
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(kSource / "tests/data/bad")) {
+    const std::string path = entry.path().string();
+    std::ifstream in(path);
+    std::string first;
+    std::getline(in, first);
+    const std::string tag = "# expect: ";
+    if (first.rfind(tag, 0) != 0) continue;  // the special files are checked below
+    const std::string expected = first.substr(tag.size());
+    const Outcome o = runRbso("map validate '" + path + "'");
+    EXPECT_EQ(o.code, 2) << path << "\n" << o.err;
+    EXPECT_EQ(lineCount(o.err), 1) << path << "\n" << o.err;
+    // "<line>: <key>: " must match exactly; the rest is a part of the message.
+    const auto keyEnd = expected.find(": ", expected.find(": ") + 2) + 2;
+    const std::string prefix = path + ":" + expected.substr(0, keyEnd);
+    EXPECT_EQ(o.err.rfind(prefix, 0), 0u) << "expected: " << prefix << "\n   got: " << o.err;
+    EXPECT_NE(o.err.find(expected.substr(keyEnd)), std::string::npos) << o.err;
+    ++checked;
+  }
+  EXPECT_GE(checked, 20);
+}
+
+TEST(CliBadInput, EmptyBinaryMissingAndDirectoryAreRefusedAtLineZero) {
+  const fs::path bad = kSource / "tests/data/bad";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {(bad / "empty.yaml").string(), "map: the file is empty"},
+      {(bad / "binary.yaml").string(), "map: not a text file"},
+      {(bad / "no-such-file.yaml").string(), "map: file not found"},
+      {bad.string(), "map: is a directory"},
+  };
+  for (const auto& [path, what] : cases) {
+    for (const char* verb : {"validate", "info", "info --json"}) {
+      const Outcome o = runRbso(std::string("map ") + verb + " '" + path + "'");
+      EXPECT_EQ(o.code, 2) << path;
+      EXPECT_EQ(lineCount(o.err), 1) << o.err;
+      EXPECT_EQ(o.err.rfind(path + ":0: " + what, 0), 0u) << o.err;
+      EXPECT_TRUE(o.out.empty()) << o.out;
+    }
+  }
+}
+
+TEST(CliBadInput, BadArgumentsExitTwo) {
+  EXPECT_EQ(runRbso("").code, 2);
+  EXPECT_EQ(runRbso("frobnicate").code, 2);
+  EXPECT_EQ(runRbso("map render '" + (kSource / "maps/office.yaml").string() + "'").code, 2);  // no --out
+  const Outcome o = runRbso("map info");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(lineCount(o.err), 1) << o.err;
+}
+
+TEST(Cli, HelpAndVersion) {
+  const Outcome help = runRbso("--help");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.out.find("map"), std::string::npos);
+  const Outcome version = runRbso("--version");
+  EXPECT_EQ(version.code, 0);
+  EXPECT_TRUE(std::regex_search(version.out, std::regex(R"(^rbso \d+\.\d+\.\d+)"))) << version.out;
+}
+
+TEST(Cli, MapInfoJsonDescribesEveryShippedMap) {
+  int maps = 0;
+  for (const auto& entry : fs::directory_iterator(kSource / "maps")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Outcome o = runRbso("map info --json '" + entry.path().string() + "'");
+    ASSERT_EQ(o.code, 0) << entry.path() << o.err;
+    const nlohmann::json j = nlohmann::json::parse(o.out);
+    const double w = j["bounds"]["max"][0].get<double>() - j["bounds"]["min"][0].get<double>();
+    const double h = j["bounds"]["max"][1].get<double>() - j["bounds"]["min"][1].get<double>();
+    EXPECT_GT(j["free_area"].get<double>(), 0.0);
+    EXPECT_LT(j["free_area"].get<double>(), w * h) << "a shipped map without obstacles?";
+    EXPECT_GT(j["obstacles"].get<int>(), 0);
+    ++maps;
+  }
+  EXPECT_GE(maps, 3);
+}
+
+TEST(Cli, MapRenderWritesAnSvgWithEveryObstacle) {
+  const fs::path svg = scratch() / "paper.svg";
+  const fs::path map = kSource / "maps/paper.yaml";  // a scenario: its map plus targets/starts
+  const Outcome o = runRbso("map render '" + map.string() + "' --out '" + svg.string() + "'");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const std::string text = slurp(svg);
+  EXPECT_EQ(text.rfind("<?xml", 0) == 0 || text.rfind("<svg", 0) == 0, true);
+  EXPECT_NE(text.find("</svg>"), std::string::npos);
+  const Outcome info = runRbso("map info --json '" + map.string() + "'");
+  const int obstacles = nlohmann::json::parse(info.out)["obstacles"].get<int>();
+  std::ptrdiff_t shapes = 0;
+  for (const char* tag : {"<rect", "<polygon", "<circle"}) {
+    for (std::size_t at = text.find(tag); at != std::string::npos; at = text.find(tag, at + 1)) ++shapes;
+  }
+  EXPECT_GE(shapes, obstacles);
+}
+
+TEST(Cli, MapValidateAcceptsEveryShippedFile) {
+  for (const auto& entry : fs::directory_iterator(kSource / "maps")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Outcome o = runRbso("map validate '" + entry.path().string() + "'");
+    EXPECT_EQ(o.code, 0) << entry.path() << o.err;
+    EXPECT_NE(o.out.find(": ok"), std::string::npos);
+  }
+}
+
+}  // namespace
