@@ -40,6 +40,9 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(collision)
+add_subdirectory(planning)
+add_subdirectory(allocation)
+add_subdirectory(strategy)
 
 # Umbrella target: everything a user of the library needs, with <rbso/rbso.hpp>.
 add_library(rbso_rbso INTERFACE)
@@ -48,7 +51,7 @@ set_target_properties(rbso_rbso PROPERTIES EXPORT_NAME rbso)
 target_include_directories(rbso_rbso INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(rbso_rbso INTERFACE rbso_core rbso_collision)
+target_link_libraries(rbso_rbso INTERFACE rbso_core rbso_collision rbso_planning rbso_allocation rbso_strategy)
 install(TARGETS rbso_rbso EXPORT rbsoTargets)
 install(FILES include/rbso/rbso.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rbso)
 

@@ -53,7 +53,8 @@ Queries makeQueries(double maxLength) {
   rbso::Rng rng(2);
   Queries q;
   for (std::size_t i = 0; i < kQueries; ++i) {
-    q.a.emplace_back(rng.uniform(bounds.min.x(), bounds.max.x()), rng.uniform(bounds.min.y(), bounds.max.y()));
+    q.a.emplace_back(rng.uniform(bounds.min.x(), bounds.max.x()),
+                     rng.uniform(bounds.min.y(), bounds.max.y()));
     const double t = rng.uniform(0.0, 6.283185307179586), l = rng.uniform(0.0, maxLength);
     q.b.push_back(q.a.back() + l * Vec2(std::cos(t), std::sin(t)));
   }
@@ -63,7 +64,8 @@ Queries makeQueries(double maxLength) {
 bool exactSweptFree(const rbso::World& w, const Vec2& a, const Vec2& b, double r) {
   const rbso::Rect& bd = w.bounds;
   for (const Vec2& p : {a, b}) {
-    if (p.x() - r < bd.min.x() || p.x() + r > bd.max.x() || p.y() - r < bd.min.y() || p.y() + r > bd.max.y()) {
+    if (p.x() - r < bd.min.x() || p.x() + r > bd.max.x() || p.y() - r < bd.min.y() ||
+        p.y() + r > bd.max.y()) {
       return false;
     }
   }

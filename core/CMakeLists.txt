@@ -10,6 +10,7 @@ rbso_add_library(core
     src/map_io.cpp
     src/scenario.cpp
     src/placement.cpp
+    src/components.cpp
     src/map_generator.cpp
     src/svg.cpp
   PUBLIC_DEPS Eigen3::Eigen

@@ -16,6 +16,9 @@ add_executable(rbso_unit_tests
   collision/collision_world_test.cpp)
 target_link_libraries(rbso_unit_tests PRIVATE rbso::rbso GTest::gtest_main GTest::gmock rbso_warnings)
 target_compile_definitions(rbso_unit_tests PRIVATE ${RBSO_TEST_DEFINITIONS})
+foreach(module planning allocation strategy)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${module}/tests.cmake)
+endforeach()
 gtest_discover_tests(rbso_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Integration tests: the CLI as a user runs it.

@@ -17,7 +17,6 @@
 #include <limits>
 #include <string>
 #include <type_traits>
-#include <utility>
 
 namespace rbso {
 namespace {
@@ -25,8 +24,8 @@ namespace {
 // Shapes that FCL 0.7 meets a sphere with in closed form (sphere_box, sphere_sphere and, for the
 // triangles of a mesh, sphere_triangle), so disc queries and distances are exact:
 //   Rect    -> fcl::Box, extruded over z in [-1, 1];
-//   Circle  -> fcl::Sphere (not a cylinder: sphere-capsule is closed form too, sphere-cylinder's
-//              capsule counterpart is not);
+//   Circle  -> fcl::Sphere rather than a cylinder: a sphere meets both the query sphere and the
+//              query capsule in closed form, a cylinder only the sphere;
 //   Polygon -> a flat BVHModel of its ear-clipped triangles at z = 0. fcl::TriangleP is no
 //              option: FCL 0.7 has no shape-shape function for it and silently reports "no
 //              collision". The sheet is not a closed mesh, so fcl#418 (a shape wholly inside a
@@ -45,8 +44,7 @@ using fcl::CollisionObjectd;
 // Applies `f(obstacleObject)` to each tree object whose AABB overlaps the query's, until f
 // returns true. FCL wants a plain function pointer and a void*; this keeps the cast in one place.
 template <class F>
-void forEachCandidate(const fcl::DynamicAABBTreeCollisionManagerd& tree, CollisionObjectd& query,
-                      F&& f) {
+void forEachCandidate(const fcl::DynamicAABBTreeCollisionManagerd& tree, CollisionObjectd& query, F&& f) {
   using Fn = std::remove_reference_t<F>;
   struct Data {
     Fn* f;
@@ -88,8 +86,7 @@ void tagWithIndex(CollisionObjectd& object, int index) {
 class QueryObject : public CollisionObjectd {
  public:
   QueryObject(fcl::CollisionGeometryd& geometry, const fcl::Transform3d& tf, const fcl::AABBd& box)
-      : CollisionObjectd(std::shared_ptr<fcl::CollisionGeometryd>(std::shared_ptr<void>(), &geometry),
-                         tf) {
+      : CollisionObjectd(std::shared_ptr<fcl::CollisionGeometryd>(std::shared_ptr<void>(), &geometry), tf) {
     aabb = box;
   }
 };
@@ -121,9 +118,11 @@ std::unique_ptr<CollisionObjectd> makeObstacle(const Shape& shape) {
       [](const auto& s) -> std::unique_ptr<CollisionObjectd> {
         using T = std::decay_t<decltype(s)>;
         if constexpr (std::is_same_v<T, Rect>) {
+          validate(s);
           auto box = std::make_shared<fcl::Boxd>(s.width(), s.height(), kPrismHeight);
           return std::make_unique<CollisionObjectd>(box, translation(0.5 * (s.min + s.max)));
         } else if constexpr (std::is_same_v<T, Circle>) {
+          validate(s);
           auto sphere = std::make_shared<fcl::Sphered>(s.radius);
           return std::make_unique<CollisionObjectd>(sphere, translation(s.center));
         } else {
@@ -265,8 +264,7 @@ double CollisionWorld::obstacleDistance(const Vec2& p) const {
   return best;
 }
 
-std::optional<RayHit> CollisionWorld::rayCast(const Vec2& origin, const Vec2& direction,
-                                              double range) const {
+std::optional<RayHit> CollisionWorld::rayCast(const Vec2& origin, const Vec2& direction, double range) const {
   checkPoint(origin, "rayCast");
   if (!finite(direction) || direction.norm() == 0.0) {
     throw GeometryError("rayCast: direction must be finite and non-zero");

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <iterator>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -88,7 +90,8 @@ ExactRay exactRay(const World& w, const Vec2& origin, const Vec2& u, double rang
   ExactRay out;
   out.unlimited = hits.front().first;
   if (hits.size() > 1) out.runnerUp = hits[1].first;
-  if (out.unlimited <= range) out.hit = RayHit{out.unlimited, origin + out.unlimited * u, hits.front().second};
+  if (out.unlimited <= range)
+    out.hit = RayHit{out.unlimited, origin + out.unlimited * u, hits.front().second};
   return out;
 }
 
@@ -131,9 +134,12 @@ struct QueryGen {
     const double u = rng.uniform();
     double length;
     if (u < 0.1) return a;
-    if (u < 0.3) length = std::pow(10.0, rng.uniform(-9.0, -3.0));
-    else if (u < 0.7) length = rng.uniform(0.0, 0.1 * extent);
-    else length = rng.uniform(0.1, 1.5) * extent;
+    if (u < 0.3)
+      length = std::pow(10.0, rng.uniform(-9.0, -3.0));
+    else if (u < 0.7)
+      length = rng.uniform(0.0, 0.1 * extent);
+    else
+      length = rng.uniform(0.1, 1.5) * extent;
     return a + length * unit();
   }
 
@@ -142,9 +148,15 @@ struct QueryGen {
 
 struct Tally {
   int disagreements = 0;
-  int nearThreshold = 0;  // answers that differ where the exact clearance is within kTol
+  int nearThreshold = 0;    // answers that differ where the exact clearance is within kTol...
+  double widestNear = 0.0;  // ...of the threshold, by at most this much
   double worstError = 0.0;
   std::vector<std::string> examples;
+
+  void near(double margin) {
+    ++nearThreshold;
+    widestNear = std::max(widestNear, margin);
+  }
 
   void fail(const std::string& what) {
     ++disagreements;
@@ -160,9 +172,9 @@ std::string str(const Vec2& v) {
 }
 
 void report(const std::string& world, const std::string& kind, int queries, const Tally& t) {
-  std::cout << "[ compare ] " << world << " " << kind << ": " << queries << " queries, "
-            << t.disagreements << " disagreements, " << t.nearThreshold
-            << " near-threshold differences, worst distance error " << t.worstError << "\n";
+  std::cout << "[ compare ] " << world << " " << kind << ": " << queries << " queries, " << t.disagreements
+            << " disagreements, " << t.nearThreshold << " near-threshold differences (within " << t.widestNear
+            << "), worst distance error " << t.worstError << "\n";
   EXPECT_EQ(t.disagreements, 0) << world << " " << kind;
   for (const std::string& e : t.examples) ADD_FAILURE() << world << " " << kind << ": " << e;
 }
@@ -174,18 +186,29 @@ void compareWithExact(const World& world, int queries, std::uint64_t seed) {
   const CollisionWorld cw(world);
   QueryGen gen(world, seed);
 
+  // A boolean answer that differs from the exact one is a disagreement unless the exact clearance
+  // is within kTol of the threshold (`margin`).
+  auto judge = [](Tally& t, bool got, bool exact, double margin, const std::function<std::string()>& what) {
+    if (got == exact) return;
+    if (margin <= kTol)
+      t.near(margin);
+    else
+      t.fail(what() + ": got " + (got ? "free" : "blocked"));
+  };
+  auto discMargin = [&](const Vec2& c, double r) {
+    return std::min(std::abs(exactObstacleDistance(world, c) - r), std::abs(boundsSlack(world, c, r)));
+  };
+  auto sweptMargin = [&](const Vec2& a, const Vec2& b, double r) {
+    return std::min({std::abs(exactSegmentClearance(world, a, b) - r), std::abs(boundsSlack(world, a, r)),
+                     std::abs(boundsSlack(world, b, r))});
+  };
+
   Tally disc;
   for (int i = 0; i < queries; ++i) {
     const Vec2 c = gen.point();
     const double r = gen.radius();
-    const bool exact = world.discFree(c, r);
-    if (cw.discFree(c, r) == exact) continue;
-    const double margin = std::min(std::abs(exactObstacleDistance(world, c) - r), std::abs(boundsSlack(world, c, r)));
-    if (margin <= kTol) {
-      ++disc.nearThreshold;
-    } else {
-      disc.fail("discFree" + str(c) + " r=" + std::to_string(r) + " exact=" + std::to_string(exact));
-    }
+    judge(disc, cw.discFree(c, r), world.discFree(c, r), discMargin(c, r),
+          [&] { return "discFree" + str(c) + " r=" + std::to_string(r); });
   }
   report(world.name, "discFree", queries, disc);
 
@@ -194,16 +217,8 @@ void compareWithExact(const World& world, int queries, std::uint64_t seed) {
     const Vec2 a = gen.point();
     const Vec2 b = gen.segmentEnd(a);
     const double r = gen.radius();
-    const bool exact = exactSweptFree(world, a, b, r);
-    if (cw.sweptDiscFree(a, b, r) == exact) continue;
-    const double margin = std::min({std::abs(exactSegmentClearance(world, a, b) - r),
-                                    std::abs(boundsSlack(world, a, r)), std::abs(boundsSlack(world, b, r))});
-    if (margin <= kTol) {
-      ++swept.nearThreshold;
-    } else {
-      swept.fail("sweptDiscFree" + str(a) + "->" + str(b) + " r=" + std::to_string(r) +
-                 " exact=" + std::to_string(exact));
-    }
+    judge(swept, cw.sweptDiscFree(a, b, r), exactSweptFree(world, a, b, r), sweptMargin(a, b, r),
+          [&] { return "sweptDiscFree" + str(a) + "->" + str(b) + " r=" + std::to_string(r); });
   }
   report(world.name, "sweptDiscFree", queries, swept);
 
@@ -212,32 +227,18 @@ void compareWithExact(const World& world, int queries, std::uint64_t seed) {
   Tally discNear, sweptNear;
   for (int i = 0; i < queries / 4; ++i) {
     const double offset = kNearOffsets[gen.rng.index(std::size(kNearOffsets))];
-    const Vec2 c = gen.point();
-    const double d = exactObstacleDistance(world, c);
-    if (std::isfinite(d) && d + offset >= 0.0) {
-      const double r = d + offset;
-      const bool exact = world.discFree(c, r);
-      if (cw.discFree(c, r) != exact) {
-        if (std::min(std::abs(d - r), std::abs(boundsSlack(world, c, r))) <= kTol) {
-          ++discNear.nearThreshold;
-        } else {
-          discNear.fail("discFree" + str(c) + " clearance+" + std::to_string(offset) + " exact=" + std::to_string(exact));
-        }
-      }
+    const Vec2 a = gen.point();
+    const Vec2 b = gen.segmentEnd(a);
+    const double rDisc = exactObstacleDistance(world, a) + offset;
+    if (std::isfinite(rDisc) && rDisc >= 0.0) {
+      judge(discNear, cw.discFree(a, rDisc), world.discFree(a, rDisc), discMargin(a, rDisc),
+            [&] { return "discFree" + str(a) + " clearance" + std::to_string(offset); });
     }
-    const Vec2 b = gen.segmentEnd(c);
-    const double s = exactSegmentClearance(world, c, b);
-    if (std::isfinite(s) && s + offset >= 0.0) {
-      const double r = s + offset;
-      const bool exact = exactSweptFree(world, c, b, r);
-      if (cw.sweptDiscFree(c, b, r) != exact) {
-        if (std::min({std::abs(s - r), std::abs(boundsSlack(world, c, r)), std::abs(boundsSlack(world, b, r))}) <= kTol) {
-          ++sweptNear.nearThreshold;
-        } else {
-          sweptNear.fail("sweptDiscFree" + str(c) + "->" + str(b) + " clearance+" + std::to_string(offset) +
-                         " exact=" + std::to_string(exact));
-        }
-      }
+    const double rSwept = exactSegmentClearance(world, a, b) + offset;
+    if (std::isfinite(rSwept) && rSwept >= 0.0) {
+      judge(sweptNear, cw.sweptDiscFree(a, b, rSwept), exactSweptFree(world, a, b, rSwept),
+            sweptMargin(a, b, rSwept),
+            [&] { return "sweptDiscFree" + str(a) + "->" + str(b) + " clearance" + std::to_string(offset); });
     }
   }
   report(world.name, "discFree near contact", queries / 4, discNear);
@@ -250,7 +251,9 @@ void compareWithExact(const World& world, int queries, std::uint64_t seed) {
     const double got = cw.obstacleDistance(p);
     const double err = exact == got ? 0.0 : std::abs(exact - got);
     dist.worstError = std::max(dist.worstError, err);
-    if (!(err <= kTol)) dist.fail("obstacleDistance" + str(p) + " exact=" + std::to_string(exact) + " got=" + std::to_string(got));
+    if (!(err <= kTol))
+      dist.fail("obstacleDistance" + str(p) + " exact=" + std::to_string(exact) +
+                " got=" + std::to_string(got));
   }
   report(world.name, "obstacleDistance", queries, dist);
 
@@ -263,18 +266,22 @@ void compareWithExact(const World& world, int queries, std::uint64_t seed) {
     const ExactRay exact = exactRay(world, origin, direction.normalized(), range);
     const std::optional<RayHit> got = cw.rayCast(origin, direction, range);
     if (got.has_value() != exact.hit.has_value()) {
-      if (std::abs(exact.unlimited - range) <= kTol) ++ray.nearThreshold;
-      else ray.fail("rayCast" + str(origin) + " dir " + str(direction) + " range=" + std::to_string(range) + " hit=" + std::to_string(got.has_value()));
+      if (std::abs(exact.unlimited - range) <= kTol)
+        ray.near(std::abs(exact.unlimited - range));
+      else
+        ray.fail("rayCast" + str(origin) + " dir " + str(direction) + " range=" + std::to_string(range) +
+                 " hit=" + std::to_string(got.has_value()));
       continue;
     }
     if (!got) continue;
     const double err = std::abs(got->distance - exact.hit->distance);
     ray.worstError = std::max(ray.worstError, err);
-    const bool sameObstacle = got->obstacle == exact.hit->obstacle || exact.runnerUp - exact.unlimited <= kTol;
+    const bool sameObstacle =
+        got->obstacle == exact.hit->obstacle || exact.runnerUp - exact.unlimited <= kTol;
     if (!(err <= kTol) || !sameObstacle || !((got->point - exact.hit->point).norm() <= kTol)) {
-      ray.fail("rayCast" + str(origin) + " dir " + str(direction) + " distance " + std::to_string(got->distance) +
-               " vs " + std::to_string(exact.hit->distance) + ", obstacle " + std::to_string(got->obstacle) + " vs " +
-               std::to_string(exact.hit->obstacle));
+      ray.fail("rayCast" + str(origin) + " dir " + str(direction) + " distance " +
+               std::to_string(got->distance) + " vs " + std::to_string(exact.hit->distance) + ", obstacle " +
+               std::to_string(got->obstacle) + " vs " + std::to_string(exact.hit->obstacle));
     }
   }
   report(world.name, "rayCast", queries, ray);
@@ -302,7 +309,8 @@ World circleWorld(std::uint64_t seed) {
   w.name = "circles";
   Rng rng(seed);
   for (int i = 0; i < 20; ++i) {
-    w.obstacles.push_back(Circle{{rng.uniform(0.0, 1000.0), rng.uniform(0.0, 1000.0)}, rng.uniform(2.0, 90.0)});
+    w.obstacles.push_back(
+        Circle{{rng.uniform(0.0, 1000.0), rng.uniform(0.0, 1000.0)}, rng.uniform(2.0, 90.0)});
   }
   w.obstacles.push_back(Circle{{500.0, 500.0}, 0.5});  // small
   return w;
@@ -338,12 +346,13 @@ Polygon comb(const Vec2& lo, int teeth, double toothWidth, double gap, double to
 World polygonWorld() {
   World w;
   w.name = "polygons";
-  w.obstacles.push_back(Polygon({{100, 100}, {300, 100}, {300, 150}, {150, 150}, {150, 300}, {100, 300}}));  // L
+  w.obstacles.push_back(
+      Polygon({{100, 100}, {300, 100}, {300, 150}, {150, 150}, {150, 300}, {100, 300}}));  // L
   w.obstacles.push_back(star({600, 250}, 150, 50, 5));
   w.obstacles.push_back(comb({100, 500}, 6, 20, 25, 200, 30));
   w.obstacles.push_back(Polygon({{700, 600}, {850, 620}, {900, 750}, {800, 880}, {680, 800}}));  // convex
-  w.obstacles.push_back(Polygon({{450, 850}, {650, 900}, {450, 855}}));                           // sliver
-  w.obstacles.push_back(Polygon({{400, 420}, {520, 420}, {520, 560}, {460, 480}, {400, 560}}));   // notch
+  w.obstacles.push_back(Polygon({{450, 850}, {650, 900}, {450, 855}}));                          // sliver
+  w.obstacles.push_back(Polygon({{400, 420}, {520, 420}, {520, 560}, {460, 480}, {400, 560}}));  // notch
   return w;
 }
 
@@ -402,17 +411,18 @@ TEST(CollisionWorld, MatchesExactGeometryOnShippedMaps) {
 
 TEST(CollisionWorld, TouchingCountsAsFree) {
   World w;
-  w.obstacles = {Rect{{100, 100}, {200, 200}}, Circle{{500, 500}, 50}, Polygon({{700, 100}, {900, 100}, {800, 300}})};
+  w.obstacles = {Rect{{100, 100}, {200, 200}}, Circle{{500, 500}, 50},
+                 Polygon({{700, 100}, {900, 100}, {800, 300}})};
   const CollisionWorld cw(w);
-  EXPECT_TRUE(cw.discFree({250, 150}, 50));              // box face
+  EXPECT_TRUE(cw.discFree({250, 150}, 50));  // box face
   EXPECT_FALSE(cw.discFree({250, 150}, 50 + 1e-8));
-  EXPECT_TRUE(cw.discFree({203, 204}, 5));               // box corner (3-4-5)
+  EXPECT_TRUE(cw.discFree({203, 204}, 5));  // box corner (3-4-5)
   EXPECT_FALSE(cw.discFree({203, 204}, 5 + 1e-8));
-  EXPECT_TRUE(cw.discFree({600, 500}, 50));              // circle
+  EXPECT_TRUE(cw.discFree({600, 500}, 50));  // circle
   EXPECT_FALSE(cw.discFree({600, 500}, 50 + 1e-8));
-  EXPECT_TRUE(cw.discFree({800, 90}, 10));               // triangle edge
+  EXPECT_TRUE(cw.discFree({800, 90}, 10));  // triangle edge
   EXPECT_FALSE(cw.discFree({800, 90}, 10 + 1e-8));
-  EXPECT_TRUE(cw.discFree({5, 500}, 5));                 // bounds
+  EXPECT_TRUE(cw.discFree({5, 500}, 5));  // bounds
   EXPECT_FALSE(cw.discFree({5, 500}, 5 + 1e-8));
   EXPECT_TRUE(cw.sweptDiscFree({250, 60}, {250, 600}, 50));  // sweep along a face
   EXPECT_FALSE(cw.sweptDiscFree({250, 60}, {250, 600}, 50 + 1e-8));
@@ -425,7 +435,8 @@ TEST(CollisionWorld, TouchingCountsAsFree) {
 
 TEST(CollisionWorld, DecidesWithinOneNanounitOfContact) {
   World w;
-  w.obstacles = {Rect{{100, 100}, {200, 200}}, Circle{{500, 500}, 50}, Polygon({{700, 100}, {900, 100}, {800, 300}})};
+  w.obstacles = {Rect{{100, 100}, {200, 200}}, Circle{{500, 500}, 50},
+                 Polygon({{700, 100}, {900, 100}, {800, 300}})};
   const CollisionWorld cw(w);
   for (const double e : {2e-9, 1e-8, 1e-6}) {
     SCOPED_TRACE("clearance offset " + std::to_string(e));
@@ -460,13 +471,34 @@ TEST(CollisionWorld, DiscWhollyInsideABigPolygonIsNotFree) {
   EXPECT_TRUE(cw.discFree({500, 800}, 5));  // in the notch
 }
 
+TEST(CollisionWorld, PointsOnTriangleSeamsAreInside) {
+  // Polygons are triangulated; a point on an edge between two triangles must not slip through.
+  const World w = polygonWorld();
+  const CollisionWorld cw(w);
+  int leaks = 0, samples = 0;
+  for (const Shape& s : w.obstacles) {
+    for (const auto& t : triangulate(std::get<Polygon>(s))) {
+      for (int e = 0; e < 3; ++e) {
+        for (int k = 0; k <= 100; ++k) {
+          const Vec2 p = t[e] + (k / 100.0) * (t[(e + 1) % 3] - t[e]);
+          ++samples;
+          if (cw.discFree(p, 0) || cw.obstacleDistance(p) != 0.0 || cw.sweptDiscFree(p, p + Vec2(1e-9, 0), 0)) {
+            ++leaks;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(leaks, 0) << "of " << samples;
+}
+
 TEST(CollisionWorld, SweepAcrossAThinWallIsBlocked) {
   World w;
   w.obstacles = {Rect{{500.0, 100.0}, {500.01, 900.0}}};
   const CollisionWorld cw(w);
   for (const double r : {0.0, 1e-6, 5.0}) {
     EXPECT_FALSE(cw.sweptDiscFree({10, 500}, {990, 500}, r)) << r;
-    EXPECT_FALSE(cw.sweptDiscFree({499, 100}, {501, 900}, r)) << r;  // nearly along it
+    EXPECT_FALSE(cw.sweptDiscFree({499, 100}, {501, 900}, r)) << r;             // nearly along it
     EXPECT_TRUE(cw.discFree({10, 500}, r) && cw.discFree({990, 500}, r)) << r;  // both ends free
   }
   EXPECT_TRUE(cw.sweptDiscFree({400, 950}, {600, 950}, 5));  // above it
@@ -528,7 +560,8 @@ TEST(CollisionWorld, RayCastHitsTheBoundsWhenNothingIsInTheWay) {
 
 TEST(CollisionWorld, RayCastStopsAtTheFirstObstacle) {
   World w;
-  w.obstacles = {Rect{{600, 200}, {700, 300}}, Circle{{300, 250}, 20}, Polygon({{100, 0}, {150, 0}, {150, 500}})};
+  w.obstacles = {Rect{{600, 200}, {700, 300}}, Circle{{300, 250}, 20},
+                 Polygon({{100, 0}, {150, 0}, {150, 500}})};
   const CollisionWorld cw(w);
   auto hit = cw.rayCast({400, 250}, {1, 0}, kInf);
   ASSERT_TRUE(hit);
@@ -588,7 +621,8 @@ TEST(CollisionWorld, ConcurrentQueriesAgreeWithSequentialOnes) {
   }
   auto run = [&](std::vector<double>& out) {
     for (std::size_t i = 0; i < a.size(); ++i) {
-      out.push_back(cw.discFree(a[i], 5) + 2.0 * cw.sweptDiscFree(a[i], b[i], 5) + 4.0 * cw.obstacleDistance(a[i]));
+      out.push_back(cw.discFree(a[i], 5) + 2.0 * cw.sweptDiscFree(a[i], b[i], 5) +
+                    4.0 * cw.obstacleDistance(a[i]));
       const auto hit = cw.rayCast(a[i], b[i] - a[i], 300);
       out.push_back(hit ? hit->distance : -1.0);
     }
