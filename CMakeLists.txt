@@ -45,15 +45,18 @@ add_subdirectory(allocation)
 add_subdirectory(strategy)
 
 # Umbrella target: everything a user of the library needs, with <rbso/rbso.hpp>.
-add_library(rbso_rbso INTERFACE)
+# The facade (scenario -> components by registry) lives here, above every module.
+add_library(rbso_rbso src/mission_setup.cpp)
 add_library(rbso::rbso ALIAS rbso_rbso)
-set_target_properties(rbso_rbso PROPERTIES EXPORT_NAME rbso)
-target_include_directories(rbso_rbso INTERFACE
+set_target_properties(rbso_rbso PROPERTIES EXPORT_NAME rbso OUTPUT_NAME rbso)
+target_compile_features(rbso_rbso PUBLIC cxx_std_17)
+target_include_directories(rbso_rbso PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(rbso_rbso INTERFACE rbso_core rbso_collision rbso_planning rbso_allocation rbso_strategy)
-install(TARGETS rbso_rbso EXPORT rbsoTargets)
-install(FILES include/rbso/rbso.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rbso)
+target_link_libraries(rbso_rbso PUBLIC rbso_core rbso_collision rbso_planning rbso_allocation rbso_strategy
+                      PRIVATE $<BUILD_INTERFACE:rbso_warnings>)
+install(TARGETS rbso_rbso EXPORT rbsoTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES include/rbso/rbso.hpp include/rbso/mission_setup.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rbso)
 
 add_subdirectory(apps)
 

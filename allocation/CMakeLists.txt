@@ -1,4 +1,7 @@
 rbso_add_library(allocation
   SOURCES
-    src/placeholder.cpp
-  PUBLIC_DEPS rbso_core rbso_planning)
+    src/hungarian.cpp
+    src/greedy.cpp
+    src/cost_models.cpp
+    src/builtin_allocation.cpp
+  PUBLIC_DEPS rbso_core)

@@ -11,6 +11,9 @@ namespace rbso::cli {
 /// Registers `rbso map info|validate|render`.
 void addMapCommands(CLI::App& app);
 
+/// Registers `rbso run`.
+void addRunCommand(CLI::App& app);
+
 /// Sets the action run after a successful parse (each subcommand's callback calls it).
 void select(std::function<int()> action);
 

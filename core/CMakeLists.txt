@@ -11,6 +11,9 @@ rbso_add_library(core
     src/scenario.cpp
     src/placement.cpp
     src/components.cpp
+    src/mission.cpp
+    src/run_output.cpp
+    src/run_render.cpp
     src/map_generator.cpp
     src/svg.cpp
   PUBLIC_DEPS Eigen3::Eigen

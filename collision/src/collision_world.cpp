@@ -199,7 +199,7 @@ CollisionWorld::CollisionWorld(const World& world) : impl_(std::make_unique<Impl
   // MPR (capsule vs box / triangle) stops when the portal is within this of the boundary.
   m.collisionRequest.num_max_contacts = 1;
   m.collisionRequest.enable_contact = false;
-  m.collisionRequest.gjk_tolerance = m.slack;
+  m.collisionRequest.gjk_tolerance = 1e-2 * m.slack;
   m.distanceRequest.distance_tolerance = m.slack;
 
   std::vector<CollisionObjectd*> raw;

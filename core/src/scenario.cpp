@@ -72,6 +72,7 @@ void bindComponent(ComponentConfig& c, const ParamEntries& entries, const std::s
   for (const ParamEntry& e : entries) {
     if (e.key == nameKey) {
       c.name = e.value;
+      c.nameWhere = e.where;
     } else {
       // A later entry for the same key (an override) replaces the earlier one.
       auto it = std::find_if(c.params.begin(), c.params.end(), [&](const ParamEntry& p) { return p.key == e.key; });
@@ -89,6 +90,7 @@ Scenario parseScenario(const std::string& yamlText, const std::string& file,
   detail::checkKeys<E>(root, file, "", kTopKeys);
   Scenario sc;
   sc.file = file;
+  for (ComponentConfig* c : {&sc.strategy, &sc.planner, &sc.allocation}) c->nameWhere = {file, 0};
 
   // Map: a file relative to the scenario's folder, or embedded.
   bool mapListsTargets = false;

@@ -169,13 +169,13 @@ std::string SvgCanvas::str() const {
   return out.str();
 }
 
-std::string renderWorldSvg(const World& world, const WorldPictureOptions& options) {
+SvgCanvas worldCanvas(const World& world, const std::string& title) {
   constexpr double kWidthPx = 800.0;
   const Rect& b = world.bounds;
   validate(b);
   // The same pixel size the canvas will use (its width is the bounds' width).
   const double upp = b.width() / (kWidthPx * (1.0 - 2.0 * kMarginFraction));
-  const double titleBand = options.title.empty() ? 0.0 : 30.0 * upp;
+  const double titleBand = title.empty() ? 0.0 : 30.0 * upp;
   const double scaleBand = 32.0 * upp;
   const Rect view{b.min - Vec2(0.0, scaleBand), b.max + Vec2(0.0, titleBand)};
   SvgCanvas canvas(view, kWidthPx);
@@ -185,16 +185,8 @@ std::string renderWorldSvg(const World& world, const WorldPictureOptions& option
 
   canvas.rect(b, "fill:none;stroke:#000000;stroke-width:" + width(1.0));
   for (const Shape& s : world.obstacles) canvas.shape(s, "fill:#262626;stroke:none");
-  // Markers stay visible on large maps: at least 2 px radius.
-  const double targetR = std::max(options.targetRadius, 2.0 * px);
-  const double robotR = std::max(options.robotRadius, 2.0 * px);
-  for (const Vec2& t : world.targets) canvas.circle(t, targetR, "fill:#1e9e3a;stroke:none");
-  for (const Vec2& r : world.robotStarts) {
-    canvas.circle(r, robotR, "fill:none;stroke:#1f5fd0;stroke-width:" + width(1.5));
-  }
-
-  if (!options.title.empty()) {
-    canvas.text(Vec2(b.min.x() + 0.5 * b.width(), b.max.y() + 0.5 * titleBand), options.title, 16.0,
+  if (!title.empty()) {
+    canvas.text(Vec2(b.min.x() + 0.5 * b.width(), b.max.y() + 0.5 * titleBand), title, 16.0,
                 "text-anchor:middle;dominant-baseline:middle");
   }
 
@@ -210,6 +202,23 @@ std::string renderWorldSvg(const World& world, const WorldPictureOptions& option
   label.imbue(std::locale::classic());
   label << length << " units";
   canvas.text(e + Vec2(6.0 * px, 0.0), label.str(), 12.0, "dominant-baseline:middle");
+  return canvas;
+}
+
+std::string svgLength(const SvgCanvas& canvas, double pixels) {
+  return fmt(pixels * canvas.unitsPerPixel(), decimalsFor(canvas.unitsPerPixel()));
+}
+
+std::string renderWorldSvg(const World& world, const WorldPictureOptions& options) {
+  SvgCanvas canvas = worldCanvas(world, options.title);
+  const double px = canvas.unitsPerPixel();
+  // Markers stay visible on large maps: at least 2 px radius.
+  const double targetR = std::max(options.targetRadius, 2.0 * px);
+  const double robotR = std::max(options.robotRadius, 2.0 * px);
+  for (const Vec2& t : world.targets) canvas.circle(t, targetR, "fill:#1e9e3a;stroke:none");
+  for (const Vec2& r : world.robotStarts) {
+    canvas.circle(r, robotR, "fill:none;stroke:#1f5fd0;stroke-width:" + svgLength(canvas, 1.5));
+  }
   return canvas.str();
 }
 

@@ -9,16 +9,18 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <functional>
-#include <iterator>
 #include <iostream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <string>
 #include <thread>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 namespace rbso {
@@ -50,6 +52,47 @@ double exactSegmentClearance(const World& w, const Vec2& a, const Vec2& b) {
   double best = kInf;
   for (const Shape& s : w.obstacles) best = std::min(best, segmentDistance(s, a, b));
   return best;
+}
+
+// How deep p lies inside the shape (its distance to the boundary); 0 outside.
+double depthInside(const Shape& shape, const Vec2& p) {
+  if (!contains(shape, p)) return 0.0;
+  return std::visit(
+      [&](const auto& s) -> double {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, Rect>) {
+          return std::min({p.x() - s.min.x(), s.max.x() - p.x(), p.y() - s.min.y(), s.max.y() - p.y()});
+        } else if constexpr (std::is_same_v<T, Circle>) {
+          return s.radius - (p - s.center).norm();
+        } else {
+          double d = kInf;
+          const auto& v = s.vertices();
+          for (std::size_t i = 0; i < v.size(); ++i)
+            d = std::min(d, pointSegmentDistance(p, v[i], v[(i + 1) % v.size()]));
+          return d;
+        }
+      },
+      shape);
+}
+
+// Signed clearance: the distance to the obstacles outside them, minus the depth inside (the
+// deepest single obstacle: a lower bound of the depth into their union, so never too strict).
+double signedClearance(const World& w, const Vec2& p) {
+  const double d = exactObstacleDistance(w, p);
+  if (d > 0.0) return d;
+  double depth = 0.0;
+  for (const Shape& s : w.obstacles) depth = std::max(depth, depthInside(s, p));
+  return -depth;
+}
+
+// The same for a segment, the depth sampled along it: without the sign, any r = 0 sweep that
+// meets an obstacle would sit exactly on the threshold and nothing could be asserted about it.
+double signedSegmentClearance(const World& w, const Vec2& a, const Vec2& b) {
+  const double d = exactSegmentClearance(w, a, b);
+  if (d > 0.0) return d;
+  double worst = 0.0;
+  for (int k = 0; k <= 64; ++k) worst = std::min(worst, signedClearance(w, a + (k / 64.0) * (b - a)));
+  return worst;
 }
 
 // Blocked as World::discFree() defines it: closer than r, or touching when r = 0.
@@ -102,11 +145,25 @@ struct QueryGen {
   Rng rng;
   double extent;
 
-  QueryGen(const World& world, std::uint64_t seed)
-      : w(world), rng(seed), extent(std::max(world.bounds.width(), world.bounds.height())) {}
+  std::vector<std::array<Vec2, 3>> triangles;  // of the polygons, as CollisionWorld splits them
 
-  // Half anywhere in and slightly around the bounds, half close to an obstacle.
+  QueryGen(const World& world, std::uint64_t seed)
+      : w(world), rng(seed), extent(std::max(world.bounds.width(), world.bounds.height())) {
+    for (const Shape& s : world.obstacles) {
+      if (const auto* p = std::get_if<Polygon>(&s)) {
+        for (const auto& t : triangulate(*p)) triangles.push_back(t);
+      }
+    }
+  }
+
+  // Mostly anywhere in and slightly around the bounds or close to an obstacle; sometimes exactly
+  // on an edge of a polygon's triangles (its boundary, or a seam inside it).
   Vec2 point() {
+    if (!triangles.empty() && rng.uniform() < 0.1) {
+      const auto& t = triangles[rng.index(triangles.size())];
+      const std::size_t e = rng.index(3);
+      return t[e] + rng.uniform() * (t[(e + 1) % 3] - t[e]);
+    }
     const double m = 0.05 * extent;
     Rect box{w.bounds.min - Vec2(m, m), w.bounds.max + Vec2(m, m)};
     if (!w.obstacles.empty() && rng.uniform() < 0.5) {
@@ -153,9 +210,15 @@ struct Tally {
   double worstError = 0.0;
   std::vector<std::string> examples;
 
-  void near(double margin) {
-    ++nearThreshold;
-    widestNear = std::max(widestNear, margin);
+  // A boolean answer that differs from the exact one: a disagreement unless the exact clearance
+  // is within kTol of the threshold (`margin`).
+  void differ(double margin, const std::string& what) {
+    if (margin <= kTol) {
+      ++nearThreshold;
+      widestNear = std::max(widestNear, margin);
+    } else {
+      fail(what);
+    }
   }
 
   void fail(const std::string& what) {
@@ -186,20 +249,11 @@ void compareWithExact(const World& world, int queries, std::uint64_t seed) {
   const CollisionWorld cw(world);
   QueryGen gen(world, seed);
 
-  // A boolean answer that differs from the exact one is a disagreement unless the exact clearance
-  // is within kTol of the threshold (`margin`).
-  auto judge = [](Tally& t, bool got, bool exact, double margin, const std::function<std::string()>& what) {
-    if (got == exact) return;
-    if (margin <= kTol)
-      t.near(margin);
-    else
-      t.fail(what() + ": got " + (got ? "free" : "blocked"));
-  };
   auto discMargin = [&](const Vec2& c, double r) {
-    return std::min(std::abs(exactObstacleDistance(world, c) - r), std::abs(boundsSlack(world, c, r)));
+    return std::min(std::abs(signedClearance(world, c) - r), std::abs(boundsSlack(world, c, r)));
   };
   auto sweptMargin = [&](const Vec2& a, const Vec2& b, double r) {
-    return std::min({std::abs(exactSegmentClearance(world, a, b) - r), std::abs(boundsSlack(world, a, r)),
+    return std::min({std::abs(signedSegmentClearance(world, a, b) - r), std::abs(boundsSlack(world, a, r)),
                      std::abs(boundsSlack(world, b, r))});
   };
 
@@ -207,8 +261,9 @@ void compareWithExact(const World& world, int queries, std::uint64_t seed) {
   for (int i = 0; i < queries; ++i) {
     const Vec2 c = gen.point();
     const double r = gen.radius();
-    judge(disc, cw.discFree(c, r), world.discFree(c, r), discMargin(c, r),
-          [&] { return "discFree" + str(c) + " r=" + std::to_string(r); });
+    if (cw.discFree(c, r) != world.discFree(c, r)) {
+      disc.differ(discMargin(c, r), "discFree" + str(c) + " r=" + std::to_string(r));
+    }
   }
   report(world.name, "discFree", queries, disc);
 
@@ -217,8 +272,10 @@ void compareWithExact(const World& world, int queries, std::uint64_t seed) {
     const Vec2 a = gen.point();
     const Vec2 b = gen.segmentEnd(a);
     const double r = gen.radius();
-    judge(swept, cw.sweptDiscFree(a, b, r), exactSweptFree(world, a, b, r), sweptMargin(a, b, r),
-          [&] { return "sweptDiscFree" + str(a) + "->" + str(b) + " r=" + std::to_string(r); });
+    if (cw.sweptDiscFree(a, b, r) != exactSweptFree(world, a, b, r)) {
+      swept.differ(sweptMargin(a, b, r),
+                   "sweptDiscFree" + str(a) + "->" + str(b) + " r=" + std::to_string(r));
+    }
   }
   report(world.name, "sweptDiscFree", queries, swept);
 
@@ -230,15 +287,14 @@ void compareWithExact(const World& world, int queries, std::uint64_t seed) {
     const Vec2 a = gen.point();
     const Vec2 b = gen.segmentEnd(a);
     const double rDisc = exactObstacleDistance(world, a) + offset;
-    if (std::isfinite(rDisc) && rDisc >= 0.0) {
-      judge(discNear, cw.discFree(a, rDisc), world.discFree(a, rDisc), discMargin(a, rDisc),
-            [&] { return "discFree" + str(a) + " clearance" + std::to_string(offset); });
+    if (std::isfinite(rDisc) && rDisc >= 0.0 && cw.discFree(a, rDisc) != world.discFree(a, rDisc)) {
+      discNear.differ(discMargin(a, rDisc), "discFree" + str(a) + " clearance" + std::to_string(offset));
     }
     const double rSwept = exactSegmentClearance(world, a, b) + offset;
-    if (std::isfinite(rSwept) && rSwept >= 0.0) {
-      judge(sweptNear, cw.sweptDiscFree(a, b, rSwept), exactSweptFree(world, a, b, rSwept),
-            sweptMargin(a, b, rSwept),
-            [&] { return "sweptDiscFree" + str(a) + "->" + str(b) + " clearance" + std::to_string(offset); });
+    if (std::isfinite(rSwept) && rSwept >= 0.0 &&
+        cw.sweptDiscFree(a, b, rSwept) != exactSweptFree(world, a, b, rSwept)) {
+      sweptNear.differ(sweptMargin(a, b, rSwept),
+                       "sweptDiscFree" + str(a) + "->" + str(b) + " clearance" + std::to_string(offset));
     }
   }
   report(world.name, "discFree near contact", queries / 4, discNear);
@@ -266,11 +322,9 @@ void compareWithExact(const World& world, int queries, std::uint64_t seed) {
     const ExactRay exact = exactRay(world, origin, direction.normalized(), range);
     const std::optional<RayHit> got = cw.rayCast(origin, direction, range);
     if (got.has_value() != exact.hit.has_value()) {
-      if (std::abs(exact.unlimited - range) <= kTol)
-        ray.near(std::abs(exact.unlimited - range));
-      else
-        ray.fail("rayCast" + str(origin) + " dir " + str(direction) + " range=" + std::to_string(range) +
-                 " hit=" + std::to_string(got.has_value()));
+      ray.differ(std::abs(exact.unlimited - range), "rayCast" + str(origin) + " dir " + str(direction) +
+                                                        " range=" + std::to_string(range) +
+                                                        " hit=" + std::to_string(got.has_value()));
       continue;
     }
     if (!got) continue;
@@ -482,9 +536,9 @@ TEST(CollisionWorld, PointsOnTriangleSeamsAreInside) {
         for (int k = 0; k <= 100; ++k) {
           const Vec2 p = t[e] + (k / 100.0) * (t[(e + 1) % 3] - t[e]);
           ++samples;
-          if (cw.discFree(p, 0) || cw.obstacleDistance(p) != 0.0 || cw.sweptDiscFree(p, p + Vec2(1e-9, 0), 0)) {
-            ++leaks;
-          }
+          leaks += cw.discFree(p, 0);
+          leaks += 1000 * (cw.obstacleDistance(p) != 0.0);
+          leaks += 1000000 * cw.sweptDiscFree(p, p + Vec2(1e-9, 0), 0);
         }
       }
     }

@@ -48,6 +48,7 @@ struct MissionConfig {
 struct ComponentConfig {
   std::string name;
   ParamEntries params;  ///< everything but `name`, bound later by the component
+  SourceLocation nameWhere{};  ///< where `name` was set (file line 0: the default)
 };
 
 /// A complete scenario. Defaults are the paper's (Table 2).
@@ -60,9 +61,9 @@ struct Scenario {
   TargetsConfig targets;
   SignalParams signal;
   MissionConfig mission;
-  ComponentConfig strategy{"rbso", {}};
-  ComponentConfig planner{"bug", {}};
-  ComponentConfig allocation{"hungarian", {}};  ///< `name` is the key `solver`
+  ComponentConfig strategy{"rbso", {}, {}};
+  ComponentConfig planner{"bug", {}, {}};
+  ComponentConfig allocation{"hungarian", {}, {}};  ///< `name` is the key `solver`
 };
 
 /// Reads a scenario file. Its map is a file relative to the scenario's folder (`map: x.yaml`) or

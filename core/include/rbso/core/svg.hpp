@@ -49,6 +49,13 @@ struct WorldPictureOptions {
   std::string title;          ///< shown at the top when not empty
 };
 
+/// A canvas showing the world's bounds, obstacles (dark grey), a title (when not empty) and a
+/// scale bar, 800 px wide, ready for more drawing on top.
+SvgCanvas worldCanvas(const World& world, const std::string& title);
+
+/// `pixels` on the canvas's page as a length in its (world) units, formatted for a style string.
+std::string svgLength(const SvgCanvas& canvas, double pixels);
+
 /// The world as an SVG: bounds, obstacles (black), targets (green dots), robot starts (hollow
 /// circles), with a title and a scale bar.
 std::string renderWorldSvg(const World& world, const WorldPictureOptions& options = {});

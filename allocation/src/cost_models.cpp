@@ -1,0 +1,89 @@
+#include "rbso/allocation/cost_models.hpp"
+
+#include "rbso/core/error.hpp"
+#include "rbso/core/params.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+namespace rbso {
+namespace {
+
+void checkPoints(const std::vector<Vec2>& points, const char* what) {
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (!points[k].allFinite()) {
+      throw Error(std::string("cost model: ") + what + " " + std::to_string(k) + " is not finite");
+    }
+  }
+}
+
+}  // namespace
+
+PathLengthCostModel::PathLengthCostModel(const CostModelContext& context)
+    : planner_(context.planner), penalty_(0.0) {
+  if (planner_ == nullptr) throw Error("path_length cost model: no planner given");
+  if (context.collision == nullptr) throw Error("path_length cost model: no collision checker given");
+  ParamSet("allocation").bind(context.params);
+  penalty_ = unreachablePenalty(context.collision->world());
+}
+
+CostTable PathLengthCostModel::costs(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                                     double robotRadius) {
+  checkPoints(starts, "start");
+  checkPoints(goals, "goal");
+  if (!std::isfinite(robotRadius) || robotRadius <= 0.0) {
+    throw Error("path_length cost model: robot radius " + std::to_string(robotRadius) + " is not > 0");
+  }
+  const int rows = static_cast<int>(starts.size());
+  const int cols = static_cast<int>(goals.size());
+  CostTable table;
+  table.costs = CostMatrix(rows, cols);
+  table.plans.resize(static_cast<std::size_t>(rows) * cols);
+  const StopCondition noLimit;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const PlanRequest request{starts[r], goals[c], robotRadius};
+      const auto begin = std::chrono::steady_clock::now();
+      PlanResult result = planner_->plan(request, noLimit);
+      table.planningTime += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+      ++table.queries;
+      double cost = 0.0;
+      if (result.solved()) {
+        if (!std::isfinite(result.length) || result.length < 0.0) {
+          throw Error("path_length cost model: the planner reported an exact solution of length " +
+                      std::to_string(result.length));
+        }
+        cost = result.length;
+      } else {
+        ++table.failures;
+        const Vec2 end = result.path.empty() ? starts[r] : result.path.back();
+        const double remaining = (goals[c] - end).norm();
+        cost = penalty_ + (std::isfinite(remaining) ? remaining : 0.0);
+      }
+      table.costs(r, c) = cost;
+      table.plans[static_cast<std::size_t>(r) * cols + c] = std::move(result);
+    }
+  }
+  return table;
+}
+
+EuclideanCostModel::EuclideanCostModel(const CostModelContext& context) {
+  ParamSet("allocation").bind(context.params);
+}
+
+CostTable EuclideanCostModel::costs(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                                    double /*robotRadius*/) {
+  checkPoints(starts, "start");
+  checkPoints(goals, "goal");
+  const int rows = static_cast<int>(starts.size());
+  const int cols = static_cast<int>(goals.size());
+  CostTable table;
+  table.costs = CostMatrix(rows, cols);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) table.costs(r, c) = (goals[c] - starts[r]).norm();
+  }
+  return table;
+}
+
+}  // namespace rbso

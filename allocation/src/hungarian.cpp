@@ -1,0 +1,137 @@
+// The shortest-augmenting-path Hungarian method on a rows <= cols problem (Crouse 2016, after
+// Jonker & Volgenant 1987): rows are added one at a time; for each, a Dijkstra search over reduced
+// costs finds the cheapest augmenting path to a free column, the dual potentials are updated so
+// reduced costs stay non-negative, and the path is flipped.
+
+#include "rbso/allocation/hungarian.hpp"
+
+#include "matrix_checks.hpp"
+
+#include "rbso/core/params.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace rbso {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Beyond this magnitude the matrix is scaled by a power of two (exact) so that reductions and
+// potential updates cannot overflow.
+constexpr double kScaleAbove = 0x1.0p300;
+
+// Solves the wide problem (rows <= cols) on the row-major matrix `c`, which it row-reduces in
+// place. Returns the column of every row.
+std::vector<int> solveWide(std::vector<double>& c, int rows, int cols) {
+  const std::size_t stride = static_cast<std::size_t>(cols);
+  // Row reduction: subtracting a constant from a row changes every complete assignment's total by
+  // that constant, so the optimum is the same; the potentials then stay near the entries' spread.
+  for (int i = 0; i < rows; ++i) {
+    double* row = c.data() + i * stride;
+    const double lo = *std::min_element(row, row + cols);
+    for (int j = 0; j < cols; ++j) row[j] -= lo;
+  }
+
+  std::vector<double> u(rows, 0.0), v(cols, 0.0), shortest(cols);
+  std::vector<int> col4row(rows, -1), row4col(cols, -1), path(cols, -1), remaining(cols);
+  std::vector<char> rowSeen(rows), colSeen(cols);
+
+  for (int current = 0; current < rows; ++current) {
+    // Dijkstra from `current` over the reduced costs c - u - v (>= 0 up to rounding).
+    std::fill(rowSeen.begin(), rowSeen.end(), 0);
+    std::fill(colSeen.begin(), colSeen.end(), 0);
+    std::fill(shortest.begin(), shortest.end(), kInf);
+    for (int j = 0; j < cols; ++j) remaining[j] = j;
+    int numRemaining = cols;
+    double minVal = 0.0;
+    int i = current;
+    int sink = -1;
+    while (sink < 0) {
+      rowSeen[i] = 1;
+      const double* row = c.data() + i * stride;
+      const double ui = u[i];
+      int index = -1;
+      double lowest = kInf;
+      for (int it = 0; it < numRemaining; ++it) {
+        const int j = remaining[it];
+        const double reduced = minVal + row[j] - ui - v[j];
+        if (reduced < shortest[j]) {
+          path[j] = i;
+          shortest[j] = reduced;
+        }
+        // Prefer a free column among equals: it ends the search sooner.
+        if (shortest[j] < lowest || (shortest[j] == lowest && row4col[j] < 0)) {
+          lowest = shortest[j];
+          index = it;
+        }
+      }
+      if (index < 0) throw Error("hungarian: internal error (no finite augmenting path)");
+      minVal = lowest;
+      const int j = remaining[index];
+      colSeen[j] = 1;
+      remaining[index] = remaining[--numRemaining];
+      if (row4col[j] < 0) {
+        sink = j;
+      } else {
+        i = row4col[j];
+      }
+    }
+
+    // Dual update: keeps c - u - v >= 0 and tight on the matching and on the path.
+    u[current] += minVal;
+    for (int r = 0; r < rows; ++r) {
+      if (rowSeen[r] && r != current) u[r] += minVal - shortest[col4row[r]];
+    }
+    for (int j = 0; j < cols; ++j) {
+      if (colSeen[j]) v[j] -= minVal - shortest[j];
+    }
+
+    // Flip the augmenting path ending at `sink`.
+    for (int j = sink;;) {
+      const int r = path[j];
+      row4col[j] = r;
+      std::swap(col4row[r], j);
+      if (r == current) break;
+    }
+  }
+  return col4row;
+}
+
+}  // namespace
+
+std::vector<int> solveHungarian(const CostMatrix& costs) {
+  detail::checkCostMatrix(costs, "hungarian");
+  const int rows = costs.rows;
+  const int cols = costs.cols;
+  std::vector<int> assignment(rows, -1);
+  if (rows == 0 || cols == 0) return assignment;
+
+  double maxAbs = 0.0;
+  for (double x : costs.values) maxAbs = std::max(maxAbs, std::abs(x));
+  const double scale = maxAbs > kScaleAbove ? std::ldexp(1.0, -std::ilogb(maxAbs)) : 1.0;
+
+  const bool transposed = rows > cols;
+  const int wideRows = transposed ? cols : rows;
+  const int wideCols = transposed ? rows : cols;
+  std::vector<double> wide(costs.values.size());
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const std::size_t at = transposed ? static_cast<std::size_t>(c) * rows + r
+                                        : static_cast<std::size_t>(r) * cols + c;
+      wide[at] = costs(r, c) * scale;
+    }
+  }
+
+  const std::vector<int> col4row = solveWide(wide, wideRows, wideCols);
+  if (!transposed) return col4row;
+  for (int c = 0; c < cols; ++c) assignment[col4row[c]] = c;
+  return assignment;
+}
+
+HungarianAssigner::HungarianAssigner(const AssignerContext& context) {
+  ParamSet("allocation").bind(context.params);
+}
+
+}  // namespace rbso

@@ -1,0 +1,168 @@
+#include "commands.hpp"
+
+#include "rbso/core/error.hpp"
+#include "rbso/core/file_io.hpp"
+#include "rbso/core/run_output.hpp"
+#include "rbso/core/run_render.hpp"
+#include "rbso/mission_setup.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+namespace rbso::cli {
+namespace {
+
+struct RunArgs {
+  std::string scenario;
+  std::string planner;
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> sets;
+  std::string out = "out/run";
+  bool render = false;
+  std::vector<int> renderSteps{1, 400, 1000, 2500, 4000, 5000, 6000, 8000};
+  bool trace = false;
+  bool noTrajectory = false;
+};
+
+nlohmann::json points(const std::vector<Vec2>& ps) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const Vec2& p : ps) a.push_back({p.x(), p.y()});
+  return a;
+}
+
+/// One line of iterations.jsonl (SPEC section 8).
+std::string traceLine(const IterationRecord& it) {
+  nlohmann::json j;
+  j["iteration"] = it.iteration;
+  j["step"] = it.step;
+  j["pbest"] = points(it.pbest);
+  j["fitness"] = it.fitness;
+  j["groups"] = it.groups;
+  j["centers"] = it.centers;
+  j["goals"] = points(it.goals);
+  nlohmann::json costs = nlohmann::json::array();
+  for (int r = 0; r < it.costs.rows; ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < it.costs.cols; ++c) row.push_back(it.costs(r, c));
+    costs.push_back(row);
+  }
+  j["costs"] = costs;
+  j["assignment"] = it.assignment;
+  j["stuck_robots"] = it.stuckRobots;
+  return j.dump() + "\n";
+}
+
+std::string stepText(const std::optional<int>& s) { return s ? std::to_string(*s) : "-"; }
+
+int run(const RunArgs& args) {
+  const auto wallStart = std::chrono::steady_clock::now();
+  std::vector<ParamEntry> overrides;
+  const SourceLocation cli{"--set", 0};
+  for (const std::string& s : args.sets) overrides.push_back(parseAssignment(s, cli));
+  if (!args.planner.empty()) overrides.push_back({"planner.name", args.planner, {"--planner", 0}});
+  if (args.seed) overrides.push_back({"seed", std::to_string(*args.seed), {"--seed", 0}});
+  Scenario scenario = loadScenario(args.scenario, overrides);
+  MissionSetup setup(std::move(scenario));
+  const Scenario& sc = setup.scenario();
+
+  std::error_code ec;
+  std::filesystem::create_directories(args.out, ec);
+  if (ec) throw ConfigError({args.out, 0}, "--out", "cannot create the output folder: " + ec.message());
+
+  MissionOptions options;
+  options.recordTrajectory = !args.noTrajectory || args.render;
+  std::unique_ptr<std::ofstream> trace;
+  const std::string tracePath = (std::filesystem::path(args.out) / "iterations.jsonl").string();
+  if (args.trace) {
+    trace = std::make_unique<std::ofstream>(tracePath, std::ios::trunc);
+    if (!*trace) throw ConfigError({tracePath, 0}, "--trace", "cannot write the trace file");
+    options.onIteration = [&trace](const IterationRecord& it) {
+      *trace << traceLine(it);
+      trace->flush();  // a long or interrupted mission still leaves a readable log
+    };
+  }
+
+  const RunRecord record = setup.run(options);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+
+  RunInfo info{RBSO_VERSION, wall, setup.resolvedConfig()};
+  writeRunFiles(args.out, sc, record, info);
+  std::vector<std::string> written{"results.json"};
+  if (!record.trajectory.empty()) written.push_back("trajectory.csv");
+  if (args.trace) written.push_back("iterations.jsonl");
+  if (args.render) {
+    std::vector<int> steps = args.renderSteps;
+    steps.push_back(record.steps);
+    for (int s : steps) {
+      if (s > record.steps) continue;
+      const std::string name = "snapshot-" + std::to_string(s) + ".svg";
+      writeFileAtomically((std::filesystem::path(args.out) / name).string(),
+                          renderSnapshotSvg(sc.world, record, sc.swarm.robots, s, sc.swarm.radius));
+      written.push_back(name);
+    }
+    writeFileAtomically((std::filesystem::path(args.out) / "progress.svg").string(),
+                        renderProgressSvg(record, sc.mission.dt, sc.world.name + ", seed " + std::to_string(sc.seed)));
+    written.push_back("progress.svg");
+  }
+
+  // The one-screen summary.
+  const int total = static_cast<int>(record.targets.size());
+  const double simulated = record.steps * sc.mission.dt;
+  std::ostringstream o;
+  o << std::fixed;
+  o << "rbso run " << args.scenario << "  (seed " << sc.seed << ", " << sc.swarm.robots << " robots, planner "
+    << sc.planner.name << ", strategy " << sc.strategy.name << ")\n";
+  o << "  targets found  " << record.targetsFound() << " / " << total << "   first at step "
+    << stepText(record.stepOfCapture(1)) << ", half at " << stepText(record.stepOfCapture((total + 1) / 2))
+    << ", all at " << stepText(record.stepOfCapture(total)) << "\n";
+  o << "  found by step ";
+  for (int frac = 1; frac <= 8; ++frac) {
+    const int s = static_cast<int>(static_cast<long long>(record.steps) * frac / 8);
+    const auto found = std::count_if(record.captures.begin(), record.captures.end(),
+                                     [&](const CaptureEvent& c) { return c.step <= s; });
+    o << " " << s << ":" << found;
+  }
+  o << "\n";
+  o << std::setprecision(1) << "  steps          " << record.steps << "  (" << simulated << " s simulated), "
+    << record.iterations << " iterations\n";
+  o << "  path length    " << record.pathLengthTotal << " units driven in all\n";
+  o << "  collisions     " << record.robotRobotCollisions << " robot-robot, " << record.robotObstacleCollisions
+    << " robot-obstacle; " << record.stuckEvents << " stuck robot-iterations\n";
+  o << std::setprecision(3) << "  planning       " << record.planningQueries << " queries, " << record.planningFailures
+    << " not solved, " << record.planningTime << " s\n";
+  o << "  wall time      " << wall << " s  (real-time factor " << std::setprecision(0)
+    << (wall > 0 ? simulated / wall : 0.0) << "x)\n";
+  o << "  wrote          " << args.out << "/{";
+  for (std::size_t i = 0; i < written.size(); ++i) o << (i ? "," : "") << written[i];
+  o << "}\n";
+  std::cout << o.str();
+  return 0;
+}
+
+}  // namespace
+
+void addRunCommand(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "Run one RBSO mission of a scenario");
+  cmd->add_option("SCENARIO", args->scenario, "scenario file (YAML)")->required();
+  cmd->add_option("--planner", args->planner, "planner name (overrides planner.name)");
+  cmd->add_option("--seed", args->seed, "random seed (overrides seed)");
+  cmd->add_option("--set", args->sets, "override a setting, e.g. --set strategy.p_one=0.3 (repeatable)");
+  cmd->add_option("--out", args->out, "output folder")->capture_default_str();
+  cmd->add_flag("--render", args->render, "write SVG snapshots (paper Fig. 3 style) and a progress plot");
+  cmd->add_option("--render-steps", args->renderSteps, "steps to draw snapshots at")->delimiter(',')->capture_default_str();
+  cmd->add_flag("--trace", args->trace, "write iterations.jsonl: every iteration's groups, goals, costs, assignment");
+  cmd->add_flag("--no-trajectory", args->noTrajectory, "do not write trajectory.csv");
+  cmd->callback([args] { select([args] { return run(*args); }); });
+}
+
+}  // namespace rbso::cli

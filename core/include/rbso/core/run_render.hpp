@@ -1,0 +1,22 @@
+#pragma once
+/// @file
+/// Pictures of a run: snapshots like the paper's Fig. 3 (hollow robots, targets green until found
+/// then red, the paths driven so far as lines) and a plot of targets found against time.
+
+#include "rbso/core/mission.hpp"
+#include "rbso/core/world.hpp"
+
+#include <string>
+
+namespace rbso {
+
+/// The world at `step` (clamped to the recorded steps): robot paths from step 0, robots as hollow
+/// circles of radius `robotRadius`, targets red once captured at or before `step`, else green.
+/// Needs a recorded trajectory.
+std::string renderSnapshotSvg(const World& world, const RunRecord& record, int robots, int step,
+                              double robotRadius);
+
+/// Targets found against simulated time (s), a step line from 0 to the run's end.
+std::string renderProgressSvg(const RunRecord& record, double dt, const std::string& title);
+
+}  // namespace rbso
