@@ -1,4 +1,8 @@
 rbso_add_library(strategy
   SOURCES
-    src/placeholder.cpp
+    src/grouping.cpp
+    src/generation.cpp
+    src/rbso_strategy.cpp
+    src/random_walk_strategy.cpp
+    src/builtin_strategies.cpp
   PUBLIC_DEPS rbso_core)

@@ -11,6 +11,7 @@ add_executable(rbso_unit_tests
   core/map_io_test.cpp
   core/scenario_test.cpp
   core/signal_field_test.cpp
+  core/mission_test.cpp
   core/map_generator_test.cpp
   core/svg_test.cpp
   collision/collision_world_test.cpp)
@@ -36,3 +37,10 @@ add_test(NAME InstalledPackage.ConsumerBuildsAndRuns
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(InstalledPackage.ConsumerBuildsAndRuns PROPERTIES LABELS integration TIMEOUT 900)
+
+# The paper scenario over seeds 1-100 through the CLI, checked from its output files.
+add_executable(rbso_paper_tests apps/paper_runs_test.cpp)
+target_link_libraries(rbso_paper_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json rbso_warnings)
+target_compile_definitions(rbso_paper_tests PRIVATE ${RBSO_TEST_DEFINITIONS} RBSO_BINARY="$<TARGET_FILE:rbso>")
+add_dependencies(rbso_paper_tests rbso)
+gtest_discover_tests(rbso_paper_tests PROPERTIES LABELS integration TIMEOUT 1200 DISCOVERY_TIMEOUT 60)

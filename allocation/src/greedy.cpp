@@ -31,6 +31,8 @@ std::vector<int> solveGreedy(const CostMatrix& costs) {
   return assignment;
 }
 
-GreedyAssigner::GreedyAssigner(const AssignerContext& context) { ParamSet("allocation").bind(context.params); }
+GreedyAssigner::GreedyAssigner(const AssignerContext& context) {
+  ParamSet("allocation").bind(context.params);
+}
 
 }  // namespace rbso

@@ -118,8 +118,8 @@ std::vector<int> solveHungarian(const CostMatrix& costs) {
   std::vector<double> wide(costs.values.size());
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
-      const std::size_t at = transposed ? static_cast<std::size_t>(c) * rows + r
-                                        : static_cast<std::size_t>(r) * cols + c;
+      const std::size_t at =
+          transposed ? static_cast<std::size_t>(c) * rows + r : static_cast<std::size_t>(r) * cols + c;
       wide[at] = costs(r, c) * scale;
     }
   }

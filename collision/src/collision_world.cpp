@@ -31,13 +31,18 @@ namespace {
 //              collision". The sheet is not a closed mesh, so fcl#418 (a shape wholly inside a
 //              closed mesh touches no triangle) cannot happen: a sphere centred at z = 0 over the
 //              polygon always meets the triangle beneath its centre.
-// A capsule (swept disc) against a box or a triangle goes through libccd's MPR, which is exact up
-// to its tolerance; against a sphere it is closed form.
+// A capsule (swept disc) against a sphere is closed form too; against a box or a triangle it goes
+// through libccd's MPR, which decides right up to its tolerance (set below far under the slack).
 constexpr double kPrismHeight = 2.0;
 
 // FCL counts touching as collision; rbso counts it as free. Query shapes are therefore shrunk by
-// a slack far below any map feature and far above the rounding of coordinates of that size.
+// a slack, relative to the map's largest coordinate (1e-10 on a 1000-unit map): far below any map
+// feature, far above the rounding of such coordinates.
 constexpr double kRelativeSlack = 1e-13;
+// libccd's MPR stops refining when the portal is this close (relative, as above) to the boundary,
+// and answers "no collision" then; it has no iteration cap, so this must stay above the rounding
+// of the coordinates (~1e-16 relative).
+constexpr double kRelativeMprTolerance = 1e-15;
 
 using fcl::CollisionObjectd;
 
@@ -196,11 +201,11 @@ CollisionWorld::CollisionWorld(const World& world) : impl_(std::make_unique<Impl
   for (const Shape& s : m.world.obstacles) widen(boundingBox(s));
   m.slack = kRelativeSlack * scale;
 
-  // MPR (capsule vs box / triangle) stops when the portal is within this of the boundary.
   m.collisionRequest.num_max_contacts = 1;
   m.collisionRequest.enable_contact = false;
-  m.collisionRequest.gjk_tolerance = 1e-2 * m.slack;
-  m.distanceRequest.distance_tolerance = m.slack;
+  m.collisionRequest.gjk_tolerance = kRelativeMprTolerance * scale;
+  // Unused by the closed-form sphere distances this world needs; tight in case that changes.
+  m.distanceRequest.distance_tolerance = kRelativeMprTolerance * scale;
 
   std::vector<CollisionObjectd*> raw;
   for (std::size_t i = 0; i < m.world.obstacles.size(); ++i) {
@@ -250,10 +255,11 @@ double CollisionWorld::obstacleDistance(const Vec2& p) const {
   checkPoint(p, "obstacleDistance");
   const Impl& m = *impl_;
   if (m.obstacles.empty()) return std::numeric_limits<double>::infinity();
-  // FCL's sphere distances are undefined (-1 or a depth) for overlapping shapes: test first.
+  // FCL's sphere distances are undefined (-1 or a depth) for overlapping shapes: test first, as
+  // discFree(p, 0) does, so that the two agree.
+  if (m.sphereHits(p, m.queryRadius(0.0))) return 0.0;
   fcl::Sphered point(0.0);
   QueryObject query(point, translation(p), planarBox(p, p, 0.0));
-  if (m.hitsObstacle(query)) return 0.0;
   double best = std::numeric_limits<double>::infinity();
   forEachNear(m.obstacleTree, query, [&](const CollisionObjectd* o) {
     fcl::DistanceResultd result;

@@ -124,7 +124,8 @@ Parts splitDiana(const std::vector<int>& members, const Distances& d) {
     double bestGain = 0.0;
     for (std::size_t a = 0; a < m; ++a) {
       if (inSplinter[a]) continue;
-      const double gain = sumRest[a] / static_cast<double>(nRest - 1) - sumSplinter[a] / static_cast<double>(nSplinter);
+      const double gain =
+          sumRest[a] / static_cast<double>(nRest - 1) - sumSplinter[a] / static_cast<double>(nSplinter);
       if (gain > tol && (best == m || gain > bestGain + tol)) {
         best = a;
         bestGain = gain;
@@ -184,7 +185,8 @@ Grouping divisive(const std::vector<Vec2>& points, const GroupingParams& params,
     // Fewer than n groups, so some group has >= 2 members.
     const int sel = selectGroup(groups, selectionKey, d.tolerance());
     const Group parent = groups[sel];
-    if (params.rule == StopRule::Within && groups.size() >= 2 && !(parent.meanDistance > params.groupDistance)) {
+    if (params.rule == StopRule::Within && groups.size() >= 2 &&
+        !(parent.meanDistance > params.groupDistance)) {
       out.stop = GroupingStop::GroupDistance;
       break;
     }

@@ -133,8 +133,9 @@ ExactRay exactRay(const World& w, const Vec2& origin, const Vec2& u, double rang
   ExactRay out;
   out.unlimited = hits.front().first;
   if (hits.size() > 1) out.runnerUp = hits[1].first;
-  if (out.unlimited <= range)
+  if (out.unlimited <= range) {
     out.hit = RayHit{out.unlimited, origin + out.unlimited * u, hits.front().second};
+  }
   return out;
 }
 
@@ -191,12 +192,13 @@ struct QueryGen {
     const double u = rng.uniform();
     double length;
     if (u < 0.1) return a;
-    if (u < 0.3)
+    if (u < 0.3) {
       length = std::pow(10.0, rng.uniform(-9.0, -3.0));
-    else if (u < 0.7)
+    } else if (u < 0.7) {
       length = rng.uniform(0.0, 0.1 * extent);
-    else
+    } else {
       length = rng.uniform(0.1, 1.5) * extent;
+    }
     return a + length * unit();
   }
 
@@ -307,9 +309,10 @@ void compareWithExact(const World& world, int queries, std::uint64_t seed) {
     const double got = cw.obstacleDistance(p);
     const double err = exact == got ? 0.0 : std::abs(exact - got);
     dist.worstError = std::max(dist.worstError, err);
-    if (!(err <= kTol))
+    if (!(err <= kTol)) {
       dist.fail("obstacleDistance" + str(p) + " exact=" + std::to_string(exact) +
                 " got=" + std::to_string(got));
+    }
   }
   report(world.name, "obstacleDistance", queries, dist);
 
@@ -321,10 +324,10 @@ void compareWithExact(const World& world, int queries, std::uint64_t seed) {
     const double range = gen.range();
     const ExactRay exact = exactRay(world, origin, direction.normalized(), range);
     const std::optional<RayHit> got = cw.rayCast(origin, direction, range);
+    const std::string what =
+        "rayCast" + str(origin) + " dir " + str(direction) + " range " + std::to_string(range);
     if (got.has_value() != exact.hit.has_value()) {
-      ray.differ(std::abs(exact.unlimited - range), "rayCast" + str(origin) + " dir " + str(direction) +
-                                                        " range=" + std::to_string(range) +
-                                                        " hit=" + std::to_string(got.has_value()));
+      ray.differ(std::abs(exact.unlimited - range), what + (got ? ": hit" : ": no hit"));
       continue;
     }
     if (!got) continue;
@@ -333,9 +336,9 @@ void compareWithExact(const World& world, int queries, std::uint64_t seed) {
     const bool sameObstacle =
         got->obstacle == exact.hit->obstacle || exact.runnerUp - exact.unlimited <= kTol;
     if (!(err <= kTol) || !sameObstacle || !((got->point - exact.hit->point).norm() <= kTol)) {
-      ray.fail("rayCast" + str(origin) + " dir " + str(direction) + " distance " +
-               std::to_string(got->distance) + " vs " + std::to_string(exact.hit->distance) + ", obstacle " +
-               std::to_string(got->obstacle) + " vs " + std::to_string(exact.hit->obstacle));
+      ray.fail(what + ": distance " + std::to_string(got->distance) + " vs " +
+               std::to_string(exact.hit->distance) + ", obstacle " + std::to_string(got->obstacle) + " vs " +
+               std::to_string(exact.hit->obstacle));
     }
   }
   report(world.name, "rayCast", queries, ray);
@@ -414,7 +417,7 @@ World thinWallWorld() {
   World w;
   w.name = "thin walls";
   w.obstacles.push_back(Rect{{500.0, 50.0}, {500.01, 950.0}});
-  // A rotated thin wall as a polygon (width 0.01) and a thin circle-free gap between two rects.
+  // A slanted wall 0.01 thick as a polygon, and a gap 0.01 wide between two rectangles.
   const Vec2 a(100, 100), b(400, 900);
   const Vec2 n = Vec2(b.y() - a.y(), a.x() - b.x()).normalized() * 0.01;
   w.obstacles.push_back(Polygon({a, b, b + n, a + n}));
@@ -487,7 +490,7 @@ TEST(CollisionWorld, TouchingCountsAsFree) {
   EXPECT_TRUE(cw.discFree({0, 700}, 0));
 }
 
-TEST(CollisionWorld, DecidesWithinOneNanounitOfContact) {
+TEST(CollisionWorld, DecidesRightJustOutsideTheTolerance) {
   World w;
   w.obstacles = {Rect{{100, 100}, {200, 200}}, Circle{{500, 500}, 50},
                  Polygon({{700, 100}, {900, 100}, {800, 300}})};

@@ -1,1 +1,5 @@
 # strategy tests: target_sources(rbso_unit_tests PRIVATE ...) with paths relative to tests/
+target_sources(rbso_unit_tests PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/strategy/grouping_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/strategy/generation_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/strategy/rbso_strategy_test.cpp)

@@ -47,15 +47,15 @@ struct GroupingParams {
 
 /// Why the split loop ended.
 enum class GroupingStop {
-  TooFewPoints,       ///< N < 2: nothing to split (0 or 1 group)
-  MaxGroups,          ///< the number of groups reached min(max(maxGroups, 2), N)
-  GroupDistance,      ///< the stop rule's distance test ended the loop
+  TooFewPoints,   ///< N < 2: nothing to split (0 or 1 group)
+  MaxGroups,      ///< the number of groups reached min(max(maxGroups, 2), N)
+  GroupDistance,  ///< the stop rule's distance test ended the loop
 };
 
 /// One split, as diagnostics: enough to replay the whole hierarchy.
 struct GroupSplit {
-  std::vector<int> first;    ///< the part holding the lower robot index (ascending)
-  std::vector<int> second;   ///< the other part (ascending)
+  std::vector<int> first;           ///< the part holding the lower robot index (ascending)
+  std::vector<int> second;          ///< the other part (ascending)
   double parentDiameter = 0.0;      ///< largest distance within the split group, units
   double parentMeanDistance = 0.0;  ///< mean pairwise distance within the split group, units
   double betweenDistance = 0.0;     ///< D of paper eq. 3 between `first` and `second`, units

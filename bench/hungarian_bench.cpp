@@ -1,0 +1,42 @@
+// The Hungarian assigner (and the greedy baseline, for scale) on random uniform n x n cost
+// matrices, n = 20 (the paper's swarm), 100 and 1000; entries uniform in [0, 1000), fixed seed.
+#include "rbso/allocation/greedy.hpp"
+#include "rbso/allocation/hungarian.hpp"
+#include "rbso/core/rng.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <map>
+
+namespace {
+
+// The matrix for size n, drawn once (seed 42 + n) and shared between benchmarks.
+const rbso::CostMatrix& uniformMatrix(int n) {
+  static std::map<int, rbso::CostMatrix> cache;
+  auto it = cache.find(n);
+  if (it == cache.end()) {
+    rbso::CostMatrix m(n, n);
+    rbso::Rng rng(42 + static_cast<std::uint64_t>(n));
+    for (double& x : m.values) x = rng.uniform(0.0, 1000.0);
+    it = cache.emplace(n, std::move(m)).first;
+  }
+  return it->second;
+}
+
+void hungarianUniform(benchmark::State& state) {
+  const rbso::CostMatrix& m = uniformMatrix(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(rbso::solveHungarian(m));
+  state.counters["total"] = rbso::assignmentCost(m, rbso::solveHungarian(m));
+}
+
+void greedyUniform(benchmark::State& state) {
+  const rbso::CostMatrix& m = uniformMatrix(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(rbso::solveGreedy(m));
+  state.counters["total"] = rbso::assignmentCost(m, rbso::solveGreedy(m));
+}
+
+}  // namespace
+
+BENCHMARK(hungarianUniform)->Arg(20)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(greedyUniform)->Arg(20)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);

@@ -1,0 +1,511 @@
+#include "rbso/planning/free_space.hpp"
+
+#include "rbso/core/error.hpp"
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <string>
+#include <type_traits>
+#include <variant>
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+
+namespace rbso {
+namespace {
+
+using BgPoint = bg::model::d2::point_xy<double>;
+using BgPolygon = bg::model::polygon<BgPoint, /*ClockWise=*/false, /*Closed=*/true>;
+using BgMulti = bg::model::multi_polygon<BgPolygon>;
+using BgSegment = bg::model::segment<BgPoint>;
+using BgBox = bg::model::box<BgPoint>;
+using EdgeValue = std::pair<BgSegment, int>;  // segment, global edge id
+using EdgeTree = bgi::rtree<EdgeValue, bgi::rstar<16>>;
+
+constexpr double kPi = 3.14159265358979323846;
+// Margin added to the offset and tolerance of the queries, relative to the coordinate scale.
+constexpr double kRelativeMargin = 1e-8;
+constexpr double kRelativeTolerance = 1e-10;
+// Relative tolerance on the sine of an angle (parallel edges, directions along an edge).
+constexpr double kAngleTolerance = 1e-10;
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+BgPoint toBg(const Vec2& v) { return {v.x(), v.y()}; }
+Vec2 fromBg(const BgPoint& p) { return {p.x(), p.y()}; }
+bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+double signedArea(const std::vector<Vec2>& ring) {
+  double twice = 0.0;
+  for (std::size_t i = 0; i < ring.size(); ++i) twice += cross(ring[i], ring[(i + 1) % ring.size()]);
+  return 0.5 * twice;
+}
+
+// The regular n-gon (n a multiple of 4) of circumradius rho centred at the origin, counter-clockwise,
+// its vertices at angles (j + 1/2) 2 pi / n so that four of its edges are axis-aligned. Built from
+// the first quadrant by exact quarter turns, so it is exactly symmetric.
+std::vector<Vec2> regularPolygon(int n, double rho) {
+  const int quarter = n / 4;
+  std::vector<Vec2> first;
+  for (int j = 0; j < quarter; ++j) {
+    const double a = (j + 0.5) * 2.0 * kPi / n;
+    first.emplace_back(rho * std::cos(a), rho * std::sin(a));
+  }
+  std::vector<Vec2> out;
+  out.reserve(static_cast<std::size_t>(n));
+  for (int q = 0; q < 4; ++q) {
+    for (const Vec2& v : first) {
+      switch (q) {
+        case 0: out.emplace_back(v.x(), v.y()); break;
+        case 1: out.emplace_back(-v.y(), v.x()); break;
+        case 2: out.emplace_back(-v.x(), -v.y()); break;
+        default: out.emplace_back(v.y(), -v.x()); break;
+      }
+    }
+  }
+  return out;
+}
+
+// Convex hull (Andrew's monotone chain), counter-clockwise, without collinear points. O(m log m).
+std::vector<Vec2> convexHull(std::vector<Vec2> pts) {
+  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  if (pts.size() < 3) return pts;
+  std::vector<Vec2> hull(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 1] - hull[k - 2], pts[i] - hull[k - 2]) <= 0.0) --k;
+    hull[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, lower = k + 1; i > 0; --i) {
+    while (k >= lower && cross(hull[k - 1] - hull[k - 2], pts[i - 1] - hull[k - 2]) <= 0.0) --k;
+    hull[k++] = pts[i - 1];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+// Minkowski sum of a convex polygon and a convex polygon centred at the origin.
+std::vector<Vec2> convexSum(const std::vector<Vec2>& convex, const std::vector<Vec2>& kernel) {
+  std::vector<Vec2> sums;
+  sums.reserve(convex.size() * kernel.size());
+  for (const Vec2& p : convex) {
+    for (const Vec2& k : kernel) sums.push_back(p + k);
+  }
+  return convexHull(std::move(sums));
+}
+
+bool isConvex(const std::vector<Vec2>& ccw) {
+  const std::size_t n = ccw.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (cross(ccw[(i + 1) % n] - ccw[i], ccw[(i + 2) % n] - ccw[(i + 1) % n]) < 0.0) return false;
+  }
+  return true;
+}
+
+BgPolygon toBgPolygon(const std::vector<Vec2>& ring) {
+  BgPolygon poly;
+  for (const Vec2& v : ring) poly.outer().push_back(toBg(v));
+  poly.outer().push_back(toBg(ring.front()));
+  return poly;
+}
+
+// Pairwise union of pieces [lo, hi): O(total log count) merges instead of a quadratic fold.
+BgMulti uniteRange(const std::vector<BgPolygon>& pieces, std::size_t lo, std::size_t hi) {
+  if (hi - lo == 1) return BgMulti{pieces[lo]};
+  const std::size_t mid = lo + (hi - lo) / 2;
+  const BgMulti a = uniteRange(pieces, lo, mid);
+  const BgMulti b = uniteRange(pieces, mid, hi);
+  BgMulti out;
+  bg::union_(a, b, out);
+  return out;
+}
+
+// An open ring from a Boost ring, without repeated points, spikes and collinear vertices, so every
+// edge has a length and a direction. Empty when fewer than 3 vertices remain.
+template <class BgRing>
+std::vector<Vec2> cleanRing(const BgRing& in, double tol) {
+  std::vector<Vec2> ring;
+  for (const BgPoint& p : in) {
+    const Vec2 v = fromBg(p);
+    if (ring.empty() || (v - ring.back()).norm() > tol) ring.push_back(v);
+  }
+  while (ring.size() > 1 && (ring.front() - ring.back()).norm() <= tol) ring.pop_back();
+  bool changed = true;
+  while (changed && ring.size() >= 3) {
+    changed = false;
+    for (std::size_t i = 0; i < ring.size() && ring.size() >= 3; ++i) {
+      const std::size_t n = ring.size();
+      const Vec2& prev = ring[(i + n - 1) % n];
+      const Vec2& cur = ring[i];
+      const Vec2& next = ring[(i + 1) % n];
+      const Vec2 a = cur - prev, b = next - cur;
+      const bool duplicate = b.norm() <= tol;
+      const bool straight = std::abs(cross(a, b)) <= kAngleTolerance * a.norm() * b.norm();
+      if (duplicate || straight) {  // collinear (straight on) or a spike (turning back)
+        ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+        changed = true;
+      }
+    }
+  }
+  if (ring.size() < 3) ring.clear();
+  return ring;
+}
+
+double scaleOf(const World& world) {
+  double scale = 1.0;
+  auto widen = [&](const Rect& r) {
+    scale = std::max({scale, r.min.cwiseAbs().maxCoeff(), r.max.cwiseAbs().maxCoeff()});
+  };
+  widen(world.bounds);
+  for (const Shape& s : world.obstacles) widen(boundingBox(s));
+  return scale;
+}
+
+int roundSegments(int n) {
+  n = std::max(8, std::min(1024, n));
+  return (n + 3) / 4 * 4;
+}
+
+}  // namespace
+
+struct FreeSpace::Impl {
+  double radius = 0.0;
+  int segments = 32;
+  double margin = 0.0;
+  double inflation = 0.0;
+  double tol = 0.0;
+  double band = 0.0;
+  Rect bounds;
+
+  std::vector<std::vector<Vec2>> rings;
+  std::vector<bool> hole;
+  std::vector<int> componentOfRing;
+  std::vector<double> perimeters;
+  std::vector<BgPolygon> components;  // cleaned free components, for point location
+  std::vector<BgBox> componentBoxes;
+  std::vector<CObstacle> cObstacles;
+  std::vector<std::pair<int, int>> edgeIds;  // global id -> (ring, edge)
+  EdgeTree tree;
+
+  const Vec2& vertex(int ring, int index) const {
+    const auto& r = rings[static_cast<std::size_t>(ring)];
+    const int n = static_cast<int>(r.size());
+    return r[static_cast<std::size_t>(((index % n) + n) % n)];
+  }
+
+  // True when `dir` (non-zero) from vertex `index` of `ring` stays in the free cone, i.e. the closed
+  // counter-clockwise sweep from the outgoing edge to the reversed incoming edge (free on the left).
+  bool inFreeCone(int ring, int index, const Vec2& dir) const {
+    const Vec2& cur = vertex(ring, index);
+    const Vec2 out = vertex(ring, index + 1) - cur;
+    const Vec2 back = vertex(ring, index - 1) - cur;
+    auto ccwAngle = [&](const Vec2& v) {
+      double a = std::atan2(cross(out, v), out.dot(v));
+      if (a < 0.0) a += 2.0 * kPi;
+      return a;
+    };
+    const double angTol = kAngleTolerance * 10.0;
+    const double aDir = ccwAngle(dir);
+    return aDir <= ccwAngle(back) + angTol || aDir >= 2.0 * kPi - angTol;
+  }
+
+  // True when `dir` from the interior of edge `edge` of `ring` points to the edge's right.
+  bool intoEdge(int ring, int edge, const Vec2& dir) const {
+    const Vec2 e = vertex(ring, edge + 1) - vertex(ring, edge);
+    return cross(e, dir) < -kAngleTolerance * e.norm() * dir.norm();
+  }
+
+  void build(const World& world, double r, int n);
+};
+
+void FreeSpace::Impl::build(const World& world, double r, int n) {
+  radius = r;
+  segments = roundSegments(n);
+  const double scale = scaleOf(world);
+  margin = kRelativeMargin * scale;
+  tol = kRelativeTolerance * scale;
+  inflation = r + margin;
+  const double cosHalf = std::cos(kPi / segments);
+  band = inflation / cosHalf - r;
+  bounds = {world.bounds.min + Vec2(inflation, inflation), world.bounds.max - Vec2(inflation, inflation)};
+
+  // Grown obstacle pieces, each convex and counter-clockwise.
+  const std::vector<Vec2> kernel = regularPolygon(segments, inflation / cosHalf);
+  std::vector<std::vector<Vec2>> pieces;
+  for (const Shape& shape : world.obstacles) {
+    std::visit(
+        [&](const auto& s) {
+          using T = std::decay_t<decltype(s)>;
+          if constexpr (std::is_same_v<T, Rect>) {
+            validate(s);
+            pieces.push_back(convexSum({s.min, {s.max.x(), s.min.y()}, s.max, {s.min.x(), s.max.y()}}, kernel));
+          } else if constexpr (std::is_same_v<T, Circle>) {
+            validate(s);
+            // As many segments as keep the lost band about as thin as at a corner of radius r.
+            const double grown = s.radius + inflation;
+            const double ratio = std::sqrt(grown / std::max(inflation, 1e-12 * grown));
+            const int m = roundSegments(static_cast<int>(std::ceil(segments * std::min(ratio, 4.0))));
+            std::vector<Vec2> ring = regularPolygon(m, grown / std::cos(kPi / m));
+            for (Vec2& v : ring) v += s.center;
+            pieces.push_back(std::move(ring));
+          } else {
+            if (isConvex(s.vertices())) {
+              pieces.push_back(convexSum(s.vertices(), kernel));
+            } else {
+              for (const auto& t : triangulate(s)) pieces.push_back(convexSum({t[0], t[1], t[2]}, kernel));
+            }
+          }
+        },
+        shape);
+  }
+  // Neighbouring pieces meet early in the pairwise union when sorted along x.
+  std::stable_sort(pieces.begin(), pieces.end(), [](const auto& a, const auto& b) {
+    return a.front().x() < b.front().x();
+  });
+  std::vector<BgPolygon> bgPieces;
+  for (const auto& p : pieces) {
+    if (p.size() >= 3) bgPieces.push_back(toBgPolygon(p));
+  }
+  BgMulti united;
+  if (!bgPieces.empty()) united = uniteRange(bgPieces, 0, bgPieces.size());
+
+  for (const BgPolygon& poly : united) {
+    CObstacle c;
+    c.outer = cleanRing(poly.outer(), tol);
+    if (c.outer.empty()) continue;
+    for (const auto& inner : poly.inners()) {
+      auto h = cleanRing(inner, tol);
+      if (!h.empty()) c.holes.push_back(std::move(h));
+    }
+    cObstacles.push_back(std::move(c));
+  }
+
+  // Free space = shrunk bounds minus the union.
+  BgMulti freeSpace;
+  if (bounds.min.x() <= bounds.max.x() && bounds.min.y() <= bounds.max.y() &&
+      bounds.min.x() < bounds.max.x() && bounds.min.y() < bounds.max.y()) {
+    const BgPolygon box = toBgPolygon(
+        {bounds.min, {bounds.max.x(), bounds.min.y()}, bounds.max, {bounds.min.x(), bounds.max.y()}});
+    if (united.empty()) {
+      freeSpace.push_back(box);
+    } else {
+      bg::difference(box, united, freeSpace);
+    }
+  }
+
+  for (const BgPolygon& poly : freeSpace) {
+    std::vector<Vec2> outer = cleanRing(poly.outer(), tol);
+    if (outer.empty()) continue;
+    if (signedArea(outer) < 0.0) std::reverse(outer.begin(), outer.end());
+    const int comp = static_cast<int>(components.size());
+    BgPolygon cleaned = toBgPolygon(outer);
+    rings.push_back(std::move(outer));
+    hole.push_back(false);
+    componentOfRing.push_back(comp);
+    for (const auto& inner : poly.inners()) {
+      std::vector<Vec2> h = cleanRing(inner, tol);
+      if (h.empty()) continue;
+      if (signedArea(h) > 0.0) std::reverse(h.begin(), h.end());
+      BgPolygon::ring_type bgRing;
+      for (const Vec2& v : h) bgRing.push_back(toBg(v));
+      bgRing.push_back(toBg(h.front()));
+      cleaned.inners().push_back(std::move(bgRing));
+      rings.push_back(std::move(h));
+      hole.push_back(true);
+      componentOfRing.push_back(comp);
+    }
+    BgBox box;
+    bg::envelope(cleaned, box);
+    components.push_back(std::move(cleaned));
+    componentBoxes.push_back(box);
+  }
+
+  std::vector<EdgeValue> values;
+  for (std::size_t k = 0; k < rings.size(); ++k) {
+    const auto& ring = rings[k];
+    double length = 0.0;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Vec2& a = ring[i];
+      const Vec2& b = ring[(i + 1) % ring.size()];
+      length += (b - a).norm();
+      values.emplace_back(BgSegment(toBg(a), toBg(b)), static_cast<int>(edgeIds.size()));
+      edgeIds.emplace_back(static_cast<int>(k), static_cast<int>(i));
+    }
+    perimeters.push_back(length);
+  }
+  tree = EdgeTree(values.begin(), values.end());
+}
+
+FreeSpace::FreeSpace(const World& world, double robotRadius, int circleSegments)
+    : impl_(std::make_unique<Impl>()) {
+  if (!std::isfinite(robotRadius) || robotRadius < 0.0) {
+    throw GeometryError("free space: robot radius must be finite and >= 0, got " + std::to_string(robotRadius));
+  }
+  validate(world.bounds);
+  impl_->build(world, robotRadius, circleSegments);
+}
+
+FreeSpace::~FreeSpace() = default;
+
+double FreeSpace::robotRadius() const { return impl_->radius; }
+int FreeSpace::circleSegments() const { return impl_->segments; }
+double FreeSpace::inflation() const { return impl_->inflation; }
+double FreeSpace::maxBandWidth() const { return impl_->band; }
+double FreeSpace::tolerance() const { return impl_->tol; }
+const Rect& FreeSpace::bounds() const { return impl_->bounds; }
+const std::vector<std::vector<Vec2>>& FreeSpace::rings() const { return impl_->rings; }
+bool FreeSpace::isHole(int ring) const { return impl_->hole.at(static_cast<std::size_t>(ring)); }
+int FreeSpace::component(int ring) const { return impl_->componentOfRing.at(static_cast<std::size_t>(ring)); }
+int FreeSpace::componentCount() const { return static_cast<int>(impl_->components.size()); }
+double FreeSpace::perimeter(int ring) const { return impl_->perimeters.at(static_cast<std::size_t>(ring)); }
+const std::vector<CObstacle>& FreeSpace::cObstacles() const { return impl_->cObstacles; }
+
+std::pair<Vec2, Vec2> FreeSpace::edge(int ring, int edge) const {
+  return {impl_->vertex(ring, edge), impl_->vertex(ring, edge + 1)};
+}
+
+int FreeSpace::componentOf(const Vec2& p) const {
+  if (!finite(p)) return -1;
+  const BgPoint q = toBg(p);
+  for (std::size_t i = 0; i < impl_->components.size(); ++i) {
+    if (bg::covered_by(q, impl_->componentBoxes[i]) && bg::covered_by(q, impl_->components[i])) {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+bool FreeSpace::blocked(const Vec2& p) const { return componentOf(p) < 0; }
+
+std::optional<BoundaryHit> FreeSpace::firstEntry(const Vec2& a, const Vec2& b) const {
+  const Impl& m = *impl_;
+  const Vec2 s = b - a;
+  const double length = s.norm();
+  if (!(length > m.tol)) return std::nullopt;
+  const double tolT = m.tol / length;
+
+  std::optional<BoundaryHit> best;
+  auto consider = [&](double t, int ring, int index, double u) {
+    t = std::max(t, 0.0);
+    if (t >= 1.0 - tolT) return;  // at b: reached, not entered
+    if (best && best->t <= t) return;
+    BoundaryHit hit;
+    hit.t = t;
+    hit.where.ring = ring;
+    hit.where.edge = index;
+    hit.where.u = u;
+    const auto [p, q] = edge(ring, index);
+    hit.where.point = p + u * (q - p);
+    best = hit;
+  };
+  auto vertexEvent = [&](double t, int ring, int index) {
+    if (!m.inFreeCone(ring, index, s)) {
+      const int n = static_cast<int>(m.rings[static_cast<std::size_t>(ring)].size());
+      consider(t, ring, ((index % n) + n) % n, 0.0);
+    }
+  };
+
+  std::vector<EdgeValue> found;
+  m.tree.query(bgi::intersects(BgSegment(toBg(a), toBg(b))), std::back_inserter(found));
+  for (const EdgeValue& value : found) {
+    const auto [ring, index] = m.edgeIds[static_cast<std::size_t>(value.second)];
+    const Vec2& p = m.vertex(ring, index);
+    const Vec2& q = m.vertex(ring, index + 1);
+    const Vec2 e = q - p;
+    const double elen = e.norm();
+    const double denom = cross(s, e);
+    if (std::abs(denom) <= kAngleTolerance * length * elen) {
+      // Parallel: only a collinear overlap matters, and only at its vertices.
+      if (std::abs(cross(s, p - a)) > m.tol * length) continue;
+      for (int k = 0; k < 2; ++k) {
+        const Vec2& v = k == 0 ? p : q;
+        const double t = s.dot(v - a) / (length * length);
+        if (t >= -tolT && t <= 1.0 + tolT) vertexEvent(t, ring, index + k);
+      }
+      continue;
+    }
+    const Vec2 w = p - a;
+    const double t = cross(w, e) / denom;
+    const double u = cross(w, s) / denom;
+    const double tolU = m.tol / elen;
+    if (t < -tolT || t > 1.0 + tolT || u < -tolU || u > 1.0 + tolU) continue;
+    if (u * elen <= m.tol) {
+      vertexEvent(t, ring, index);
+    } else if ((1.0 - u) * elen <= m.tol) {
+      vertexEvent(t, ring, index + 1);
+    } else if (m.intoEdge(ring, index, s)) {
+      consider(t, ring, index, u);
+    }
+  }
+  return best;
+}
+
+bool FreeSpace::entersObstacle(const BoundaryPoint& at, const Vec2& direction) const {
+  const BoundaryPoint p = snap(at);
+  if (p.ring < 0) return false;
+  if (p.u == 0.0) return !impl_->inFreeCone(p.ring, p.edge, direction);
+  return impl_->intoEdge(p.ring, p.edge, direction);
+}
+
+BoundaryPoint FreeSpace::snap(const BoundaryPoint& at) const {
+  BoundaryPoint p = at;
+  if (p.ring < 0) return p;
+  const int n = static_cast<int>(impl_->rings[static_cast<std::size_t>(p.ring)].size());
+  p.edge = ((p.edge % n) + n) % n;
+  const auto [a, b] = edge(p.ring, p.edge);
+  const double elen = (b - a).norm();
+  if (p.u * elen <= impl_->tol) {
+    p.u = 0.0;
+    p.point = a;
+  } else if ((1.0 - p.u) * elen <= impl_->tol) {
+    p.edge = (p.edge + 1) % n;
+    p.u = 0.0;
+    p.point = b;
+  }
+  return p;
+}
+
+BoundaryPoint FreeSpace::nearestBoundaryPoint(const Vec2& p) const {
+  BoundaryPoint out;
+  if (impl_->tree.empty() || !finite(p)) return out;
+  std::vector<EdgeValue> found;
+  impl_->tree.query(bgi::nearest(toBg(p), 1), std::back_inserter(found));
+  const auto [ring, index] = impl_->edgeIds[static_cast<std::size_t>(found.front().second)];
+  const auto [a, b] = edge(ring, index);
+  const Vec2 e = b - a;
+  const double u = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+  out.ring = ring;
+  out.edge = index;
+  out.u = u;
+  out.point = a + u * e;
+  return out;
+}
+
+Vec2 FreeSpace::nearestFreePoint(const Vec2& p) const {
+  if (!blocked(p)) return p;
+  const BoundaryPoint b = nearestBoundaryPoint(p);
+  return b.ring < 0 ? p : b.point;
+}
+
+std::vector<std::pair<int, int>> FreeSpace::edgesNear(const Vec2& c, double radius) const {
+  std::vector<EdgeValue> found;
+  const BgBox box(toBg(c - Vec2(radius, radius)), toBg(c + Vec2(radius, radius)));
+  impl_->tree.query(bgi::intersects(box), std::back_inserter(found));
+  std::vector<int> ids;
+  ids.reserve(found.size());
+  for (const EdgeValue& v : found) ids.push_back(v.second);
+  std::sort(ids.begin(), ids.end());
+  std::vector<std::pair<int, int>> out;
+  out.reserve(ids.size());
+  for (int id : ids) out.push_back(impl_->edgeIds[static_cast<std::size_t>(id)]);
+  return out;
+}
+
+}  // namespace rbso

@@ -1,0 +1,218 @@
+#include "rbso/allocation/hungarian.hpp"
+#include "rbso/allocation/greedy.hpp"
+
+#include "assignment_checks.hpp"
+
+#include "rbso/core/error.hpp"
+#include "rbso/core/rng.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <vector>
+
+namespace rbso {
+namespace {
+
+using testutil::bruteForceOptimum;
+using testutil::isValidAssignment;
+
+// The kinds of matrices the brute-force comparison draws.
+enum class Kind { SmallIntegers, MostlyZero, Uniform, HugeMixed, Negative, Penalised, Astronomic, kCount };
+
+const char* kindName(Kind kind) {
+  switch (kind) {
+    case Kind::SmallIntegers:
+      return "small integers (ties)";
+    case Kind::MostlyZero:
+      return "mostly zero";
+    case Kind::Uniform:
+      return "uniform";
+    case Kind::HugeMixed:
+      return "1e9..1e12 mixed with small";
+    case Kind::Negative:
+      return "negative";
+    case Kind::Penalised:
+      return "path lengths with penalties";
+    case Kind::Astronomic:
+      return "astronomic (1e290..1e300)";
+    case Kind::kCount:
+      break;
+  }
+  return "?";
+}
+
+double drawValue(Kind kind, Rng& rng, bool rowTrapped) {
+  switch (kind) {
+    case Kind::SmallIntegers:
+      return static_cast<double>(rng.index(4));
+    case Kind::MostlyZero:
+      return rng.uniform() < 0.85 ? 0.0 : 1.0;
+    case Kind::Uniform:
+      return rng.uniform(0.0, 1000.0);
+    case Kind::HugeMixed: {
+      const double u = rng.uniform();
+      if (u < 0.1) return 1e12;
+      if (u < 0.4) return rng.uniform(1e9, 1e12);
+      return u < 0.6 ? static_cast<double>(rng.index(3)) : rng.uniform(0.0, 10.0);
+    }
+    case Kind::Negative:
+      return rng.uniform() < 0.5 ? rng.uniform(-100.0, 100.0) : static_cast<double>(rng.index(11)) - 5.0;
+    case Kind::Penalised: {
+      // 1000 x the diagonal of a 1000 x 1000 map, as unreachablePenalty() gives.
+      const double penalty = 1000.0 * std::hypot(1000.0, 1000.0);
+      const double distance = rng.uniform(0.0, 1414.0);
+      return rowTrapped || rng.uniform() < 0.3 ? penalty + distance : distance;
+    }
+    case Kind::Astronomic: {
+      const double u = rng.uniform();
+      const double magnitude = std::pow(10.0, rng.uniform(290.0, 300.0));
+      if (u < 0.3) return u < 0.15 ? magnitude : -magnitude;
+      return rng.uniform(-1.0, 1.0);
+    }
+    case Kind::kCount:
+      break;
+  }
+  return 0.0;
+}
+
+CostMatrix randomMatrix(int rows, int cols, Kind kind, Rng& rng) {
+  CostMatrix m(rows, cols);
+  const int trappedRow = rows > 1 && rng.uniform() < 0.5 ? static_cast<int>(rng.index(rows)) : -1;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) m(r, c) = drawValue(kind, rng, r == trappedRow);
+  }
+  return m;
+}
+
+double tolerance(double optimum) { return 1e-9 * std::max(1.0, std::abs(optimum)); }
+
+TEST(Hungarian, MatchesBruteForceOnSmallMatrices) {
+  Rng rng(20240603);
+  constexpr int kTrials = 2000;
+  const int kinds = static_cast<int>(Kind::kCount);
+  int shapes[3] = {0, 0, 0};  // square, wide, tall
+  for (int trial = 0; trial < kTrials; ++trial) {
+    const Kind kind = static_cast<Kind>(trial % kinds);
+    int rows = 1 + static_cast<int>(rng.index(8));
+    int cols = 1 + static_cast<int>(rng.index(8));
+    switch ((trial / kinds) % 3) {
+      case 0:
+        cols = rows;
+        break;
+      case 1:
+        if (rows > cols) std::swap(rows, cols);
+        break;
+      default:
+        if (rows < cols) std::swap(rows, cols);
+        break;
+    }
+    ++shapes[rows == cols ? 0 : rows < cols ? 1 : 2];
+    const CostMatrix m = randomMatrix(rows, cols, kind, rng);
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", " + std::to_string(rows) + " x " +
+                 std::to_string(cols) + ", " + kindName(kind));
+    const std::vector<int> assignment = solveHungarian(m);
+    ASSERT_TRUE(isValidAssignment(m, assignment));
+    const double optimum = bruteForceOptimum(m);
+    ASSERT_NEAR(assignmentCost(m, assignment), optimum, tolerance(optimum));
+  }
+  // Every shape was drawn often (rectangular draws can come out square).
+  EXPECT_GT(shapes[0], 600);
+  EXPECT_GT(shapes[1], 400);
+  EXPECT_GT(shapes[2], 400);
+}
+
+TEST(Hungarian, RejectsNonFiniteEntries) {
+  const double bad[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                        -std::numeric_limits<double>::infinity()};
+  for (double value : bad) {
+    for (const auto& [rows, cols] : {std::pair{3, 3}, std::pair{2, 4}, std::pair{4, 2}, std::pair{1, 1}}) {
+      CostMatrix m(rows, cols, 1.0);
+      m(rows - 1, cols - 1) = value;
+      EXPECT_THROW(solveHungarian(m), Error) << value << " in " << rows << " x " << cols;
+      m(rows - 1, cols - 1) = 1.0;
+      m(0, 0) = value;
+      EXPECT_THROW(HungarianAssigner().assign(m), Error) << value << " in " << rows << " x " << cols;
+    }
+  }
+}
+
+TEST(Hungarian, RejectsAValueCountThatDoesNotMatchTheShape) {
+  CostMatrix m(2, 3);
+  m.values.pop_back();
+  EXPECT_THROW(solveHungarian(m), Error);
+}
+
+TEST(Hungarian, HandlesEmptyAndDegenerateShapes) {
+  EXPECT_TRUE(solveHungarian(CostMatrix(0, 0)).empty());
+  EXPECT_TRUE(solveHungarian(CostMatrix(0, 5)).empty());
+  EXPECT_EQ(solveHungarian(CostMatrix(3, 0)), (std::vector<int>{-1, -1, -1}));
+  EXPECT_EQ(solveHungarian(CostMatrix(1, 1, -7.5)), (std::vector<int>{0}));
+
+  CostMatrix row(1, 5);
+  row.values = {4.0, 2.0, 9.0, -1.0, 3.0};
+  EXPECT_EQ(solveHungarian(row), (std::vector<int>{3}));
+
+  CostMatrix column(5, 1);
+  column.values = {4.0, 2.0, 9.0, 1.0, 3.0};
+  EXPECT_EQ(solveHungarian(column), (std::vector<int>{-1, -1, -1, 0, -1}));
+
+  // All equal: any complete assignment is optimal; it must still be one.
+  const CostMatrix flat(6, 4, 0.0);
+  EXPECT_TRUE(isValidAssignment(flat, solveHungarian(flat)));
+}
+
+TEST(Hungarian, RecoversAHiddenPermutationInALargeMatrix) {
+  constexpr int n = 300;
+  Rng rng(7);
+  std::vector<int> permutation(n);
+  std::iota(permutation.begin(), permutation.end(), 0);
+  for (int i = n - 1; i > 0; --i) std::swap(permutation[i], permutation[rng.index(i + 1)]);
+  CostMatrix m(n, n);
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) m(r, c) = c == permutation[r] ? 0.0 : rng.uniform(1.0, 2.0);
+  }
+  EXPECT_EQ(solveHungarian(m), permutation);
+}
+
+TEST(Hungarian, RoutesAroundPenaltiesWhenItCan) {
+  // Robot 0 reaches only goal 2; robots 1 and 2 reach everything. The optimum sends robot 0 to
+  // goal 2 even though goal 2 is nearest for the others too.
+  const double p = 1.4e6;
+  CostMatrix m(3, 3);
+  m.values = {p + 5, p + 3, 50.0,  //
+              9.0,   8.0,   1.0,   //
+              7.0,   9.0,   2.0};
+  EXPECT_EQ(solveHungarian(m), (std::vector<int>{2, 1, 0}));
+  EXPECT_DOUBLE_EQ(assignmentCost(m, solveHungarian(m)), 65.0);
+}
+
+TEST(Hungarian, IsDeterministic) {
+  Rng rng(11);
+  CostMatrix m(40, 55);
+  for (double& x : m.values) x = static_cast<double>(rng.index(5));  // many optimal assignments
+  const std::vector<int> first = solveHungarian(m);
+  HungarianAssigner assigner;
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(assigner.assign(m), first);
+}
+
+TEST(Hungarian, IsNeverWorseThanGreedy) {
+  Rng rng(5);
+  for (int trial = 0; trial < 50; ++trial) {
+    const int rows = 10 + static_cast<int>(rng.index(50));
+    const int cols = 10 + static_cast<int>(rng.index(50));
+    CostMatrix m(rows, cols);
+    for (double& x : m.values) x = rng.uniform(0.0, 100.0);
+    const std::vector<int> optimal = solveHungarian(m);
+    ASSERT_TRUE(isValidAssignment(m, optimal));
+    const double greedyTotal = assignmentCost(m, solveGreedy(m));
+    EXPECT_LE(assignmentCost(m, optimal), greedyTotal + 1e-9 * greedyTotal) << "trial " << trial;
+  }
+}
+
+}  // namespace
+}  // namespace rbso

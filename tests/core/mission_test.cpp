@@ -1,0 +1,189 @@
+// The mission engine with small scripted components, so every expectation can be hand-derived.
+
+#include "rbso/collision/collision_world.hpp"
+#include "rbso/core/mission.hpp"
+#include "rbso/core/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace rbso {
+namespace {
+
+// Straight line from start to goal when the swept disc is free; otherwise stays put.
+class StraightPlanner : public Planner {
+ public:
+  explicit StraightPlanner(const CollisionChecker& c) : collision_(c) {}
+  PlanResult plan(const PlanRequest& q, const StopCondition&) override {
+    PlanResult r;
+    ++queries;
+    if (collision_.sweptDiscFree(q.start, q.goal, q.robotRadius)) {
+      r.status = PlanStatus::ExactSolution;
+      r.path = {q.start, q.goal};
+    } else {
+      r.status = PlanStatus::Trapped;
+      r.path = {q.start};
+    }
+    r.length = pathLength(r.path);
+    return r;
+  }
+  PlannerCaps caps() const override { return {}; }
+  std::vector<ParamInfo> params() const override { return {}; }
+  int queries = 0;
+
+ private:
+  const CollisionChecker& collision_;
+};
+
+class EuclideanCosts : public CostModel {
+ public:
+  CostTable costs(const std::vector<Vec2>& s, const std::vector<Vec2>& g, double) override {
+    CostTable t;
+    t.costs = CostMatrix(static_cast<int>(s.size()), static_cast<int>(g.size()));
+    for (int i = 0; i < t.costs.rows; ++i)
+      for (int j = 0; j < t.costs.cols; ++j) t.costs(i, j) = (s[i] - g[j]).norm();
+    return t;
+  }
+};
+
+class IdentityAssigner : public Assigner {
+ public:
+  std::vector<int> assign(const CostMatrix& c) override {
+    std::vector<int> a(static_cast<std::size_t>(c.rows));
+    for (int i = 0; i < c.rows; ++i) a[i] = i < c.cols ? i : -1;
+    return a;
+  }
+};
+
+// The same goals every iteration.
+class FixedGoals : public Strategy {
+ public:
+  explicit FixedGoals(std::vector<Vec2> goals) : goals_(std::move(goals)) {}
+  StrategyDecision decide(const SwarmView& view, Rng&) override {
+    views.push_back(view);
+    StrategyDecision d;
+    d.goals = goals_;
+    return d;
+  }
+  std::vector<ParamInfo> params() const override { return {}; }
+  std::vector<SwarmView> views;
+
+ private:
+  std::vector<Vec2> goals_;
+};
+
+struct Harness {
+  Scenario scenario;
+  std::unique_ptr<CollisionWorld> collision;
+  std::unique_ptr<StraightPlanner> planner;
+  EuclideanCosts costs;
+  IdentityAssigner assigner;
+  std::unique_ptr<FixedGoals> strategy;
+
+  Harness(const std::string& yaml, std::vector<Vec2> goals) : scenario(parseScenario(yaml, "test.yaml")) {
+    collision = std::make_unique<CollisionWorld>(scenario.world);
+    planner = std::make_unique<StraightPlanner>(*collision);
+    strategy = std::make_unique<FixedGoals>(std::move(goals));
+  }
+  RunRecord run(MissionOptions options = {}) {
+    return runMission(scenario, {strategy.get(), &costs, &assigner, planner.get(), collision.get()}, options);
+  }
+};
+
+TEST(Mission, CapturesATargetWhenTheRobotComesWithinEpsilon) {
+  // Speed 10 and dt 0.1: 1 unit per step. The robot starts 50 units from the target and captures
+  // it once within 10: after 40 steps. That was the only target, so the mission ends there.
+  Harness h(R"(map: {bounds: {min: [0, 0], max: [300, 100]}}
+swarm: {robots: 1, start: {positions: [[50, 50]]}}
+targets: [[100, 50]]
+)",
+            {{250, 50}});
+  const RunRecord r = h.run();
+  ASSERT_EQ(r.captures.size(), 1u);
+  EXPECT_EQ(r.captures[0].step, 40);
+  EXPECT_EQ(r.captures[0].robot, 0);
+  EXPECT_EQ(r.captures[0].target, 0);
+  EXPECT_NEAR(r.captures[0].position.x(), 90.0, 1e-9);
+  EXPECT_EQ(r.steps, 40);
+  EXPECT_NEAR(r.pathLengthTotal, 40.0, 1e-9);
+  ASSERT_EQ(r.trajectory.size(), 41u);  // steps 0..40, one robot
+  EXPECT_EQ(r.stepOfCapture(1), 40);
+}
+
+TEST(Mission, IterationsLastAtMostMsStepsAndTheMissionAtMostTg) {
+  Harness h(R"(map: {bounds: {min: [0, 0], max: [1000, 100]}}
+swarm: {robots: 1, start: {positions: [[20, 50]]}}
+targets: [[900, 50]]
+mission: {max_steps: 95, max_steps_per_iteration: 10}
+)",
+            {{700, 50}});
+  std::vector<int> starts;
+  MissionOptions options;
+  options.onIteration = [&](const IterationRecord& it) { starts.push_back(it.step); };
+  const RunRecord r = h.run(options);
+  EXPECT_EQ(r.steps, 95);
+  EXPECT_EQ(r.iterations, 10);
+  ASSERT_EQ(starts.size(), 10u);
+  for (int k = 0; k < 10; ++k) EXPECT_EQ(starts[k], 10 * k);
+  EXPECT_TRUE(r.captures.empty());
+}
+
+TEST(Mission, HandledTargetsStopBroadcastingAndTheirPbestResets) {
+  // Robot 0 passes target 0 and captures it in iteration 0; robot 1 only ever reads target 0's
+  // signal from afar. At the end of iteration 0 the target falls silent, so robot 1's pbest,
+  // sourced from it, resets to its current reading (0: no other target in range).
+  Harness h(R"(map: {bounds: {min: [0, 0], max: [1000, 400]}}
+swarm: {robots: 2, start: {positions: [[100, 100], [100, 180]]}}
+targets: [[150, 100], [900, 350]]
+mission: {max_steps: 300, max_steps_per_iteration: 100}
+)",
+            {{400, 100}, {100, 181}});
+  const RunRecord r = h.run();
+  ASSERT_GE(h.strategy->views.size(), 2u);
+  const SwarmView& first = h.strategy->views[0];
+  const SwarmView& second = h.strategy->views[1];
+  EXPECT_GT(first.pbestFitness[1], 0.0);   // 80 units from target 0: inside R = 100
+  EXPECT_EQ(second.pbestFitness[1], 0.0);  // target 0 is silent now
+  EXPECT_EQ(second.pbestPositions[1], second.positions[1]);
+  ASSERT_FALSE(r.captures.empty());
+  EXPECT_EQ(r.captures[0].target, 0);
+  EXPECT_EQ(r.captures[0].robot, 0);
+}
+
+TEST(Mission, HeadOnRobotsNeverOverlapAndAreReportedStuck) {
+  Harness h(R"(map: {bounds: {min: [0, 0], max: [400, 100]}}
+swarm: {robots: 2, start: {positions: [[100, 50], [300, 50]]}}
+targets: [[390, 90]]
+mission: {max_steps: 400, max_steps_per_iteration: 200}
+)",
+            {{300, 50}, {100, 50}});
+  const RunRecord r = h.run();
+  ASSERT_EQ(r.trajectory.size() % 2, 0u);
+  double closest = 1e9;
+  for (std::size_t k = 0; k < r.trajectory.size(); k += 2) {
+    closest = std::min(closest, (r.trajectory[k] - r.trajectory[k + 1]).norm());
+  }
+  EXPECT_GE(closest, 10.0 - 1e-9);  // 2 r
+  EXPECT_LT(closest, 10.5);         // they did close in before stopping
+  EXPECT_GT(r.stuckEvents, 0);
+  EXPECT_EQ(r.robotRobotCollisions, 0);
+}
+
+TEST(Mission, SameScenarioGivesTheSameRun) {
+  const char* yaml = R"(map: {bounds: {min: [0, 0], max: [500, 500]}, obstacles: [{rect: {min: [200, 200], max: [260, 260]}}]}
+seed: 4
+swarm: {robots: 3}
+targets: {random: 3}
+mission: {max_steps: 600, max_steps_per_iteration: 150}
+)";
+  Harness a(yaml, {{50, 50}, {450, 450}, {50, 450}});
+  Harness b(yaml, {{50, 50}, {450, 450}, {50, 450}});
+  const RunRecord ra = a.run(), rb = b.run();
+  EXPECT_EQ(ra.trajectory, rb.trajectory);
+  EXPECT_EQ(ra.steps, rb.steps);
+  EXPECT_EQ(ra.targets, rb.targets);
+}
+
+}  // namespace
+}  // namespace rbso

@@ -1,0 +1,129 @@
+#pragma once
+// A CollisionChecker on core's exact geometry (linear scans): the reference the planners are tested
+// against, independent of FCL. Touching counts as free, up to a slack of 1e-13 of the map's scale
+// (the same convention as rbso::CollisionWorld).
+
+#include "rbso/core/collision_checker.hpp"
+#include "rbso/core/geometry.hpp"
+#include "rbso/core/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rbso::test {
+
+class ExactChecker : public CollisionChecker {
+ public:
+  explicit ExactChecker(World world) : world_(std::move(world)) {
+    double scale = 1.0;
+    auto widen = [&](const Rect& r) {
+      scale = std::max({scale, r.min.cwiseAbs().maxCoeff(), r.max.cwiseAbs().maxCoeff()});
+    };
+    widen(world_.bounds);
+    for (const Shape& s : world_.obstacles) widen(boundingBox(s));
+    slack_ = 1e-13 * scale;
+  }
+
+  const World& world() const override { return world_; }
+
+  bool discFree(const Vec2& c, double r) const override {
+    if (!inBounds(c, r)) return false;
+    for (const Shape& s : world_.obstacles) {
+      if (distance(s, c) < r - slack_) return false;
+    }
+    return true;
+  }
+
+  bool sweptDiscFree(const Vec2& a, const Vec2& b, double r) const override {
+    if (!inBounds(a, r) || !inBounds(b, r)) return false;
+    for (const Shape& s : world_.obstacles) {
+      if (segmentDistance(s, a, b) < r - slack_) return false;
+    }
+    return true;
+  }
+
+  double obstacleDistance(const Vec2& p) const override {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Shape& s : world_.obstacles) best = std::min(best, distance(s, p));
+    return best;
+  }
+
+  std::optional<RayHit> rayCast(const Vec2& origin, const Vec2& direction, double range) const override {
+    const Vec2 u = direction.normalized();
+    std::optional<RayHit> best;
+    for (std::size_t i = 0; i < world_.obstacles.size(); ++i) {
+      const auto t = rayHit(world_.obstacles[i], origin, u, best ? best->distance : range);
+      if (t && (!best || *t < best->distance)) best = RayHit{*t, origin + *t * u, static_cast<int>(i)};
+    }
+    if (best) return best;
+    double toEdge = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 2; ++i) {
+      if (u[i] > 0.0) toEdge = std::min(toEdge, (world_.bounds.max[i] - origin[i]) / u[i]);
+      if (u[i] < 0.0) toEdge = std::min(toEdge, (world_.bounds.min[i] - origin[i]) / u[i]);
+    }
+    if (toEdge <= range) return RayHit{std::max(toEdge, 0.0), origin + std::max(toEdge, 0.0) * u, -1};
+    return std::nullopt;
+  }
+
+  void setRobots(const std::vector<Vec2>& centers, double r) override {
+    robots_ = centers;
+    robotRadius_ = r;
+  }
+
+  std::vector<int> robotsOverlapping(const Vec2& center, double r, int ignore) const override {
+    std::vector<int> out;
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      if (static_cast<int>(i) != ignore && (robots_[i] - center).norm() < r + robotRadius_) {
+        out.push_back(static_cast<int>(i));
+      }
+    }
+    return out;
+  }
+
+ private:
+  bool inBounds(const Vec2& c, double r) const {
+    const Rect& b = world_.bounds;
+    return c.x() - r >= b.min.x() && c.x() + r <= b.max.x() && c.y() - r >= b.min.y() &&
+           c.y() + r <= b.max.y();
+  }
+
+  World world_;
+  double slack_ = 0.0;
+  std::vector<Vec2> robots_;
+  double robotRadius_ = 0.0;
+};
+
+// The independent check of a planned path: every segment keeps the disc at least r - 1e-9 from
+// every obstacle (exact core geometry) and inside the bounds (both ends, the bounds being convex).
+inline bool pathClear(const World& world, const std::vector<Vec2>& path, double r, std::string* why = nullptr) {
+  const double tol = 1e-9;
+  auto inside = [&](const Vec2& p) {
+    const Rect& b = world.bounds;
+    return p.x() - r >= b.min.x() - tol && p.x() + r <= b.max.x() + tol && p.y() - r >= b.min.y() - tol &&
+           p.y() + r <= b.max.y() + tol;
+  };
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (!inside(path[i])) {
+      if (why) *why = "point " + std::to_string(i) + " leaves the bounds";
+      return false;
+    }
+    if (i == 0) continue;
+    for (std::size_t k = 0; k < world.obstacles.size(); ++k) {
+      const double d = segmentDistance(world.obstacles[k], path[i - 1], path[i]);
+      if (d < r - tol) {
+        if (why) {
+          *why = "segment " + std::to_string(i - 1) + " comes " + std::to_string(r - d) + " too close to obstacle " +
+                 std::to_string(k);
+        }
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace rbso::test

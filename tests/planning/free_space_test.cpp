@@ -1,0 +1,296 @@
+#include "rbso/planning/free_space.hpp"
+
+#include "rbso/core/error.hpp"
+#include "rbso/core/geometry.hpp"
+#include "rbso/core/map_generator.hpp"
+#include "rbso/core/rng.hpp"
+#include "rbso/core/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace rbso {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double signedArea(const std::vector<Vec2>& ring) {
+  double twice = 0.0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Vec2& a = ring[i];
+    const Vec2& b = ring[(i + 1) % ring.size()];
+    twice += a.x() * b.y() - a.y() * b.x();
+  }
+  return 0.5 * twice;
+}
+
+double clearance(const World& w, const Vec2& p) {
+  double best = kInf;
+  for (const Shape& s : w.obstacles) best = std::min(best, distance(s, p));
+  return best;
+}
+
+// How far p is inside the bounds shrunk by r (< 0: outside).
+double boundsSlack(const World& w, const Vec2& p, double r) {
+  const Rect& b = w.bounds;
+  return std::min({p.x() - r - b.min.x(), b.max.x() - r - p.x(), p.y() - r - b.min.y(), b.max.y() - r - p.y()});
+}
+
+// A map with every kind of shape: rectangles (two overlapping), circles, a convex and a concave
+// polygon, and an obstacle sticking out of the bounds.
+World mixedWorld() {
+  World w;
+  w.bounds = {{0.0, 0.0}, {400.0, 300.0}};
+  w.obstacles.push_back(Rect{{40.0, 40.0}, {120.0, 90.0}});
+  w.obstacles.push_back(Rect{{100.0, 70.0}, {150.0, 160.0}});  // overlaps the first
+  w.obstacles.push_back(Circle{{250.0, 80.0}, 30.0});
+  w.obstacles.push_back(Polygon({{300.0, 150.0}, {360.0, 170.0}, {330.0, 230.0}}));
+  // concave U opening up
+  w.obstacles.push_back(Polygon({{60.0, 200.0}, {160.0, 200.0}, {160.0, 280.0}, {145.0, 280.0}, {145.0, 215.0},
+                                 {75.0, 215.0}, {75.0, 280.0}, {60.0, 280.0}}));
+  w.obstacles.push_back(Rect{{380.0, -20.0}, {420.0, 60.0}});  // crosses the bounds' edge
+  return w;
+}
+
+TEST(FreeSpace, EmptyWorldIsTheShrunkBounds) {
+  World w;
+  w.bounds = {{0.0, 0.0}, {100.0, 50.0}};
+  const FreeSpace fs(w, 5.0);
+  ASSERT_EQ(fs.rings().size(), 1u);
+  EXPECT_EQ(fs.rings()[0].size(), 4u);
+  EXPECT_FALSE(fs.isHole(0));
+  EXPECT_EQ(fs.componentCount(), 1);
+  EXPECT_NEAR(fs.bounds().min.x(), 5.0, 1e-6);
+  EXPECT_NEAR(fs.bounds().max.y(), 45.0, 1e-6);
+  EXPECT_NEAR(fs.perimeter(0), 2.0 * (90.0 + 40.0), 1e-4);
+  EXPECT_FALSE(fs.blocked({50.0, 25.0}));
+  EXPECT_FALSE(fs.blocked({5.0 + 1e-5, 25.0}));
+  EXPECT_TRUE(fs.blocked({4.9, 25.0}));
+  EXPECT_TRUE(fs.cObstacles().empty());
+}
+
+TEST(FreeSpace, RingsAreOrientedWithTheFreeSpaceOnTheLeft) {
+  const FreeSpace fs(mixedWorld(), 5.0);
+  ASSERT_FALSE(fs.rings().empty());
+  int holes = 0;
+  for (std::size_t i = 0; i < fs.rings().size(); ++i) {
+    const double area = signedArea(fs.rings()[i]);
+    if (fs.isHole(static_cast<int>(i))) {
+      ++holes;
+      EXPECT_LT(area, 0.0) << "ring " << i;
+    } else {
+      EXPECT_GT(area, 0.0) << "ring " << i;
+    }
+  }
+  // The overlapping rectangles merge; the obstacle crossing the bounds joins the outer ring.
+  EXPECT_EQ(holes, 4);
+  EXPECT_EQ(fs.componentCount(), 1);
+  EXPECT_EQ(fs.cObstacles().size(), 5u);
+}
+
+TEST(FreeSpace, OverlappingObstaclesFormOneOutline) {
+  World w;
+  w.bounds = {{0.0, 0.0}, {200.0, 200.0}};
+  w.obstacles.push_back(Rect{{50.0, 50.0}, {110.0, 110.0}});
+  w.obstacles.push_back(Rect{{90.0, 90.0}, {150.0, 150.0}});
+  w.obstacles.push_back(Circle{{150.0, 67.0}, 10.0});  // 13 from the second rect: merges at r = 7
+  const FreeSpace fs(w, 7.0);
+  ASSERT_EQ(fs.rings().size(), 2u);
+  ASSERT_TRUE(fs.isHole(1));
+  EXPECT_EQ(fs.cObstacles().size(), 1u);
+  // Points in the overlap and in the merged gap are blocked; the notch corners are not.
+  EXPECT_TRUE(fs.blocked({100.0, 100.0}));
+  EXPECT_TRUE(fs.blocked({150.0, 82.0}));
+  EXPECT_FALSE(fs.blocked({60.0, 140.0}));
+  // Apart at a smaller radius.
+  const FreeSpace small(w, 2.0);
+  EXPECT_EQ(small.rings().size(), 3u);
+}
+
+TEST(FreeSpace, BoundaryKeepsTheRobotRadiusFromEveryObstacle) {
+  for (double r : {0.5, 5.0, 12.0}) {
+    const World w = mixedWorld();
+    const FreeSpace fs(w, r, 16);
+    for (std::size_t k = 0; k < fs.rings().size(); ++k) {
+      const auto& ring = fs.rings()[k];
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        const Vec2& a = ring[i];
+        const Vec2& b = ring[(i + 1) % ring.size()];
+        EXPECT_GE(clearance(w, a), r - 1e-9) << "r " << r << " ring " << k << " vertex " << i;
+        EXPECT_GE(boundsSlack(w, a, r), -1e-9);
+        for (const Shape& s : w.obstacles) {
+          ASSERT_GE(segmentDistance(s, a, b), r - 1e-9) << "r " << r << " ring " << k << " edge " << i;
+        }
+      }
+    }
+  }
+}
+
+TEST(FreeSpace, BoundaryIsTightUpToTheBand) {
+  // Every boundary vertex is at most the band farther than r from the obstacles or the bounds.
+  const World w = mixedWorld();
+  const FreeSpace fs(w, 5.0);
+  for (const auto& ring : fs.rings()) {
+    for (const Vec2& v : ring) {
+      const double gap = std::min(clearance(w, v) - 5.0, boundsSlack(w, v, 5.0));
+      EXPECT_LE(gap, fs.maxBandWidth() + 1e-6);
+    }
+  }
+}
+
+TEST(FreeSpace, BlockedAgreesWithExactClearanceOutsideTheBand) {
+  const World w = mixedWorld();
+  for (double r : {3.0, 8.0}) {
+    const FreeSpace fs(w, r, 32);
+    const double band = fs.maxBandWidth() + 1e-6;
+    Rng rng(7);
+    int compared = 0;
+    for (int i = 0; i < 20000; ++i) {
+      const Vec2 p(rng.uniform(-10.0, 410.0), rng.uniform(-10.0, 310.0));
+      const double c = std::min(clearance(w, p) - r, boundsSlack(w, p, r));
+      if (c > -1e-6 && c < band) continue;  // the thin band: either answer is right
+      ++compared;
+      EXPECT_EQ(fs.blocked(p), c < 0.0) << "r " << r << " p " << p.transpose() << " clearance " << c;
+    }
+    EXPECT_GT(compared, 19000);
+  }
+}
+
+TEST(FreeSpace, FirstEntryIsWhereTheSegmentBecomesBlocked) {
+  const World w = mixedWorld();
+  const FreeSpace fs(w, 5.0);
+  Rng rng(11);
+  int entries = 0, clear = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec2 a(rng.uniform(0.0, 400.0), rng.uniform(0.0, 300.0));
+    const Vec2 b(rng.uniform(0.0, 400.0), rng.uniform(0.0, 300.0));
+    if (fs.blocked(a)) continue;
+    const auto hit = fs.firstEntry(a, b);
+    const double len = (b - a).norm();
+    const double end = hit ? hit->t : 1.0;
+    // Free before the entry (sampled), blocked just after it.
+    for (int k = 0; k < 50; ++k) {
+      const double t = end * (k + 0.5) / 50.0;
+      ASSERT_FALSE(fs.blocked(a + t * (b - a))) << "sample " << k << " of segment " << i;
+    }
+    if (hit) {
+      ++entries;
+      EXPECT_NEAR((hit->where.point - (a + hit->t * (b - a))).norm(), 0.0, 1e-7);
+      const double after = std::min(1.0, hit->t + 1e-4 / len);
+      EXPECT_TRUE(fs.blocked(a + after * (b - a))) << "segment " << i;
+      EXPECT_FALSE(fs.blocked(hit->where.point));
+    } else {
+      ++clear;
+    }
+  }
+  EXPECT_GT(entries, 100);
+  EXPECT_GT(clear, 100);
+}
+
+TEST(FreeSpace, SlidingAlongAnEdgeAndGrazingAVertexAreNotEntries) {
+  World w;
+  w.bounds = {{0.0, 0.0}, {100.0, 100.0}};
+  w.obstacles.push_back(Rect{{40.0, 40.0}, {60.0, 60.0}});
+  const FreeSpace fs(w, 5.0);
+  const double y = 60.0 + fs.inflation();
+  // Along the top side of the grown square (straight, exactly r away).
+  EXPECT_FALSE(fs.firstEntry({20.0, y}, {80.0, y}).has_value());
+  // Into it from above.
+  const auto hit = fs.firstEntry({50.0, 90.0}, {50.0, 10.0});
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_NEAR(hit->where.point.y(), y, 1e-9);
+  // From the boundary point outwards: free; inwards: an entry at t = 0.
+  EXPECT_FALSE(fs.firstEntry(hit->where.point, {50.0, 95.0}).has_value());
+  const auto in = fs.firstEntry(hit->where.point, {50.0, 10.0});
+  ASSERT_TRUE(in.has_value());
+  EXPECT_EQ(in->t, 0.0);
+  EXPECT_TRUE(fs.entersObstacle(hit->where, {0.0, -1.0}));
+  EXPECT_FALSE(fs.entersObstacle(hit->where, {1.0, 0.0}));
+  EXPECT_FALSE(fs.entersObstacle(hit->where, {0.0, 1.0}));
+  // Along every ring edge from its first vertex: never an entry.
+  for (std::size_t k = 0; k < fs.rings().size(); ++k) {
+    for (std::size_t i = 0; i < fs.rings()[k].size(); ++i) {
+      const auto [a, b] = fs.edge(static_cast<int>(k), static_cast<int>(i));
+      EXPECT_FALSE(fs.firstEntry(a, b).has_value()) << "ring " << k << " edge " << i;
+    }
+  }
+}
+
+TEST(FreeSpace, NearestFreePointProjectsOntoTheBoundary) {
+  const World w = mixedWorld();
+  const FreeSpace fs(w, 5.0);
+  Rng rng(3);
+  int projected = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec2 p(rng.uniform(0.0, 400.0), rng.uniform(0.0, 300.0));
+    const Vec2 q = fs.nearestFreePoint(p);
+    if (!fs.blocked(p)) {
+      EXPECT_EQ(q, p);
+      continue;
+    }
+    ++projected;
+    // The brute-force nearest boundary point.
+    double best = kInf;
+    for (const auto& ring : fs.rings()) {
+      for (std::size_t k = 0; k < ring.size(); ++k) {
+        best = std::min(best, pointSegmentDistance(p, ring[k], ring[(k + 1) % ring.size()]));
+      }
+    }
+    EXPECT_NEAR((q - p).norm(), best, 1e-9);
+    EXPECT_FALSE(fs.blocked(q)) << q.transpose();
+  }
+  EXPECT_GT(projected, 100);
+}
+
+TEST(FreeSpace, EnclosedPocketIsItsOwnComponent) {
+  World w;
+  w.bounds = {{0.0, 0.0}, {200.0, 200.0}};
+  w.obstacles.push_back(Rect{{50.0, 50.0}, {150.0, 60.0}});
+  w.obstacles.push_back(Rect{{50.0, 140.0}, {150.0, 150.0}});
+  w.obstacles.push_back(Rect{{50.0, 50.0}, {60.0, 150.0}});
+  w.obstacles.push_back(Rect{{140.0, 50.0}, {150.0, 150.0}});
+  const FreeSpace fs(w, 5.0);
+  EXPECT_EQ(fs.componentCount(), 2);
+  const int outside = fs.componentOf({20.0, 20.0});
+  const int inside = fs.componentOf({100.0, 100.0});
+  EXPECT_GE(outside, 0);
+  EXPECT_GE(inside, 0);
+  EXPECT_NE(outside, inside);
+  EXPECT_EQ(fs.componentOf({55.0, 100.0}), -1);
+}
+
+TEST(FreeSpace, RobotTooLargeForTheMapLeavesNoFreeSpace) {
+  World w;
+  w.bounds = {{0.0, 0.0}, {10.0, 10.0}};
+  const FreeSpace fs(w, 6.0);
+  EXPECT_TRUE(fs.rings().empty());
+  EXPECT_EQ(fs.componentCount(), 0);
+  EXPECT_TRUE(fs.blocked({5.0, 5.0}));
+  EXPECT_EQ(fs.nearestBoundaryPoint({5.0, 5.0}).ring, -1);
+  EXPECT_THROW(FreeSpace(w, -1.0), GeometryError);
+}
+
+TEST(FreeSpace, PaperStyleMapsKeepTheRadius) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    Rng rng(seed);
+    RectMapSpec spec;
+    spec.minGap = 5.0;  // some rectangles close enough to merge at r = 5
+    const World w = generateRectMap(spec, rng);
+    const FreeSpace fs(w, 5.0);
+    EXPECT_GE(fs.componentCount(), 1);
+    for (const auto& ring : fs.rings()) {
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        for (const Shape& s : w.obstacles) {
+          ASSERT_GE(segmentDistance(s, ring[i], ring[(i + 1) % ring.size()]), 5.0 - 1e-9);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rbso
