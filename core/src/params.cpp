@@ -162,7 +162,7 @@ std::vector<std::string> ParamSet::bind(const ParamEntries& entries) const {
     if (slot == slots_.end()) {
       std::string known;
       for (const Slot& s : slots_) known += (known.empty() ? "" : ", ") + s.info.key;
-      throw ConfigError(e.where, full, "unknown key (known: " + known + ")");
+      throw ConfigError(e.where, full, "unknown key (known: " + (known.empty() ? std::string("none") : known) + ")");
     }
     slot->set(e, full);
     set.push_back(e.key);

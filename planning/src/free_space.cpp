@@ -2,6 +2,10 @@
 
 #include "rbso/core/error.hpp"
 
+// Overlay (union, difference) in plain floating point: Boost 1.74's default rescaling to an integer
+// grid moves intersection points by up to ~5e-8 of the coordinate scale, more than the margin this
+// file relies on. A point type of our own keeps these instantiations apart from core's.
+#define BOOST_GEOMETRY_NO_ROBUSTNESS
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
 
@@ -19,7 +23,7 @@ namespace bgi = boost::geometry::index;
 namespace rbso {
 namespace {
 
-using BgPoint = bg::model::d2::point_xy<double>;
+using BgPoint = bg::model::point<double, 2, bg::cs::cartesian>;
 using BgPolygon = bg::model::polygon<BgPoint, /*ClockWise=*/false, /*Closed=*/true>;
 using BgMulti = bg::model::multi_polygon<BgPolygon>;
 using BgSegment = bg::model::segment<BgPoint>;
@@ -35,8 +39,8 @@ constexpr double kRelativeTolerance = 1e-10;
 constexpr double kAngleTolerance = 1e-10;
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-BgPoint toBg(const Vec2& v) { return {v.x(), v.y()}; }
-Vec2 fromBg(const BgPoint& p) { return {p.x(), p.y()}; }
+BgPoint toBg(const Vec2& v) { return BgPoint(v.x(), v.y()); }
+Vec2 fromBg(const BgPoint& p) { return {bg::get<0>(p), bg::get<1>(p)}; }
 bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
 double signedArea(const std::vector<Vec2>& ring) {
@@ -123,7 +127,11 @@ BgMulti uniteRange(const std::vector<BgPolygon>& pieces, std::size_t lo, std::si
   const BgMulti a = uniteRange(pieces, lo, mid);
   const BgMulti b = uniteRange(pieces, mid, hi);
   BgMulti out;
-  bg::union_(a, b, out);
+  try {
+    bg::union_(a, b, out);
+  } catch (const bg::exception& e) {
+    throw GeometryError(std::string("free space: union of grown obstacles failed: ") + e.what());
+  }
   return out;
 }
 
@@ -296,7 +304,11 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
     if (united.empty()) {
       freeSpace.push_back(box);
     } else {
-      bg::difference(box, united, freeSpace);
+      try {
+        bg::difference(box, united, freeSpace);
+      } catch (const bg::exception& e) {
+        throw GeometryError(std::string("free space: subtracting the obstacles failed: ") + e.what());
+      }
     }
   }
 
@@ -379,6 +391,9 @@ int FreeSpace::componentOf(const Vec2& p) const {
       return static_cast<int>(i);
     }
   }
+  // On the boundary up to rounding (a point computed on an edge may lie a few ulps outside).
+  const BoundaryPoint b = nearestBoundaryPoint(p);
+  if (b.ring >= 0 && (b.point - p).norm() <= impl_->tol) return component(b.ring);
   return -1;
 }
 

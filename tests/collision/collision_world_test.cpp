@@ -635,6 +635,42 @@ TEST(CollisionWorld, RayCastStopsAtTheFirstObstacle) {
   EXPECT_FALSE(cw.rayCast({400, 250}, {1, 0}, 199.0));
 }
 
+TEST(CollisionWorld, RayCastAgreesWithSphereTracing) {
+  // compareWithExact() measures rays with core's rayHit() on both sides; this checks the hits
+  // independently, by marching along the ray by the exact obstacle distance.
+  const World w = mixedWorld();
+  const CollisionWorld cw(w);
+  Rng rng(41);
+  int mismatches = 0, undecided = 0;
+  double worst = 0.0;
+  for (int i = 0; i < 5000; ++i) {
+    const Vec2 origin(rng.uniform(0, 1000), rng.uniform(0, 1000));
+    const double t = rng.uniform(0.0, 2.0 * kPi);
+    const Vec2 u(std::cos(t), std::sin(t));
+    const auto hit = cw.rayCast(origin, u, kInf);
+    ASSERT_TRUE(hit);  // the bounds stop every ray
+    double s = 0.0;
+    int steps = 0;
+    for (double d; (d = exactObstacleDistance(w, origin + s * u)) > 1e-10 && s < hit->distance + 1.0;
+         ++steps) {
+      s += d;
+      if (steps > 100000) break;
+    }
+    if (steps > 100000) {
+      ++undecided;
+      continue;
+    }
+    const double expected = std::min(s, hit->distance + 1.0);
+    if (hit->obstacle >= 0 || expected < hit->distance) {
+      worst = std::max(worst, std::abs(expected - hit->distance));
+      if (!(std::abs(expected - hit->distance) <= 1e-6)) ++mismatches;
+    }
+  }
+  std::cout << "[ compare ] sphere tracing: worst ray distance difference " << worst << ", " << undecided
+            << " undecided\n";
+  EXPECT_EQ(mismatches, 0);
+}
+
 TEST(CollisionWorld, ObstacleDistanceIsZeroInsideAndExactOutside) {
   World w;
   w.obstacles = {Rect{{100, 100}, {200, 200}}, Circle{{500, 500}, 50},

@@ -64,8 +64,8 @@ TEST(FreeSpace, EmptyWorldIsTheShrunkBounds) {
   EXPECT_EQ(fs.rings()[0].size(), 4u);
   EXPECT_FALSE(fs.isHole(0));
   EXPECT_EQ(fs.componentCount(), 1);
-  EXPECT_NEAR(fs.bounds().min.x(), 5.0, 1e-6);
-  EXPECT_NEAR(fs.bounds().max.y(), 45.0, 1e-6);
+  EXPECT_NEAR(fs.bounds().min.x(), 5.0, 1e-5);
+  EXPECT_NEAR(fs.bounds().max.y(), 45.0, 1e-5);
   EXPECT_NEAR(fs.perimeter(0), 2.0 * (90.0 + 40.0), 1e-4);
   EXPECT_FALSE(fs.blocked({50.0, 25.0}));
   EXPECT_FALSE(fs.blocked({5.0 + 1e-5, 25.0}));

@@ -1,1 +1,4 @@
 # planning tests: target_sources(rbso_unit_tests PRIVATE ...) with paths relative to tests/
+target_sources(rbso_unit_tests PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/planning/free_space_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/planning/bug_planner_test.cpp)
