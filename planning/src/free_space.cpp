@@ -2,10 +2,6 @@
 
 #include "rbso/core/error.hpp"
 
-// Overlay (union, difference) in plain floating point: Boost 1.74's default rescaling to an integer
-// grid moves intersection points by up to ~5e-8 of the coordinate scale, more than the margin this
-// file relies on. A point type of our own keeps these instantiations apart from core's.
-#define BOOST_GEOMETRY_NO_ROBUSTNESS
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
 
@@ -32,8 +28,13 @@ using EdgeValue = std::pair<BgSegment, int>;  // segment, global edge id
 using EdgeTree = bgi::rtree<EdgeValue, bgi::rstar<16>>;
 
 constexpr double kPi = 3.14159265358979323846;
-// Margin added to the offset and tolerance of the queries, relative to the coordinate scale.
-constexpr double kRelativeMargin = 1e-8;
+// Margin added to the offset, relative to the coordinate scale. Boost 1.74's overlay (union,
+// difference) rescales coordinates to an integer grid for robustness, which moves the intersection
+// points it creates by up to about 5e-8 of the scale (measured); the margin is 20 times that. (Without
+// the rescaling, BOOST_GEOMETRY_NO_ROBUSTNESS, the points are exact but the topology fails on
+// grown concave polygons next to other obstacles.)
+constexpr double kRelativeMargin = 1e-6;
+// Tolerance of the queries (points closer than this coincide), relative to the coordinate scale.
 constexpr double kRelativeTolerance = 1e-10;
 // Relative tolerance on the sine of an angle (parallel edges, directions along an edge).
 constexpr double kAngleTolerance = 1e-10;
@@ -428,6 +429,25 @@ std::optional<BoundaryHit> FreeSpace::firstEntry(const Vec2& a, const Vec2& b) c
   };
 
   std::vector<EdgeValue> found;
+  // A start on the boundary may lie a few ulps on either side of its edge, where an exact
+  // intersection test would miss the edge: edges within the tolerance of `a` decide at t = 0.
+  m.tree.query(bgi::intersects(BgBox(toBg(a - Vec2(m.tol, m.tol)), toBg(a + Vec2(m.tol, m.tol)))),
+               std::back_inserter(found));
+  for (const EdgeValue& value : found) {
+    const auto [ring, index] = m.edgeIds[static_cast<std::size_t>(value.second)];
+    const Vec2& p = m.vertex(ring, index);
+    const Vec2& q = m.vertex(ring, index + 1);
+    if ((a - p).norm() <= m.tol) {
+      vertexEvent(0.0, ring, index);
+    } else if ((a - q).norm() <= m.tol) {
+      vertexEvent(0.0, ring, index + 1);
+    } else if (pointSegmentDistance(a, p, q) <= m.tol && m.intoEdge(ring, index, s)) {
+      const Vec2 e = q - p;
+      consider(0.0, ring, index, std::clamp((a - p).dot(e) / e.squaredNorm(), 0.0, 1.0));
+    }
+  }
+  if (best) return best;
+  found.clear();
   m.tree.query(bgi::intersects(BgSegment(toBg(a), toBg(b))), std::back_inserter(found));
   for (const EdgeValue& value : found) {
     const auto [ring, index] = m.edgeIds[static_cast<std::size_t>(value.second)];

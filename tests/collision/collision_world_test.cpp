@@ -649,18 +649,21 @@ TEST(CollisionWorld, RayCastAgreesWithSphereTracing) {
     const Vec2 u(std::cos(t), std::sin(t));
     const auto hit = cw.rayCast(origin, u, kInf);
     ASSERT_TRUE(hit);  // the bounds stop every ray
+    // March until within 1e-10 of an obstacle or past the hit reported.
+    const double far = hit->distance + 1.0;
     double s = 0.0;
     int steps = 0;
-    for (double d; (d = exactObstacleDistance(w, origin + s * u)) > 1e-10 && s < hit->distance + 1.0;
-         ++steps) {
+    while (s < far && steps < 100000) {
+      const double d = exactObstacleDistance(w, origin + s * u);
+      if (d <= 1e-10) break;
       s += d;
-      if (steps > 100000) break;
+      ++steps;
     }
-    if (steps > 100000) {
+    if (steps == 100000) {
       ++undecided;
       continue;
     }
-    const double expected = std::min(s, hit->distance + 1.0);
+    const double expected = std::min(s, far);
     if (hit->obstacle >= 0 || expected < hit->distance) {
       worst = std::max(worst, std::abs(expected - hit->distance));
       if (!(std::abs(expected - hit->distance) <= 1e-6)) ++mismatches;

@@ -41,8 +41,12 @@ PlanResult checked(const World& world, const PlanResult& result, const Vec2& sta
   if (result.status == PlanStatus::ExactSolution) {
     EXPECT_EQ(result.path.back(), goal);
   }
-  std::string why;
-  EXPECT_TRUE(pathClear(world, result.path, r, &why)) << why << " (" << toString(result.status) << ")";
+  if (result.status == PlanStatus::InvalidStart || result.status == PlanStatus::InvalidGoal) {
+    EXPECT_EQ(result.path.size(), 1u);
+  } else {
+    std::string why;
+    EXPECT_TRUE(pathClear(world, result.path, r, &why)) << why << " (" << toString(result.status) << ")";
+  }
   EXPECT_DOUBLE_EQ(result.length, pathLength(result.path));
   EXPECT_GE(result.planningTime, 0.0);
   return result;
@@ -112,8 +116,10 @@ TEST_P(BugVariants, GoesRoundABox) {
   const PlanResult r = planIn(GetParam(), boxWorld(), start, goal);
   ASSERT_EQ(r.status, PlanStatus::ExactSolution);
   EXPECT_GT(r.length, 160.0);
-  // Round the box's short way: one side (40 + r) and the top, well under a full loop.
-  EXPECT_LT(r.length, 160.0 + 2.0 * 35.0 + 30.0 + 10.0);
+  // Round the box's short way, well under a full loop; Bug1 makes the full loop first.
+  if (GetParam() != "bug1") {
+    EXPECT_LT(r.length, 160.0 + 2.0 * 35.0 + 30.0 + 10.0);
+  }
 }
 
 TEST_P(BugVariants, FollowsBothDirections) {
@@ -134,14 +140,16 @@ TEST_P(BugVariants, FollowsBothDirections) {
   }
 }
 
-// Concave obstacles: all four variants get out of the cup and into it (Bug0's leave rule
-// happens to work for a single cup: its leave points see the goal; see Bug0LoopsBetweenTwoWalls
-// for where it does not).
+// Concave obstacles. Bug1, Bug2 and TangentBug are complete and get out of the cup. Bug0 is not:
+// it has no memory, and at the tip of the arm the goal direction is free again (into the cup),
+// so it leaves, hits the bottom at the same point and would loop for ever; the revisited hit
+// point is reported as Trapped.
 TEST_P(BugVariants, LeavesACupForAGoalBehindItsBottom) {
   for (const World& w : {cupPolygonWorld(), cupRectsWorld()}) {
     const Vec2 start(100.0, 100.0), goal(100.0, 20.0);
     const PlanResult r = planIn(GetParam(), w, start, goal);
-    EXPECT_EQ(r.status, PlanStatus::ExactSolution) << toString(r.status);
+    const PlanStatus expected = GetParam() == "bug0" ? PlanStatus::Trapped : PlanStatus::ExactSolution;
+    EXPECT_EQ(r.status, expected) << toString(r.status);
   }
 }
 
@@ -175,10 +183,10 @@ TEST_P(BugVariants, GoalInAClosedRoomIsTrapped) {
   const Vec2 start(20.0, 20.0), goal(100.0, 100.0);
   const PlanResult r = planIn(GetParam(), closedRoomWorld(), start, goal);
   EXPECT_EQ(r.status, PlanStatus::Trapped);
-  // The path ends at its closest approach to the goal, on the room's outside.
+    // The path ends at its closest approach to the goal, on the room's outside (55 = 60 - r).
   const double end = (r.path.back() - goal).norm();
   for (const Vec2& p : r.path) EXPECT_GE((p - goal).norm(), end - 1e-9);
-  EXPECT_NEAR(end, 30.0 + 5.0, 1.0);
+  EXPECT_NEAR(end, 100.0 - 55.0, 1e-4);
 }
 
 TEST_P(BugVariants, StartInARoomWithoutExitIsTrapped) {

@@ -204,7 +204,7 @@ TEST(FreeSpace, SlidingAlongAnEdgeAndGrazingAVertexAreNotEntries) {
   ASSERT_TRUE(hit.has_value());
   EXPECT_NEAR(hit->where.point.y(), y, 1e-9);
   // From the boundary point outwards: free; inwards: an entry at t = 0.
-  EXPECT_FALSE(fs.firstEntry(hit->where.point, {50.0, 95.0}).has_value());
+  EXPECT_FALSE(fs.firstEntry(hit->where.point, {50.0, 90.0}).has_value());
   const auto in = fs.firstEntry(hit->where.point, {50.0, 10.0});
   ASSERT_TRUE(in.has_value());
   EXPECT_EQ(in->t, 0.0);

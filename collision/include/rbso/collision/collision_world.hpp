@@ -1,9 +1,11 @@
 #pragma once
 /// @file
-/// The collision world of a map on FCL (libccd GJK/EPA narrowphase): obstacles as exact FCL shapes
-/// (rectangles as boxes, circles as cylinders, polygons as triangles, i.e. convex pieces, never a
-/// mesh: FCL can miss a shape lying wholly inside a mesh, fcl#418), a dynamic AABB tree over them,
-/// and a second tree over robot discs for robot-robot queries.
+/// The collision world of a map on FCL: obstacles as exact FCL shapes (rectangles as boxes,
+/// circles as spheres, polygons as a flat, non-closed mesh of their triangles at z = 0, so FCL's
+/// closed-form sphere-triangle test applies and fcl#418, a shape inside a closed mesh being
+/// missed, cannot happen), a dynamic AABB tree over them, and a second tree over robot discs for
+/// robot-robot queries. Swept discs are capsules, met by libccd's MPR against boxes and triangles
+/// with a tolerance far below the touching slack.
 ///
 /// The 2-D world is embedded in 3-D at z = 0: obstacles are prisms (or flat triangles) through
 /// z = 0, a robot disc is a sphere and a swept disc is a capsule lying in the plane. Their

@@ -9,7 +9,7 @@
 /// an obstacle is grown by the regular n-gon whose edges are tangent to the disc (vertices at
 /// r / cos(pi / n)), so every point of the free space, boundary included, is at distance >= r from
 /// every obstacle and a robot centred anywhere on it never penetrates one. Straight sides (those of
-/// rectangles, since n is a multiple of 4) are offset by exactly r, plus a tiny margin (1e-8 of the
+/// rectangles, since n is a multiple of 4) are offset by exactly r, plus a tiny margin (1e-6 of the
 /// map's coordinate scale) that absorbs rounding. The price is a thin band around rounded corners,
 /// at most r (1 / cos(pi / n) - 1) + margin wide, that is free for the robot but blocked here.
 ///

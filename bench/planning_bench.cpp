@@ -1,0 +1,85 @@
+// Bug planners filling the cost matrix of one RBSO iteration: 20 robots x 20 goals on the paper map
+// (maps/paper-map.yaml: 1000 x 1000, 20 rectangles of side 40-160, gaps >= 30), robot radius 5,
+// FCL collision world. Reported: wall time per 400-query matrix (ms_per_matrix) with the planner's
+// free space already built (the mission keeps one planner), and separately the free-space build.
+#include "rbso/collision/collision_world.hpp"
+#include "rbso/core/map_generator.hpp"
+#include "rbso/core/map_io.hpp"
+#include "rbso/core/planner.hpp"
+#include "rbso/core/rng.hpp"
+#include "rbso/core/world.hpp"
+#include "rbso/planning/builtin_planners.hpp"
+#include "rbso/planning/free_space.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+
+using rbso::Vec2;
+
+constexpr double kRadius = 5.0;
+constexpr int kRobots = 20;
+
+// maps/paper-map.yaml, else a map of the same kind generated with a fixed seed.
+const rbso::World& paperWorld() {
+  static const rbso::World world = [] {
+    const std::string path = std::string(RBSO_SOURCE_DIR) + "/maps/paper-map.yaml";
+    if (std::filesystem::exists(path)) return rbso::loadMap(path);
+    rbso::Rng rng(2021);
+    return rbso::generateRectMap(rbso::RectMapSpec{}, rng);
+  }();
+  return world;
+}
+
+void costMatrix(benchmark::State& state, const std::string& planner) {
+  const rbso::World& world = paperWorld();
+  rbso::Rng rng(7);
+  const std::vector<Vec2> robots = rbso::sampleFreePoints(world, kRobots, kRadius, 0.0, rng);
+  const std::vector<Vec2> goals = rbso::sampleFreePoints(world, kRobots, kRadius, 0.0, rng);
+  const rbso::CollisionWorld collision(world);
+  rbso::registerBuiltinPlanners();
+  rbso::PlannerContext context;
+  context.collision = &collision;
+  auto bug = rbso::plannerRegistry().create(planner, context, {"bench", 0}, "planner.name");
+  bug->plan({robots[0], goals[0], kRadius}, rbso::StopCondition{});  // builds the free space
+
+  int solved = 0;
+  double length = 0.0;
+  for (auto _ : state) {
+    solved = 0;
+    length = 0.0;
+    for (const Vec2& r : robots) {
+      for (const Vec2& g : goals) {
+        const rbso::PlanResult result = bug->plan({r, g, kRadius}, rbso::StopCondition{});
+        solved += result.solved() ? 1 : 0;
+        length += result.length;
+      }
+    }
+    benchmark::DoNotOptimize(length);
+  }
+  state.counters["ms_per_matrix"] =
+      benchmark::Counter(1e3 * state.iterations(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["solved"] = solved;
+  state.counters["mean_length"] = length / (kRobots * kRobots);
+}
+
+void BM_BugCostMatrix(benchmark::State& state, const char* planner) { costMatrix(state, planner); }
+BENCHMARK_CAPTURE(BM_BugCostMatrix, bug2, "bug2")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BugCostMatrix, bug1, "bug1")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BugCostMatrix, bug0, "bug0")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BugCostMatrix, tangent, "tangent")->Unit(benchmark::kMillisecond);
+
+void BM_FreeSpaceBuild(benchmark::State& state) {
+  for (auto _ : state) {
+    const rbso::FreeSpace space(paperWorld(), kRadius);
+    benchmark::DoNotOptimize(space.rings().size());
+  }
+}
+BENCHMARK(BM_FreeSpaceBuild)->Unit(benchmark::kMillisecond);
+
+}  // namespace
