@@ -50,7 +50,9 @@ void costMatrix(benchmark::State& state, const std::string& planner) {
 
   int solved = 0;
   double length = 0.0;
+  double seconds = 0.0;
   for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
     solved = 0;
     length = 0.0;
     for (const Vec2& r : robots) {
@@ -61,9 +63,9 @@ void costMatrix(benchmark::State& state, const std::string& planner) {
       }
     }
     benchmark::DoNotOptimize(length);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
-  state.counters["ms_per_matrix"] =
-      benchmark::Counter(1e3 * state.iterations(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ms_per_matrix"] = 1e3 * seconds / static_cast<double>(state.iterations());
   state.counters["solved"] = solved;
   state.counters["mean_length"] = length / (kRobots * kRobots);
 }

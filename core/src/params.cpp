@@ -63,7 +63,11 @@ bool Interval::contains(double v) const {
 }
 
 std::string Interval::str() const {
-  auto bound = [](double b) { return std::abs(b) >= 1e299 ? std::string(b < 0 ? "-inf" : "inf") : fmt(b); };
+  auto bound = [](double b) {
+    if (std::abs(b) >= 1e299) return std::string(b < 0 ? "-inf" : "inf");
+    if (b == std::floor(b) && std::abs(b) < 1e15) return std::to_string(static_cast<long long>(b));
+    return fmt(b);
+  };
   if (lo <= -1e299 && hi >= 1e299) return "";
   return std::string(loOpen || lo <= -1e299 ? "(" : "[") + bound(lo) + ", " + bound(hi) +
          (hiOpen || hi >= 1e299 ? ")" : "]");

@@ -34,7 +34,6 @@ std::vector<Vec2> aroundPoint(const World& world, const SwarmConfig& swarm, Rng&
 
 Placement placeEntities(const Scenario& s) {
   Placement placement;
-  const SourceLocation where{s.file, 0};
 
   if (!s.targets.listed.empty()) {
     placement.targets = s.targets.listed;
@@ -44,7 +43,7 @@ Placement placeEntities(const Scenario& s) {
       placement.targets = sampleFreePoints(s.world, s.targets.random, s.swarm.radius,
                                            2.0 * s.signal.captureDistance, rng);
     } catch (const GeometryError& ex) {
-      throw ConfigError(where, "targets.random", std::string("targets do not fit: ") + ex.what());
+      throw ConfigError(s.where("targets.random"), "targets.random", std::string("targets do not fit: ") + ex.what());
     }
   }
 
@@ -53,13 +52,13 @@ Placement placeEntities(const Scenario& s) {
     placement.robotStarts = swarm.start.positions;
     for (std::size_t i = 0; i < placement.robotStarts.size(); ++i) {
       if (!s.world.discFree(placement.robotStarts[i], swarm.radius)) {
-        throw ConfigError(where, "swarm.start.positions[" + std::to_string(i) + "]",
+        throw ConfigError(s.where("swarm.start.positions"), "swarm.start.positions[" + std::to_string(i) + "]",
                           "robot disc of radius " + std::to_string(swarm.radius) +
                               " overlaps an obstacle or the bounds there");
       }
       for (std::size_t j = 0; j < i; ++j) {
         if ((placement.robotStarts[i] - placement.robotStarts[j]).norm() < 2.0 * swarm.radius) {
-          throw ConfigError(where, "swarm.start.positions[" + std::to_string(i) + "]",
+          throw ConfigError(s.where("swarm.start.positions"), "swarm.start.positions[" + std::to_string(i) + "]",
                             "overlaps robot " + std::to_string(j));
         }
       }
@@ -72,7 +71,7 @@ Placement placeEntities(const Scenario& s) {
   const double region = swarm.start.aroundSet ? M_PI * std::pow(swarm.start.spread + swarm.radius, 2)
                                               : s.world.freeArea(200);
   if (needed > 0.9 * region) {
-    throw ConfigError(where, "swarm.robots",
+    throw ConfigError(s.where("swarm.robots"), "swarm.robots",
                       std::to_string(swarm.robots) + " robots of radius " + std::to_string(swarm.radius) +
                           " cannot fit in the free space they may start in");
   }
@@ -86,7 +85,7 @@ Placement placeEntities(const Scenario& s) {
     }
   }
   if (static_cast<int>(placement.robotStarts.size()) < swarm.robots) {
-    throw ConfigError(where, "swarm.robots",
+    throw ConfigError(s.where("swarm.robots"), "swarm.robots",
                       "only " + std::to_string(placement.robotStarts.size()) + " of " +
                           std::to_string(swarm.robots) + " robots fit without overlapping" +
                           (swarm.start.aroundSet ? " within swarm.start.spread of swarm.start.around" : ""));

@@ -157,6 +157,7 @@ Scenario parseScenario(const std::string& yamlText, const std::string& file,
   bindComponent(sc.allocation, entriesUnder(entries, "allocation"), "solver");
   for (const ParamEntry& e : entries) {
     if (e.key == "seed") sc.seed = parseSeed(e);
+    sc.sources[e.key] = e.where;
   }
 
   // Cross-key checks, located at the entry that set the later key.

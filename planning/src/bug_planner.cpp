@@ -92,8 +92,9 @@ class BugRun {
   // ---- the algorithms ----
   PlanStatus runBug();
   PlanStatus runTangent();
-  Outcome follow(const BoundaryPoint& hit, int dir, Vec2& leave);
-  Outcome followTangent(const BoundaryPoint& hit, int dir, Vec2& leave);
+  std::optional<PlanStatus> conclude(Outcome outcome);
+  Outcome follow(const BoundaryPoint& hit, int dir);
+  Outcome followTangent(const BoundaryPoint& hit, int dir);
   double reach(const Vec2& y, int ring, Vec2& point) const;
   struct Endpoint {
     Vec2 point;
@@ -118,7 +119,7 @@ class BugRun {
   double closestDist_ = kInf;  // closest approach to the goal along the path
   std::size_t closestSegment_ = 0;
   Vec2 closestPoint_{0.0, 0.0};
-  int sinceStopCheck_ = 0;
+  int sinceStopCheck_ = kStopCheckPeriod - 1;  // the first call reads the clock
   bool stopped_ = false;
   int hits_ = 0;
   std::vector<BoundaryPoint> hitPoints_;
@@ -154,7 +155,8 @@ bool BugRun::stopNow() {
 // The robot is at target_ (within goalTol_): end the path exactly at the goal.
 PlanStatus BugRun::finish() {
   const Vec2 x = path_.back();
-  if ((x - goal_).norm() <= tol_) {
+  if (x == goal_) return PlanStatus::ExactSolution;
+  if (path_.size() > 1 && (x - goal_).norm() <= tol_) {
     path_.back() = goal_;
     return PlanStatus::ExactSolution;
   }
@@ -266,7 +268,9 @@ PlanStatus BugRun::run() {
   // the boundary first; so does a goal, as the point the algorithm aims at.
   if (space_.blocked(start_)) {
     const Vec2 s = space_.nearestFreePoint(start_);
-    if (space_.blocked(s) || !checker_.sweptDiscFree(start_, s, radius_)) return PlanStatus::ApproximateSolution;
+    if (space_.blocked(s) || !checker_.sweptDiscFree(start_, s, radius_)) {
+      return PlanStatus::ApproximateSolution;
+    }
     append(s);
   }
   if (space_.blocked(goal_)) target_ = space_.nearestFreePoint(goal_);
@@ -302,20 +306,34 @@ PlanStatus BugRun::runBug() {
       cutAtClosest();
       return PlanStatus::Trapped;
     }
-    Vec2 leave;
-    switch (follow(h, chooseDirection(h, nullptr), leave)) {
-      case Outcome::Reached: return finish();
-      case Outcome::Leave: break;  // the path ends at the leave point
-      case Outcome::Trapped: cutAtClosest(); return PlanStatus::Trapped;
-      case Outcome::Stopped: cutAtClosest(); return PlanStatus::Timeout;
-      case Outcome::Capped: cutAtClosest(); return PlanStatus::ApproximateSolution;
-    }
+    if (const auto status = conclude(follow(h, chooseDirection(h, nullptr)))) return *status;
   }
+}
+
+// The status a boundary-following phase ends the query with; none for Leave (the path then ends
+// at the leave point and motion to the goal resumes).
+std::optional<PlanStatus> BugRun::conclude(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::Leave:
+      return std::nullopt;
+    case Outcome::Reached:
+      return finish();
+    case Outcome::Trapped:
+      cutAtClosest();
+      return PlanStatus::Trapped;
+    case Outcome::Stopped:
+      cutAtClosest();
+      return PlanStatus::Timeout;
+    case Outcome::Capped:
+      break;
+  }
+  cutAtClosest();
+  return PlanStatus::ApproximateSolution;
 }
 
 // Boundary following of Bug0/1/2 from hit point `hit` (the path's last point) in direction `dir`,
 // edge by edge. On Leave the path ends at the leave point.
-BugRun::Outcome BugRun::follow(const BoundaryPoint& hit, int dir, Vec2& leave) {
+BugRun::Outcome BugRun::follow(const BoundaryPoint& hit, int dir) {
   Walker w = walkerAt(hit, dir);
   const double perimeter = space_.perimeter(w.ring);
   const double hitDist = (hit.point - target_).norm();
@@ -337,7 +355,6 @@ BugRun::Outcome BugRun::follow(const BoundaryPoint& hit, int dir, Vec2& leave) {
 
     // Bug0: leave at a vertex (not the hit point) when the direction to the goal is free.
     if (variant_ == Variant::Bug0 && !first && !space_.entersObstacle(boundaryPoint(w), target_ - p0)) {
-      leave = p0;
       return Outcome::Leave;
     }
     first = false;
@@ -400,10 +417,7 @@ BugRun::Outcome BugRun::follow(const BoundaryPoint& hit, int dir, Vec2& leave) {
       const Walker at = moved(w, eventS);
       append(event == Event::Loop ? hit.point : position(at));
       if (event == Event::Goal) return Outcome::Reached;
-      if (event == Event::MLine) {
-        leave = path_.back();
-        return Outcome::Leave;
-      }
+      if (event == Event::MLine) return Outcome::Leave;
       // The loop is closed: back at the hit point.
       if (variant_ != Variant::Bug1) return Outcome::Trapped;
       // Bug1: go to the closest point the shorter way round, then leave there if possible.
@@ -426,9 +440,7 @@ BugRun::Outcome BugRun::follow(const BoundaryPoint& hit, int dir, Vec2& leave) {
       const BoundaryPoint q = boundaryPoint(closest);
       append(q.point);
       if ((q.point - target_).norm() <= goalTol_) return Outcome::Reached;
-      if (space_.entersObstacle(q, target_ - q.point)) return Outcome::Trapped;
-      leave = q.point;
-      return Outcome::Leave;
+      return space_.entersObstacle(q, target_ - q.point) ? Outcome::Trapped : Outcome::Leave;
     }
 
     append(p1);
@@ -439,9 +451,9 @@ BugRun::Outcome BugRun::follow(const BoundaryPoint& hit, int dir, Vec2& leave) {
 
 // ---- TangentBug ----
 
-// The endpoints O_i of the boundary seen from x within the sensor range: boundary vertices visible
-// from x past which the line of sight continues into free space (the silhouette), and the visible
-// points where the boundary leaves the sensor's circle.
+// Candidates for the endpoints O_i of the boundary seen from x within the sensor range: boundary
+// vertices past which the line of sight from x continues into free space (the silhouette), and the
+// points where the boundary crosses the sensor's circle. The caller tests them for visibility.
 std::vector<BugRun::Endpoint> BugRun::endpoints(const Vec2& x) const {
   const double range = params_.sensorRange;
   std::vector<Endpoint> out;
@@ -454,7 +466,7 @@ std::vector<BugRun::Endpoint> BugRun::endpoints(const Vec2& x) const {
       v.edge = index;
       v.u = 0.0;
       v.point = p;
-      if (!space_.entersObstacle(v, p - x) && space_.segmentFree(x, p)) out.push_back({p, false});
+      if (!space_.entersObstacle(v, p - x)) out.push_back({p, false});
     }
     // |p + t e - x| = range
     const Vec2 e = q - p, f = p - x;
@@ -463,9 +475,7 @@ std::vector<BugRun::Endpoint> BugRun::endpoints(const Vec2& x) const {
     if (a == 0.0 || disc < 0.0) continue;
     const double sq = std::sqrt(disc);
     for (double t : {(-b - sq) / (2.0 * a), (-b + sq) / (2.0 * a)}) {
-      if (t < 0.0 || t > 1.0) continue;
-      const Vec2 point = p + t * e;
-      if (space_.segmentFree(x, point)) out.push_back({point, true});
+      if (t >= 0.0 && t <= 1.0) out.push_back({p + t * e, true});
     }
   }
   return out;
@@ -485,6 +495,8 @@ double BugRun::reach(const Vec2& y, int ring, Vec2& point) const {
       point = t;
     }
   }
+  // The closest point to the goal of each edge part within range, tested for visibility in order.
+  std::vector<std::pair<double, Vec2>> candidates;
   for (const auto& [rg, index] : space_.edgesNear(y, range)) {
     if (rg != ring) continue;
     const auto [p, q] = space_.edge(rg, index);
@@ -496,12 +508,17 @@ double BugRun::reach(const Vec2& y, int ring, Vec2& point) const {
     const double sq = std::sqrt(disc);
     const double t0 = std::max(0.0, (-b - sq) / (2.0 * a)), t1 = std::min(1.0, (-b + sq) / (2.0 * a));
     if (t0 > t1) continue;
-    const double tc = std::clamp((target_ - p).dot(e) / a, t0, t1);
-    const Vec2 cp = p + tc * e;
+    const Vec2 cp = p + std::clamp((target_ - p).dot(e) / a, t0, t1) * e;
     const double dc = (cp - target_).norm();
-    if (dc < best - tol_ && space_.segmentFree(y, cp)) {
+    if (dc < best - tol_) candidates.emplace_back(dc, cp);
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const auto& l, const auto& r) { return l.first < r.first; });
+  for (const auto& [dc, cp] : candidates) {
+    if (space_.segmentFree(y, cp)) {
       best = dc;
       point = cp;
+      break;
     }
   }
   return best;
@@ -509,7 +526,7 @@ double BugRun::reach(const Vec2& y, int ring, Vec2& point) const {
 
 PlanStatus BugRun::runTangent() {
   const double range = params_.sensorRange;
-  double hPrev = kInf;  // heuristic distance of the last motion towards an endpoint
+  double hPrev = kInf;      // heuristic distance of the last motion towards an endpoint
   Vec2 lastMove(0.0, 0.0);  // zero: none yet
   for (long steps = 0;; ++steps) {
     const Vec2 x = path_.back();
@@ -539,15 +556,21 @@ PlanStatus BugRun::runTangent() {
       hPrev = kInf;
       continue;
     }
-    // Blocked within range: the best endpoint of the visible boundary.
-    const std::vector<Endpoint> ends = endpoints(x);
+    // Blocked within range: the best endpoint of the visible boundary. Candidates are tested for
+    // visibility in order of the heuristic, so only the winner and those before it cost a query.
+    std::vector<Endpoint> ends = endpoints(x);
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t i = 0; i < ends.size(); ++i) {
+      order.emplace_back((ends[i].point - x).norm() + (ends[i].point - target_).norm(), i);
+    }
+    std::sort(order.begin(), order.end());
     const Endpoint* best = nullptr;
     double bestH = kInf;
-    for (const Endpoint& o : ends) {
-      const double h = (o.point - x).norm() + (o.point - target_).norm();
-      if (h < bestH) {
+    for (const auto& [h, i] : order) {
+      if (space_.segmentFree(x, ends[i].point)) {
+        best = &ends[i];
         bestH = h;
-        best = &o;
+        break;
       }
     }
     if (best && (best->point - target_).norm() < d - tol_ && bestH <= hPrev + tol_) {
@@ -570,15 +593,8 @@ PlanStatus BugRun::runTangent() {
       return PlanStatus::Trapped;
     }
     const Vec2 preferred = best ? Vec2(best->point - x) : lastMove;
-    Vec2 leave;
     const int dir = chooseDirection(h, preferred.norm() > 0.0 ? &preferred : nullptr);
-    switch (followTangent(h, dir, leave)) {
-      case Outcome::Reached: return finish();
-      case Outcome::Leave: break;
-      case Outcome::Trapped: cutAtClosest(); return PlanStatus::Trapped;
-      case Outcome::Stopped: cutAtClosest(); return PlanStatus::Timeout;
-      case Outcome::Capped: cutAtClosest(); return PlanStatus::ApproximateSolution;
-    }
+    if (const auto status = conclude(followTangent(h, dir))) return *status;
     hPrev = kInf;
     lastMove.setZero();
   }
@@ -586,7 +602,7 @@ PlanStatus BugRun::runTangent() {
 
 // TangentBug's boundary following from `hit` in direction `dir`. On Leave the path ends at the
 // point realising d_reach; on Reached at the goal (or at target_).
-BugRun::Outcome BugRun::followTangent(const BoundaryPoint& hit, int dir, Vec2& leave) {
+BugRun::Outcome BugRun::followTangent(const BoundaryPoint& hit, int dir) {
   const double range = params_.sensorRange;
   const double spacing = 0.25 * range;  // sensing points along long edges
   Walker w = walkerAt(hit, dir);
@@ -611,7 +627,6 @@ BugRun::Outcome BugRun::followTangent(const BoundaryPoint& hit, int dir, Vec2& l
     if (dReach < followed - tol_) {
       append(y);
       append(point);
-      leave = point;
       return true;
     }
     followed = std::min(followed, dReach);

@@ -24,10 +24,11 @@ using BgPolygon = bg::model::polygon<BgPoint, /*ClockWise=*/false, /*Closed=*/tr
 using BgMulti = bg::model::multi_polygon<BgPolygon>;
 using BgSegment = bg::model::segment<BgPoint>;
 using BgBox = bg::model::box<BgPoint>;
-using EdgeValue = std::pair<BgSegment, int>;  // segment, global edge id
+using EdgeValue = std::pair<BgBox, int>;  // bounding box of an edge, global edge id
 using EdgeTree = bgi::rtree<EdgeValue, bgi::rstar<16>>;
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // Margin added to the offset, relative to the coordinate scale. Boost 1.74's overlay (union,
 // difference) rescales coordinates to an integer grid for robustness, which moves the intersection
 // points it creates by up to about 5e-8 of the scale (measured); the margin is 20 times that. (Without
@@ -65,10 +66,18 @@ std::vector<Vec2> regularPolygon(int n, double rho) {
   for (int q = 0; q < 4; ++q) {
     for (const Vec2& v : first) {
       switch (q) {
-        case 0: out.emplace_back(v.x(), v.y()); break;
-        case 1: out.emplace_back(-v.y(), v.x()); break;
-        case 2: out.emplace_back(-v.x(), -v.y()); break;
-        default: out.emplace_back(v.y(), -v.x()); break;
+        case 0:
+          out.emplace_back(v.x(), v.y());
+          break;
+        case 1:
+          out.emplace_back(-v.y(), v.x());
+          break;
+        case 2:
+          out.emplace_back(-v.x(), -v.y());
+          break;
+        default:
+          out.emplace_back(v.y(), -v.x());
+          break;
       }
     }
   }
@@ -77,9 +86,8 @@ std::vector<Vec2> regularPolygon(int n, double rho) {
 
 // Convex hull (Andrew's monotone chain), counter-clockwise, without collinear points. O(m log m).
 std::vector<Vec2> convexHull(std::vector<Vec2> pts) {
-  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
+  std::sort(pts.begin(), pts.end(),
+            [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
   pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
   if (pts.size() < 3) return pts;
   std::vector<Vec2> hull(2 * pts.size());
@@ -197,8 +205,7 @@ struct FreeSpace::Impl {
   std::vector<bool> hole;
   std::vector<int> componentOfRing;
   std::vector<double> perimeters;
-  std::vector<BgPolygon> components;  // cleaned free components, for point location
-  std::vector<BgBox> componentBoxes;
+  int componentCount = 0;
   std::vector<CObstacle> cObstacles;
   std::vector<std::pair<int, int>> edgeIds;  // global id -> (ring, edge)
   EdgeTree tree;
@@ -213,22 +220,52 @@ struct FreeSpace::Impl {
   // counter-clockwise sweep from the outgoing edge to the reversed incoming edge (free on the left).
   bool inFreeCone(int ring, int index, const Vec2& dir) const {
     const Vec2& cur = vertex(ring, index);
-    const Vec2 out = vertex(ring, index + 1) - cur;
-    const Vec2 back = vertex(ring, index - 1) - cur;
-    auto ccwAngle = [&](const Vec2& v) {
-      double a = std::atan2(cross(out, v), out.dot(v));
-      if (a < 0.0) a += 2.0 * kPi;
-      return a;
-    };
-    const double angTol = kAngleTolerance * 10.0;
-    const double aDir = ccwAngle(dir);
-    return aDir <= ccwAngle(back) + angTol || aDir >= 2.0 * kPi - angTol;
+    const Vec2 out = (vertex(ring, index + 1) - cur).normalized();
+    const Vec2 back = (vertex(ring, index - 1) - cur).normalized();
+    const Vec2 d = dir.normalized();
+    constexpr double eps = kAngleTolerance * 10.0;
+    const double turn = cross(out, back);
+    if (std::abs(turn) <= eps && out.dot(back) < 0.0) return cross(out, d) >= -eps;  // straight on
+    if (turn > 0.0) return cross(out, d) >= -eps && cross(d, back) >= -eps;          // cone < 180 deg
+    return !(cross(back, d) > eps && cross(d, out) > eps);  // cone > 180 deg: not in the complement
   }
 
   // True when `dir` from the interior of edge `edge` of `ring` points to the edge's right.
   bool intoEdge(int ring, int edge, const Vec2& dir) const {
     const Vec2 e = vertex(ring, edge + 1) - vertex(ring, edge);
     return cross(e, dir) < -kAngleTolerance * e.norm() * dir.norm();
+  }
+
+  // The edges nearest to p: every edge whose distance to p is within `slack` of the smallest,
+  // with that distance, in ascending id order. Grows a k-nearest query on the edge boxes (whose
+  // distances never exceed the edges') until the k-th box is farther than the best edge + slack.
+  std::vector<std::pair<int, double>> nearestEdges(const Vec2& p, double slack) const {
+    std::vector<std::pair<int, double>> out;
+    const std::size_t total = edgeIds.size();
+    if (total == 0) return out;
+    const BgPoint q = toBg(p);
+    std::vector<EdgeValue> found;
+    for (std::size_t k = 8;; k *= 2) {
+      k = std::min(k, total);
+      found.clear();
+      tree.query(bgi::nearest(q, static_cast<unsigned>(k)), std::back_inserter(found));
+      double best = kInfinity, farthestBox = 0.0;
+      out.clear();
+      for (const EdgeValue& v : found) {
+        farthestBox = std::max(farthestBox, static_cast<double>(bg::distance(q, v.first)));
+        const auto [ring, index] = edgeIds[static_cast<std::size_t>(v.second)];
+        const double d = pointSegmentDistance(p, vertex(ring, index), vertex(ring, index + 1));
+        best = std::min(best, d);
+        out.emplace_back(v.second, d);
+      }
+      if (k == total || best + slack <= farthestBox) {
+        out.erase(
+            std::remove_if(out.begin(), out.end(), [&](const auto& e) { return e.second > best + slack; }),
+            out.end());
+        std::sort(out.begin(), out.end());
+        return out;
+      }
+    }
   }
 
   void build(const World& world, double r, int n);
@@ -254,7 +291,8 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
           using T = std::decay_t<decltype(s)>;
           if constexpr (std::is_same_v<T, Rect>) {
             validate(s);
-            pieces.push_back(convexSum({s.min, {s.max.x(), s.min.y()}, s.max, {s.min.x(), s.max.y()}}, kernel));
+            pieces.push_back(
+                convexSum({s.min, {s.max.x(), s.min.y()}, s.max, {s.min.x(), s.max.y()}}, kernel));
           } else if constexpr (std::is_same_v<T, Circle>) {
             validate(s);
             // As many segments as keep the lost band about as thin as at a corner of radius r.
@@ -262,6 +300,7 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
             const double ratio = std::sqrt(grown / std::max(inflation, 1e-12 * grown));
             const int m = roundSegments(static_cast<int>(std::ceil(segments * std::min(ratio, 4.0))));
             std::vector<Vec2> ring = regularPolygon(m, grown / std::cos(kPi / m));
+            band = std::max(band, grown / std::cos(kPi / m) - (s.radius + r));
             for (Vec2& v : ring) v += s.center;
             pieces.push_back(std::move(ring));
           } else {
@@ -275,9 +314,8 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
         shape);
   }
   // Neighbouring pieces meet early in the pairwise union when sorted along x.
-  std::stable_sort(pieces.begin(), pieces.end(), [](const auto& a, const auto& b) {
-    return a.front().x() < b.front().x();
-  });
+  std::stable_sort(pieces.begin(), pieces.end(),
+                   [](const auto& a, const auto& b) { return a.front().x() < b.front().x(); });
   std::vector<BgPolygon> bgPieces;
   for (const auto& p : pieces) {
     if (p.size() >= 3) bgPieces.push_back(toBgPolygon(p));
@@ -298,8 +336,7 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
 
   // Free space = shrunk bounds minus the union.
   BgMulti freeSpace;
-  if (bounds.min.x() <= bounds.max.x() && bounds.min.y() <= bounds.max.y() &&
-      bounds.min.x() < bounds.max.x() && bounds.min.y() < bounds.max.y()) {
+  if (bounds.min.x() < bounds.max.x() && bounds.min.y() < bounds.max.y()) {
     const BgPolygon box = toBgPolygon(
         {bounds.min, {bounds.max.x(), bounds.min.y()}, bounds.max, {bounds.min.x(), bounds.max.y()}});
     if (united.empty()) {
@@ -317,8 +354,7 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
     std::vector<Vec2> outer = cleanRing(poly.outer(), tol);
     if (outer.empty()) continue;
     if (signedArea(outer) < 0.0) std::reverse(outer.begin(), outer.end());
-    const int comp = static_cast<int>(components.size());
-    BgPolygon cleaned = toBgPolygon(outer);
+    const int comp = componentCount++;
     rings.push_back(std::move(outer));
     hole.push_back(false);
     componentOfRing.push_back(comp);
@@ -326,18 +362,10 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
       std::vector<Vec2> h = cleanRing(inner, tol);
       if (h.empty()) continue;
       if (signedArea(h) > 0.0) std::reverse(h.begin(), h.end());
-      BgPolygon::ring_type bgRing;
-      for (const Vec2& v : h) bgRing.push_back(toBg(v));
-      bgRing.push_back(toBg(h.front()));
-      cleaned.inners().push_back(std::move(bgRing));
       rings.push_back(std::move(h));
       hole.push_back(true);
       componentOfRing.push_back(comp);
     }
-    BgBox box;
-    bg::envelope(cleaned, box);
-    components.push_back(std::move(cleaned));
-    componentBoxes.push_back(box);
   }
 
   std::vector<EdgeValue> values;
@@ -348,7 +376,7 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
       const Vec2& a = ring[i];
       const Vec2& b = ring[(i + 1) % ring.size()];
       length += (b - a).norm();
-      values.emplace_back(BgSegment(toBg(a), toBg(b)), static_cast<int>(edgeIds.size()));
+      values.emplace_back(BgBox(toBg(a.cwiseMin(b)), toBg(a.cwiseMax(b))), static_cast<int>(edgeIds.size()));
       edgeIds.emplace_back(static_cast<int>(k), static_cast<int>(i));
     }
     perimeters.push_back(length);
@@ -359,7 +387,8 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
 FreeSpace::FreeSpace(const World& world, double robotRadius, int circleSegments)
     : impl_(std::make_unique<Impl>()) {
   if (!std::isfinite(robotRadius) || robotRadius < 0.0) {
-    throw GeometryError("free space: robot radius must be finite and >= 0, got " + std::to_string(robotRadius));
+    throw GeometryError("free space: robot radius must be finite and >= 0, got " +
+                        std::to_string(robotRadius));
   }
   validate(world.bounds);
   impl_->build(world, robotRadius, circleSegments);
@@ -376,7 +405,7 @@ const Rect& FreeSpace::bounds() const { return impl_->bounds; }
 const std::vector<std::vector<Vec2>>& FreeSpace::rings() const { return impl_->rings; }
 bool FreeSpace::isHole(int ring) const { return impl_->hole.at(static_cast<std::size_t>(ring)); }
 int FreeSpace::component(int ring) const { return impl_->componentOfRing.at(static_cast<std::size_t>(ring)); }
-int FreeSpace::componentCount() const { return static_cast<int>(impl_->components.size()); }
+int FreeSpace::componentCount() const { return impl_->componentCount; }
 double FreeSpace::perimeter(int ring) const { return impl_->perimeters.at(static_cast<std::size_t>(ring)); }
 const std::vector<CObstacle>& FreeSpace::cObstacles() const { return impl_->cObstacles; }
 
@@ -385,16 +414,30 @@ std::pair<Vec2, Vec2> FreeSpace::edge(int ring, int edge) const {
 }
 
 int FreeSpace::componentOf(const Vec2& p) const {
+  // The side of the nearest boundary feature decides: the open segment from p to its nearest
+  // boundary point crosses no boundary, so p is free iff it lies on the free side of that feature
+  // (left of an edge, or inside a vertex's free cone). Every feature at the nearest distance gives
+  // the same answer except at a vertex where a ring touches itself, hence "any says free".
+  const Impl& m = *impl_;
   if (!finite(p)) return -1;
-  const BgPoint q = toBg(p);
-  for (std::size_t i = 0; i < impl_->components.size(); ++i) {
-    if (bg::covered_by(q, impl_->componentBoxes[i]) && bg::covered_by(q, impl_->components[i])) {
-      return static_cast<int>(i);
+  for (const auto& [id, d] : m.nearestEdges(p, m.tol)) {
+    const auto [ring, index] = m.edgeIds[static_cast<std::size_t>(id)];
+    const Vec2& a = m.vertex(ring, index);
+    const Vec2& b = m.vertex(ring, index + 1);
+    const Vec2 e = b - a;
+    const Vec2 c = a + std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0) * e;
+    bool free;
+    if (d <= m.tol) {
+      free = true;  // on the boundary
+    } else if ((c - a).norm() <= m.tol) {
+      free = m.inFreeCone(ring, index, p - a);
+    } else if ((c - b).norm() <= m.tol) {
+      free = m.inFreeCone(ring, index + 1, p - b);
+    } else {
+      free = cross(e, p - a) >= 0.0;
     }
+    if (free) return m.componentOfRing[static_cast<std::size_t>(ring)];
   }
-  // On the boundary up to rounding (a point computed on an edge may lie a few ulps outside).
-  const BoundaryPoint b = nearestBoundaryPoint(p);
-  if (b.ring >= 0 && (b.point - p).norm() <= impl_->tol) return component(b.ring);
   return -1;
 }
 
@@ -509,17 +552,16 @@ BoundaryPoint FreeSpace::snap(const BoundaryPoint& at) const {
 
 BoundaryPoint FreeSpace::nearestBoundaryPoint(const Vec2& p) const {
   BoundaryPoint out;
-  if (impl_->tree.empty() || !finite(p)) return out;
-  std::vector<EdgeValue> found;
-  impl_->tree.query(bgi::nearest(toBg(p), 1), std::back_inserter(found));
-  const auto [ring, index] = impl_->edgeIds[static_cast<std::size_t>(found.front().second)];
+  if (!finite(p)) return out;
+  const auto nearest = impl_->nearestEdges(p, 0.0);
+  if (nearest.empty()) return out;
+  const auto [ring, index] = impl_->edgeIds[static_cast<std::size_t>(nearest.front().first)];
   const auto [a, b] = edge(ring, index);
   const Vec2 e = b - a;
-  const double u = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
   out.ring = ring;
   out.edge = index;
-  out.u = u;
-  out.point = a + u * e;
+  out.u = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+  out.point = a + out.u * e;
   return out;
 }
 

@@ -34,7 +34,8 @@ GenerationParams generationParams(const RbsoParams& p, const World& world) {
   GenerationParams g;
   g.pOne = p.pOne;
   g.pCenter = p.pCenter;
-  g.stepScale = p.stepScale > 0.0 ? p.stepScale : 0.5 * std::max(world.bounds.width(), world.bounds.height());
+  g.stepScale = p.stepScale > 0.0 ? p.stepScale
+                               : kDefaultStepScaleFactor * std::max(world.bounds.width(), world.bounds.height());
   g.slope = p.slope;
   g.redraws = p.redraws;
   return g;
@@ -57,7 +58,7 @@ ParamSet rbsoParamSet(RbsoParams& p) {
            "between: stop when the newest split's mean between-group distance exceeds m_d; "
            "within: split only groups whose mean internal distance exceeds m_d")
       .add("step_scale", p.stepScale, Interval::nonNegative(),
-           "noise standard deviation at xi = 1, units, >= 0; 0 = half the larger map side; "
+           "noise standard deviation at xi = 1, units, >= 0; 0 = 0.7 x the larger map side; "
            "larger explores more")
       .add("slope", p.slope, Interval::positive(),
            "slope of the logsig step-size schedule, iterations, > 0; larger decays more gently")

@@ -57,11 +57,12 @@ int lineCount(const std::string& s) {
 
 const fs::path kSource = RBSO_SOURCE_DIR;
 
-// Every malformed file under tests/data/bad names its expected "<line>: <key>: <what>" in its
-// first line ("# expect: ..."); the CLI must exit 2 with exactly one line "<file>:" + that.
-TEST(CliBadInput, EveryMalformedFileExitsTwoWithItsMessage) {
+// Every malformed file names its expected "<line>: <key>: <what>" in its first line
+// ("# expect: ..."); the CLI must exit 2 with exactly one line "<file>:" + that, and write nothing.
+int checkCorpus(const fs::path& folder, const std::string& verb) {
   int checked = 0;
-  for (const auto& entry : fs::directory_iterator(kSource / "tests/data/bad")) {
+  const fs::path out = scratch() / "corpus-out";
+  for (const auto& entry : fs::directory_iterator(folder)) {
     const std::string path = entry.path().string();
     std::ifstream in(path);
     std::string first;
@@ -69,7 +70,8 @@ TEST(CliBadInput, EveryMalformedFileExitsTwoWithItsMessage) {
     const std::string tag = "# expect: ";
     if (first.rfind(tag, 0) != 0) continue;  // the special files are checked below
     const std::string expected = first.substr(tag.size());
-    const Outcome o = runRbso("map validate '" + path + "'");
+    fs::remove_all(out);
+    const Outcome o = runRbso(verb + " '" + path + "' --out '" + out.string() + "'");
     EXPECT_EQ(o.code, 2) << path << "\n" << o.err;
     EXPECT_EQ(lineCount(o.err), 1) << path << "\n" << o.err;
     // "<line>: <key>: " must match exactly; the rest is a part of the message.
@@ -77,9 +79,31 @@ TEST(CliBadInput, EveryMalformedFileExitsTwoWithItsMessage) {
     const std::string prefix = path + ":" + expected.substr(0, keyEnd);
     EXPECT_EQ(o.err.rfind(prefix, 0), 0u) << "expected: " << prefix << "\n   got: " << o.err;
     EXPECT_NE(o.err.find(expected.substr(keyEnd)), std::string::npos) << o.err;
+    EXPECT_FALSE(fs::exists(out / "results.json")) << path;
     ++checked;
   }
-  EXPECT_GE(checked, 20);
+  return checked;
+}
+
+TEST(CliBadInput, EveryMalformedMapExitsTwoWithItsMessage) {
+  EXPECT_GE(checkCorpus(kSource / "tests/data/bad", "map render"), 20);
+}
+
+TEST(CliBadInput, EveryMalformedMapOrScenarioFailsRunToo) {
+  EXPECT_GE(checkCorpus(kSource / "tests/data/bad", "run"), 20);
+}
+
+TEST(CliBadInput, EveryBadRunScenarioExitsTwoWithItsMessage) {
+  EXPECT_GE(checkCorpus(kSource / "tests/data/bad-run", "run"), 15);
+}
+
+TEST(CliBadInput, BadSetOverridesExitTwo) {
+  const std::string paper = (kSource / "maps/paper.yaml").string();
+  for (const char* set : {"strategy.p_one=2", "swarm.speed=fast", "nosuch.key=1", "planner.name=nope", "p_one"}) {
+    const Outcome o = runRbso("run '" + paper + "' --set " + set + " --out '" + (scratch() / "x").string() + "'");
+    EXPECT_EQ(o.code, 2) << set;
+    EXPECT_EQ(lineCount(o.err), 1) << o.err;
+  }
 }
 
 TEST(CliBadInput, EmptyBinaryMissingAndDirectoryAreRefusedAtLineZero) {

@@ -99,7 +99,8 @@ class ExactChecker : public CollisionChecker {
 
 // The independent check of a planned path: every segment keeps the disc at least r - 1e-9 from
 // every obstacle (exact core geometry) and inside the bounds (both ends, the bounds being convex).
-inline bool pathClear(const World& world, const std::vector<Vec2>& path, double r, std::string* why = nullptr) {
+inline bool pathClear(const World& world, const std::vector<Vec2>& path, double r,
+                      std::string* why = nullptr) {
   const double tol = 1e-9;
   auto inside = [&](const Vec2& p) {
     const Rect& b = world.bounds;
@@ -116,8 +117,8 @@ inline bool pathClear(const World& world, const std::vector<Vec2>& path, double 
       const double d = segmentDistance(world.obstacles[k], path[i - 1], path[i]);
       if (d < r - tol) {
         if (why) {
-          *why = "segment " + std::to_string(i - 1) + " comes " + std::to_string(r - d) + " too close to obstacle " +
-                 std::to_string(k);
+          *why = "segment " + std::to_string(i - 1) + " comes " + std::to_string(r - d) +
+                 " too close to obstacle " + std::to_string(k);
         }
         return false;
       }

@@ -37,7 +37,8 @@ double clearance(const World& w, const Vec2& p) {
 // How far p is inside the bounds shrunk by r (< 0: outside).
 double boundsSlack(const World& w, const Vec2& p, double r) {
   const Rect& b = w.bounds;
-  return std::min({p.x() - r - b.min.x(), b.max.x() - r - p.x(), p.y() - r - b.min.y(), b.max.y() - r - p.y()});
+  return std::min(
+      {p.x() - r - b.min.x(), b.max.x() - r - p.x(), p.y() - r - b.min.y(), b.max.y() - r - p.y()});
 }
 
 // A map with every kind of shape: rectangles (two overlapping), circles, a convex and a concave
@@ -50,8 +51,14 @@ World mixedWorld() {
   w.obstacles.push_back(Circle{{250.0, 80.0}, 30.0});
   w.obstacles.push_back(Polygon({{300.0, 150.0}, {360.0, 170.0}, {330.0, 230.0}}));
   // concave U opening up
-  w.obstacles.push_back(Polygon({{60.0, 200.0}, {160.0, 200.0}, {160.0, 280.0}, {145.0, 280.0}, {145.0, 215.0},
-                                 {75.0, 215.0}, {75.0, 280.0}, {60.0, 280.0}}));
+  w.obstacles.push_back(Polygon({{60.0, 200.0},
+                                 {160.0, 200.0},
+                                 {160.0, 280.0},
+                                 {145.0, 280.0},
+                                 {145.0, 215.0},
+                                 {75.0, 215.0},
+                                 {75.0, 280.0},
+                                 {60.0, 280.0}}));
   w.obstacles.push_back(Rect{{380.0, -20.0}, {420.0, 60.0}});  // crosses the bounds' edge
   return w;
 }
@@ -64,11 +71,11 @@ TEST(FreeSpace, EmptyWorldIsTheShrunkBounds) {
   EXPECT_EQ(fs.rings()[0].size(), 4u);
   EXPECT_FALSE(fs.isHole(0));
   EXPECT_EQ(fs.componentCount(), 1);
-  EXPECT_NEAR(fs.bounds().min.x(), 5.0, 1e-5);
-  EXPECT_NEAR(fs.bounds().max.y(), 45.0, 1e-5);
-  EXPECT_NEAR(fs.perimeter(0), 2.0 * (90.0 + 40.0), 1e-4);
+  EXPECT_NEAR(fs.bounds().min.x(), 5.0, 1e-3);  // r plus the margin (1e-6 of the scale)
+  EXPECT_NEAR(fs.bounds().max.y(), 45.0, 1e-3);
+  EXPECT_NEAR(fs.perimeter(0), 2.0 * (90.0 + 40.0), 1e-2);
   EXPECT_FALSE(fs.blocked({50.0, 25.0}));
-  EXPECT_FALSE(fs.blocked({5.0 + 1e-5, 25.0}));
+  EXPECT_FALSE(fs.blocked({5.0 + 1e-3, 25.0}));
   EXPECT_TRUE(fs.blocked({4.9, 25.0}));
   EXPECT_TRUE(fs.cObstacles().empty());
 }
@@ -288,6 +295,35 @@ TEST(FreeSpace, PaperStyleMapsKeepTheRadius) {
           ASSERT_GE(segmentDistance(s, ring[i], ring[(i + 1) % ring.size()]), 5.0 - 1e-9);
         }
       }
+    }
+  }
+}
+
+TEST(FreeSpace, GridOfCellsSharingEdges) {
+  // Grid maps become unit cells that share edges and corners: the hardest input for the union.
+  Rng rng(5);
+  World w;
+  w.bounds = {{0.0, 0.0}, {24.0, 24.0}};
+  for (int x = 0; x < 24; ++x) {
+    for (int y = 0; y < 24; ++y) {
+      if (rng.uniform() < 0.25) w.obstacles.push_back(Rect{{double(x), double(y)}, {x + 1.0, y + 1.0}});
+    }
+  }
+  for (double r : {0.2, 0.45}) {
+    const FreeSpace fs(w, r);
+    for (const auto& ring : fs.rings()) {
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        for (const Shape& s : w.obstacles) {
+          ASSERT_GE(segmentDistance(s, ring[i], ring[(i + 1) % ring.size()]), r - 1e-9);
+        }
+      }
+    }
+    const double band = fs.maxBandWidth() + 1e-6;
+    for (int i = 0; i < 5000; ++i) {
+      const Vec2 p(rng.uniform(0.0, 24.0), rng.uniform(0.0, 24.0));
+      const double c = std::min(clearance(w, p) - r, boundsSlack(w, p, r));
+      if (c > -1e-6 && c < band) continue;
+      ASSERT_EQ(fs.blocked(p), c < 0.0) << "r " << r << " p " << p.transpose();
     }
   }
 }

@@ -175,7 +175,7 @@ TEST(RbsoStrategy, ResolvesDefaults) {
   w.bounds.max.y() = 600;
   const ExactChecker checker(w);
   const RbsoStrategy s(context(checker));
-  EXPECT_EQ(s.generator().params().stepScale, 500.0);  // half the larger side
+  EXPECT_DOUBLE_EQ(s.generator().params().stepScale, 700.0);  // 0.7 x the larger side (1000)
   EXPECT_EQ(s.settings().pOne, 0.4);
   EXPECT_EQ(s.settings().pCenter, 0.8);
   // m_g = N / 4, at least 2 (m_d large so that only m_g stops the split loop).

@@ -9,6 +9,7 @@
 #include "rbso/core/world.hpp"
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,13 @@ struct Scenario {
   ComponentConfig strategy{"rbso", {}, {}};
   ComponentConfig planner{"bug", {}, {}};
   ComponentConfig allocation{"hungarian", {}, {}};  ///< `name` is the key `solver`
+  /// Where each dotted key was set (the last setting wins), for messages about it.
+  std::map<std::string, SourceLocation> sources;
+  /// Where `key` was set; the file as a whole (line 0) when it has its default.
+  SourceLocation where(const std::string& key) const {
+    auto it = sources.find(key);
+    return it != sources.end() ? it->second : SourceLocation{file, 0};
+  }
 };
 
 /// Reads a scenario file. Its map is a file relative to the scenario's folder (`map: x.yaml`) or

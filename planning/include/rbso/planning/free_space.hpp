@@ -33,8 +33,8 @@ namespace rbso {
 /// A point on the free-space boundary: on edge `edge` of ring `ring`, the edge running from vertex
 /// `edge` to vertex `edge + 1` (cyclically), at parameter `u` in [0, 1] along it.
 struct BoundaryPoint {
-  int ring = -1;  ///< index into FreeSpace::rings(); -1 for "no boundary"
-  int edge = -1;  ///< edge index within the ring
+  int ring = -1;   ///< index into FreeSpace::rings(); -1 for "no boundary"
+  int edge = -1;   ///< edge index within the ring
   double u = 0.0;  ///< 0 at the edge's first vertex, 1 at its second
   Vec2 point{0.0, 0.0};
 };
@@ -104,7 +104,7 @@ class FreeSpace {
   const std::vector<CObstacle>& cObstacles() const;
 
   /// True when p is strictly inside a C-obstacle or outside the shrunk bounds; the boundary counts
-  /// as free. O(V) for V boundary vertices of the component tested.
+  /// as free (up to tolerance()). Decided by the side of the nearest boundary feature: O(log E).
   bool blocked(const Vec2& p) const;
   /// The connected free component containing p, or -1 when p is blocked.
   int componentOf(const Vec2& p) const;
@@ -127,8 +127,8 @@ class FreeSpace {
   /// p itself when it is free; otherwise its projection onto the nearest boundary point, which is
   /// free (goal repair). Returns p unchanged when there is no free space at all.
   Vec2 nearestFreePoint(const Vec2& p) const;
-  /// The edges (ring, edge) whose segment meets the axis-aligned box [c - radius, c + radius]
-  /// (a superset of those meeting the disc), in a deterministic order. O(log E + k).
+  /// The edges (ring, edge) whose bounding box meets the axis-aligned box [c - radius, c + radius]
+  /// (a superset of those meeting the disc), in ascending order. O(log E + k).
   std::vector<std::pair<int, int>> edgesNear(const Vec2& c, double radius) const;
   /// The same boundary point with u snapped to 0 or 1 (and `edge` moved accordingly) when the point
   /// is within tolerance() of a vertex; vertex points are reported as (edge = vertex, u = 0).

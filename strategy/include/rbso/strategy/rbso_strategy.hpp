@@ -18,6 +18,9 @@
 namespace rbso {
 
 /// The parameters of the RBSO strategy; YAML / --set keys under `strategy.` in snake_case.
+/// Default step_scale as a fraction of the larger map side (see RbsoParams::stepScale).
+constexpr double kDefaultStepScaleFactor = 0.7;
+
 struct RbsoParams {
   /// p_one: probability of a one-group base, [0, 1].
   double pOne = 0.4;
@@ -31,8 +34,10 @@ struct RbsoParams {
   std::string grouping = "diana";
   /// stop_rule: between | within (SPEC §4).
   std::string stopRule = "between";
-  /// step_scale: noise standard deviation at xi = 1, units, >= 0; 0 means half the larger map side.
-  /// Larger explores more (SPEC §5 calibration: 500 on the paper map).
+  /// step_scale: noise standard deviation at xi = 1, units, >= 0; 0 means kDefaultStepScaleFactor
+  /// times the larger map side. Larger explores more. SPEC §5 suggests 0.5; with robot-robot
+  /// conflicts and Bug2 paths the paper scenario found all targets in 85 of 100 seeds at 0.5 and
+  /// in 99 of 100 at 0.7 (scripts/paper_reproduction.py), so the default is 0.7.
   double stepScale = 0;
   /// slope: the logsig's slope, iterations, > 0; larger decays the step size more gently.
   double slope = 20;

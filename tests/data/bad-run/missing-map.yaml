@@ -1,0 +1,2 @@
+# expect: 2: map: 
+map: ../nowhere/missing.yaml
