@@ -31,9 +31,22 @@ std::string renderSnapshotSvg(const World& world, const RunRecord& record, int r
   SvgCanvas canvas = worldCanvas(world, "T = " + std::to_string(step));
   const std::string thin = svgLength(canvas, 1.0);
   for (int i = 0; i < robots && recorded > 0; ++i) {
+    // Robots drive straight segments: keep only the points where the heading changes (or the robot
+    // starts or stops), which draws the same lines with a fraction of the points.
     std::vector<Vec2> path;
-    // Every step is drawn; consecutive collinear points cost nothing visible.
-    for (int s = 0; s <= step; ++s) path.push_back(record.trajectory[static_cast<std::size_t>(s) * robots + i]);
+    for (int s = 0; s <= step; ++s) {
+      const Vec2& p = record.trajectory[static_cast<std::size_t>(s) * robots + i];
+      if (path.size() >= 2) {
+        const Vec2 a = path[path.size() - 1] - path[path.size() - 2];
+        const Vec2 b = p - path.back();
+        const bool straightOn = std::abs(a.x() * b.y() - a.y() * b.x()) <= 1e-9 * a.norm() * b.norm() &&
+                                a.dot(b) > 0.0;
+        if (straightOn) path.back() = p;
+        else if (b.squaredNorm() > 0.0) path.push_back(p);
+        continue;
+      }
+      if (path.empty() || p != path.back()) path.push_back(p);
+    }
     canvas.polyline(path, std::string("fill:none;stroke-opacity:0.8;stroke:") + pathColour(i) + ";stroke-width:" + thin);
   }
   const double markR = std::max(robotRadius, 2.0 * canvas.unitsPerPixel());
