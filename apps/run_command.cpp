@@ -70,7 +70,7 @@ int run(const RunArgs& args) {
   for (const std::string& s : args.sets) overrides.push_back(parseAssignment(s, cli));
   if (!args.planner.empty()) overrides.push_back({"planner.name", args.planner, {"--planner", 0}});
   if (args.seed) overrides.push_back({"seed", std::to_string(*args.seed), {"--seed", 0}});
-  Scenario scenario = loadScenario(args.scenario, overrides);
+  Scenario scenario = loadScenarioOrMap(args.scenario, overrides);
   MissionSetup setup(std::move(scenario));
   const Scenario& sc = setup.scenario();
 
@@ -153,7 +153,7 @@ int run(const RunArgs& args) {
 void addRunCommand(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Run one RBSO mission of a scenario");
-  cmd->add_option("SCENARIO", args->scenario, "scenario file (YAML)")->required();
+  cmd->add_option("SCENARIO", args->scenario, "scenario file, or a map file (run with the default scenario)")->required();
   cmd->add_option("--planner", args->planner, "planner name (overrides planner.name)");
   cmd->add_option("--seed", args->seed, "random seed (overrides seed)");
   cmd->add_option("--set", args->sets, "override a setting, e.g. --set strategy.p_one=0.3 (repeatable)");

@@ -84,9 +84,11 @@ void bindComponent(ComponentConfig& c, const ParamEntries& entries, const std::s
 
 }  // namespace
 
-Scenario parseScenario(const std::string& yamlText, const std::string& file,
-                       const std::vector<ParamEntry>& overrides) {
-  const YAML::Node root = detail::parseDocument<E>(yamlText, file);
+namespace {
+
+// The scenario under `root`; `presetWorld` (a map file given instead of a scenario) replaces `map:`.
+Scenario parseScenarioNode(const YAML::Node& root, const std::string& file, const std::vector<ParamEntry>& overrides,
+                           const World* presetWorld) {
   detail::checkKeys<E>(root, file, "", kTopKeys);
   Scenario sc;
   sc.file = file;
@@ -109,6 +111,11 @@ Scenario parseScenario(const std::string& yamlText, const std::string& file,
     } else {
       detail::raise<E>(file, m, "map", "expected a map file name or an embedded map");
     }
+    mapListsTargets = !sc.world.targets.empty();
+  }
+  if (presetWorld) {
+    sc.world = *presetWorld;
+    sc.mapFile = file;
     mapListsTargets = !sc.world.targets.empty();
   }
 
@@ -197,8 +204,21 @@ Scenario parseScenario(const std::string& yamlText, const std::string& file,
   return sc;
 }
 
+}  // namespace
+
+Scenario parseScenario(const std::string& yamlText, const std::string& file,
+                       const std::vector<ParamEntry>& overrides) {
+  return parseScenarioNode(detail::parseDocument<E>(yamlText, file), file, overrides, nullptr);
+}
+
 Scenario loadScenario(const std::string& path, const std::vector<ParamEntry>& overrides) {
   return parseScenario(readTextFile(path, "scenario", false), path, overrides);
+}
+
+Scenario loadScenarioOrMap(const std::string& path, const std::vector<ParamEntry>& overrides) {
+  if (looksLikeScenario(path)) return loadScenario(path, overrides);
+  const World world = loadMap(path);  // names the map file in its errors
+  return parseScenarioNode(YAML::Node(YAML::NodeType::Map), path, overrides, &world);
 }
 
 std::vector<std::pair<std::string, std::string>> resolvedSettings(const Scenario& scenario) {

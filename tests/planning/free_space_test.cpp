@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 #include <vector>
 
 namespace rbso {
@@ -297,6 +298,29 @@ TEST(FreeSpace, PaperStyleMapsKeepTheRadius) {
       }
     }
   }
+}
+
+TEST(FreeSpace, ConcurrentQueriesAgree) {
+  const FreeSpace fs(mixedWorld(), 5.0);
+  std::vector<Vec2> points;
+  Rng rng(17);
+  for (int i = 0; i < 400; ++i) points.emplace_back(rng.uniform(0.0, 400.0), rng.uniform(0.0, 300.0));
+  auto run = [&](std::vector<double>& out) {
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+      const auto hit = fs.firstEntry(points[i], points[i + 1]);
+      out.push_back(hit ? hit->t : -1.0);
+      out.push_back(fs.blocked(points[i]) ? 1.0 : 0.0);
+      out.push_back(fs.nearestFreePoint(points[i]).x());
+    }
+  };
+  std::vector<double> alone, a, b;
+  run(alone);
+  std::thread ta([&] { run(a); });
+  std::thread tb([&] { run(b); });
+  ta.join();
+  tb.join();
+  EXPECT_EQ(a, alone);
+  EXPECT_EQ(b, alone);
 }
 
 TEST(FreeSpace, GridOfCellsSharingEdges) {

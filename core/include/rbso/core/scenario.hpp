@@ -82,6 +82,10 @@ struct Scenario {
 /// obstacles or outside the bounds.
 Scenario loadScenario(const std::string& path, const std::vector<ParamEntry>& overrides = {});
 
+/// A scenario file, or a map file run with the default scenario (the paper's settings) on it.
+/// @throws as loadScenario() or loadMap().
+Scenario loadScenarioOrMap(const std::string& path, const std::vector<ParamEntry>& overrides = {});
+
 /// Parses scenario YAML text; `file` names it in messages and anchors a relative map path.
 Scenario parseScenario(const std::string& yamlText, const std::string& file,
                        const std::vector<ParamEntry>& overrides = {});
