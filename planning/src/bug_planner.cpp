@@ -377,19 +377,21 @@ BugRun::Outcome BugRun::follow(const BoundaryPoint& hit, int dir) {
       // the goal free there.
       const Vec2 e = p1 - p0;
       const double denom = e.x() * mDir.y() - e.y() * mDir.x();
-      std::vector<double> candidates;
+      double candidates[2];
+      int count = 0;
       if (std::abs(denom) > 1e-12 * e.norm() * mDir.norm()) {
         const Vec2 w0 = mA - p0;
         const double s = (w0.x() * mDir.y() - w0.y() * mDir.x()) / denom;  // along the piece
         const double t = (w0.x() * e.y() - w0.y() * e.x()) / denom;        // along the m-line
         if (s >= -tol_ / len && s <= 1.0 + tol_ / len && t >= -1e-12 && t <= 1.0 + 1e-12) {
-          candidates.push_back(std::clamp(s, 0.0, 1.0) * len);
+          candidates[count++] = std::clamp(s, 0.0, 1.0) * len;
         }
       } else if (std::abs((p0 - mA).x() * mDir.y() - (p0 - mA).y() * mDir.x()) <= tol_ * mDir.norm()) {
-        candidates.push_back(0.0);  // the piece runs along the m-line: try its ends
-        candidates.push_back(len);
+        candidates[count++] = 0.0;  // the piece runs along the m-line: try its ends
+        candidates[count++] = len;
       }
-      for (double s : candidates) {
+      for (int k = 0; k < count; ++k) {
+        const double s = candidates[k];
         if (s >= eventS) continue;
         const Vec2 q = p0 + (s / len) * (p1 - p0);
         if ((q - target_).norm() >= hitDist - tol_) continue;
@@ -429,10 +431,7 @@ BugRun::Outcome BugRun::follow(const BoundaryPoint& hit, int dir) {
         if (capped()) return Outcome::Capped;
         const Vec2 a = position(v);
         const double l = (pieceEnd(v) - a).norm();
-        if (l >= toGo) {
-          v = moved(v, toGo);
-          break;
-        }
+        if (l >= toGo) break;  // the closest point lies on this piece
         append(pieceEnd(v));
         toGo -= l;
         advance(v);

@@ -11,4 +11,4 @@ run(${CMAKE_COMMAND} --install "${BINARY_DIR}" --prefix "${WORK_DIR}/prefix")
 run(${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/consumer" -B "${WORK_DIR}/build"
     -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/build" -j2)
-run("${WORK_DIR}/build/rbso_consumer" "${SOURCE_DIR}/maps/paper-map.yaml")
+run("${WORK_DIR}/build/rbso_consumer" "${SOURCE_DIR}/maps/paper-map.yaml" "${SOURCE_DIR}/maps/paper.yaml")

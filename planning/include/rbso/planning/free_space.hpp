@@ -9,14 +9,17 @@
 /// an obstacle is grown by the regular n-gon whose edges are tangent to the disc (vertices at
 /// r / cos(pi / n)), so every point of the free space, boundary included, is at distance >= r from
 /// every obstacle and a robot centred anywhere on it never penetrates one. Straight sides (those of
-/// rectangles, since n is a multiple of 4) are offset by exactly r, plus a tiny margin (1e-6 of the
-/// map's coordinate scale) that absorbs rounding. The price is a thin band around rounded corners,
-/// at most r (1 / cos(pi / n) - 1) + margin wide, that is free for the robot but blocked here.
+/// rectangles, since n is a multiple of 4) are offset by exactly r plus a margin of 1e-6 of the
+/// map's coordinate scale (1e-3 on a 1000-unit map), which absorbs the rounding of Boost's overlay
+/// (it snaps the intersection points it creates to a grid, about 5e-8 of the scale). The price is a
+/// thin band, at most r (1 / cos(pi / n) - 1) + margin wide round corners (maxBandWidth()), that is
+/// free for the robot but blocked here; planners bridge it with their exact collision checker.
 ///
 /// Construction: convex shapes are summed with the n-gon as the hull of the vertex sums; simple
 /// non-convex polygons are triangulated first (the sum of a union is the union of the sums); the
 /// pieces are united pairwise (divide and conquer) with Boost.Geometry and subtracted from the
-/// shrunk bounds. Queries use a Boost.Geometry R-tree over the boundary edges.
+/// shrunk bounds. Queries use a Boost.Geometry R-tree over the boxes of the boundary edges and exact
+/// double arithmetic on the edges, with a length tolerance of 1e-10 of the scale (tolerance()).
 ///
 /// Thread safety: immutable after construction; every const query may run concurrently.
 
