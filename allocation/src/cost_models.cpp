@@ -42,11 +42,16 @@ CostTable PathLengthCostModel::costs(const std::vector<Vec2>& starts, const std:
   table.plans.resize(static_cast<std::size_t>(rows) * cols);
   const StopCondition noLimit;
   for (int r = 0; r < rows; ++r) {
+    // One row per call: roadmap and graph planners answer it with one search (Planner::planMany).
+    const auto begin = std::chrono::steady_clock::now();
+    std::vector<PlanResult> row = planner_->planMany({starts[r], starts[r], robotRadius}, goals, noLimit);
+    table.planningTime += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    if (static_cast<int>(row.size()) != cols) {
+      throw Error("path_length cost model: the planner answered " + std::to_string(row.size()) + " of " +
+                  std::to_string(cols) + " goals");
+    }
     for (int c = 0; c < cols; ++c) {
-      const PlanRequest request{starts[r], goals[c], robotRadius};
-      const auto begin = std::chrono::steady_clock::now();
-      PlanResult result = planner_->plan(request, noLimit);
-      table.planningTime += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+      PlanResult& result = row[static_cast<std::size_t>(c)];
       ++table.queries;
       double cost = 0.0;
       if (result.solved()) {

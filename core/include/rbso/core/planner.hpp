@@ -80,6 +80,19 @@ class Planner {
 
   /// Plans one query. Never throws for unreachable or invalid queries: those are statuses.
   virtual PlanResult plan(const PlanRequest& request, const StopCondition& stop) = 0;
+
+  /// Plans from one start to every goal (one row of a cost matrix). The default asks plan() once
+  /// per goal; planners that can do better override it (a roadmap or visibility graph answers a
+  /// whole row with one graph search; single-query planners may plan the goals in parallel).
+  /// Results must not depend on how the row is computed (thread count included).
+  /// @param request start and robot radius; its goal is ignored.
+  virtual std::vector<PlanResult> planMany(const PlanRequest& request, const std::vector<Vec2>& goals,
+                                           const StopCondition& stop) {
+    std::vector<PlanResult> results;
+    results.reserve(goals.size());
+    for (const Vec2& goal : goals) results.push_back(plan({request.start, goal, request.robotRadius}, stop));
+    return results;
+  }
   virtual PlannerCaps caps() const = 0;
   /// The planner's parameters with their current values (for listings and results).
   virtual std::vector<ParamInfo> params() const = 0;
