@@ -457,7 +457,7 @@ TEST(CollisionWorld, MatchesExactGeometryOnShippedMaps) {
         std::cout << "[ skip    ] " << entry.path().filename() << ": a scenario, not a map\n";
         continue;
       }
-      compareWithExact(world, kQueries / 4, 16 + maps);
+      compareWithExact(world, kQueries, 16 + maps);
       ++maps;
     }
   }
