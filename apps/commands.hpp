@@ -11,6 +11,9 @@ namespace rbso::cli {
 /// Registers `rbso map info|validate|render`.
 void addMapCommands(CLI::App& app);
 
+/// Registers `rbso plan` and `rbso planners`.
+void addPlanCommands(CLI::App& app);
+
 /// Registers `rbso run`.
 void addRunCommand(CLI::App& app);
 

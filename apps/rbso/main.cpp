@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("rbso ") + RBSO_VERSION);
   app.require_subcommand(1);
   rbso::cli::addRunCommand(app);
+  rbso::cli::addPlanCommands(app);
   rbso::cli::addMapCommands(app);
   try {
     try {
