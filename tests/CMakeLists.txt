@@ -29,14 +29,22 @@ target_compile_definitions(rbso_integration_tests PRIVATE ${RBSO_TEST_DEFINITION
 add_dependencies(rbso_integration_tests rbso)
 gtest_discover_tests(rbso_integration_tests PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
 
-# The installed package works from an outside project: install into a temporary prefix, then
-# configure, build and run tests/consumer against it.
-add_test(NAME InstalledPackage.ConsumerBuildsAndRuns
-         COMMAND ${CMAKE_COMMAND}
-                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
-set_tests_properties(InstalledPackage.ConsumerBuildsAndRuns PROPERTIES LABELS integration TIMEOUT 900)
+# The installed package works from outside projects: install into a temporary prefix, then
+# configure, build and run tests/consumer and examples/custom_planner against it.
+function(rbso_add_outside_project_test name project exe)
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND}
+                   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${name}-work -DPROJECT=${project} -DEXE=${exe}
+                   "-DARGS=${ARGN}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 900 RESOURCE_LOCK install)
+endfunction()
+rbso_add_outside_project_test(InstalledPackage.ConsumerBuildsAndRuns ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                              rbso_consumer ${PROJECT_SOURCE_DIR}/maps/paper-map.yaml ${PROJECT_SOURCE_DIR}/maps/paper.yaml)
+rbso_add_outside_project_test(InstalledPackage.CustomPlannerExampleRunsAMission
+                              ${PROJECT_SOURCE_DIR}/examples/custom_planner custom_planner
+                              ${PROJECT_SOURCE_DIR}/maps/paper.yaml)
 
 # The paper scenario over seeds 1-100 through the CLI, checked from its output files.
 add_executable(rbso_paper_tests apps/paper_runs_test.cpp)

@@ -1,4 +1,6 @@
-# Installs the built rbso into a temporary prefix, builds tests/consumer against it and runs it.
+# Installs the built rbso into a temporary prefix, builds an outside project against it and runs it.
+# -DSOURCE_DIR -DBINARY_DIR -DWORK_DIR -DPROJECT=<folder of the outside project> -DEXE=<its program>
+# -DARGS=<;-separated arguments>
 file(REMOVE_RECURSE "${WORK_DIR}")
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -8,7 +10,7 @@ function(run)
   message(STATUS "${out}")
 endfunction()
 run(${CMAKE_COMMAND} --install "${BINARY_DIR}" --prefix "${WORK_DIR}/prefix")
-run(${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/consumer" -B "${WORK_DIR}/build"
-    -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} -S "${PROJECT}" -B "${WORK_DIR}/build" -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
+    -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/build" -j2)
-run("${WORK_DIR}/build/rbso_consumer" "${SOURCE_DIR}/maps/paper-map.yaml" "${SOURCE_DIR}/maps/paper.yaml")
+run("${WORK_DIR}/build/${EXE}" ${ARGS})
