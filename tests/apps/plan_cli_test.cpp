@@ -1,0 +1,147 @@
+// `rbso plan`, `rbso planners` and `rbso run --planner` for every registered planner, as a user runs them.
+
+#include "rbso/core/geometry.hpp"
+#include "rbso/core/map_io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct Outcome {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch() {
+  const fs::path dir = fs::temp_directory_path() / ("rbso_plan_cli_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+Outcome rbsoCli(const std::string& args) {
+  const fs::path out = scratch() / "out.txt", err = scratch() / "err.txt";
+  const std::string cmd = std::string("'") + RBSO_BINARY + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128, slurp(out), slurp(err)};
+}
+
+const std::string kMap = std::string(RBSO_SOURCE_DIR) + "/maps/paper-map.yaml";
+
+std::vector<std::string> plannerNames() {
+  const Outcome o = rbsoCli("planners --json");
+  EXPECT_EQ(o.code, 0) << o.err;
+  std::vector<std::string> names;
+  for (const json& p : json::parse(o.out)) names.push_back(p["name"]);
+  return names;
+}
+
+TEST(PlanCli, JsonPathJoinsStartAndGoalAndIsCollisionFree) {
+  const Outcome o = rbsoCli("plan --map '" + kMap + "' --start 20,20 --goal 980,980 --radius 5 --json");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const json j = json::parse(o.out);
+  ASSERT_TRUE(j["solved"].get<bool>());
+  EXPECT_EQ(j["status"], "exact_solution");
+  const json& path = j["path"];
+  ASSERT_GE(path.size(), 2u);
+  EXPECT_EQ(path.front(), json::array({20.0, 20.0}));
+  EXPECT_EQ(path.back(), json::array({980.0, 980.0}));
+  const rbso::World world = rbso::loadMap(kMap);
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const rbso::Vec2 a(path[i - 1][0], path[i - 1][1]), b(path[i][0], path[i][1]);
+    length += (b - a).norm();
+    for (const rbso::Shape& s : world.obstacles) EXPECT_GE(rbso::segmentDistance(s, a, b), 5.0 - 1e-9) << i;
+  }
+  EXPECT_NEAR(j["length"].get<double>(), length, 1e-6);
+}
+
+TEST(PlanCli, StartInCollisionOrOutsideIsBadInput) {
+  // (350, 350) lies inside the first rectangle of the paper map.
+  for (const char* start : {"350,350", "2000,450", "-1,500"}) {
+    const Outcome o = rbsoCli("plan --map '" + kMap + "' --start " + std::string(start) + " --goal 980,980");
+    EXPECT_EQ(o.code, 2) << start;
+    EXPECT_NE(o.err.find(":0: --start: "), std::string::npos) << o.err;
+  }
+  EXPECT_EQ(rbsoCli("plan --map '" + kMap + "' --start 20,20 --goal 350,350").code, 2);
+  EXPECT_EQ(rbsoCli("plan --map '" + kMap + "' --start 20 --goal 980,980").code, 2);
+  EXPECT_EQ(rbsoCli("plan --map '" + kMap + "' --start 20,20 --goal 980,980 --planner nope").code, 2);
+  EXPECT_EQ(rbsoCli("plan --map '" + kMap + "' --start 20,20 --goal 980,980 --param nosuch=1").code, 2);
+}
+
+TEST(PlanCli, EveryPlannerReportsAnEnclosedGoalUnsolvedAndExitsZero) {
+  // A closed room (walls 10 thick) around the goal.
+  const fs::path map = scratch() / "room.yaml";
+  std::ofstream(map) << "bounds: {min: [0, 0], max: [400, 400]}\n"
+                        "obstacles:\n"
+                        "  - rect: {min: [200, 200], max: [300, 210]}\n"
+                        "  - rect: {min: [200, 290], max: [300, 300]}\n"
+                        "  - rect: {min: [200, 200], max: [210, 300]}\n"
+                        "  - rect: {min: [290, 200], max: [300, 300]}\n";
+  for (const std::string& name : plannerNames()) {
+    const Outcome o = rbsoCli("plan --map '" + map.string() + "' --start 50,50 --goal 250,250 --planner " + name +
+                              " --time-limit 0.2 --json");
+    ASSERT_EQ(o.code, 0) << name << ": " << o.err;
+    const json j = json::parse(o.out);
+    EXPECT_FALSE(j["solved"].get<bool>()) << name;
+    EXPECT_NE(j["status"], "exact_solution") << name;
+  }
+}
+
+TEST(PlannersCli, ListsEveryPlannerWithItsParameters) {
+  const Outcome o = rbsoCli("planners --json");
+  ASSERT_EQ(o.code, 0);
+  const json all = json::parse(o.out);
+  ASSERT_GE(all.size(), 5u);
+  for (const json& p : all) {
+    EXPECT_FALSE(p["name"].get<std::string>().empty());
+    EXPECT_FALSE(p["summary"].get<std::string>().empty()) << p["name"];
+    for (const json& param : p["params"]) {
+      EXPECT_FALSE(param["key"].get<std::string>().empty());
+      EXPECT_TRUE(param.contains("default"));
+      EXPECT_TRUE(param.contains("range"));
+    }
+  }
+  const Outcome text = rbsoCli("planners");
+  EXPECT_EQ(text.code, 0);
+  EXPECT_NE(text.out.find("bug"), std::string::npos);
+}
+
+// A short mission with every registered planner: it runs, and nothing overlaps.
+TEST(RunCli, EveryRegisteredPlannerRunsAMission) {
+  const fs::path scenario = scratch() / "small.yaml";
+  std::ofstream(scenario) << "map: " << kMap << "\n"
+                          << "swarm: {robots: 4}\ntargets: {random: 3}\n"
+                             "mission: {max_steps: 400, max_steps_per_iteration: 200}\n";
+  for (const std::string& name : plannerNames()) {
+    const fs::path out = scratch() / ("run-" + name);
+    const Outcome o = rbsoCli("run '" + scenario.string() + "' --planner " + name + " --no-trajectory --out '" +
+                              out.string() + "'");
+    ASSERT_EQ(o.code, 0) << name << ": " << o.err;
+    const json r = json::parse(slurp(out / "results.json"));
+    EXPECT_EQ(r["config"]["planner"]["name"], name);
+    EXPECT_EQ(r["collisions"]["robot_robot"].get<int>(), 0) << name;
+    EXPECT_EQ(r["collisions"]["robot_obstacle"].get<int>(), 0) << name;
+    EXPECT_GT(r["steps"].get<int>(), 0) << name;
+  }
+}
+
+}  // namespace
