@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -30,6 +31,7 @@ struct RunArgs {
   bool render = false;
   std::vector<int> renderSteps{1, 400, 1000, 2500, 4000, 5000, 6000, 8000};
   bool trace = false;
+  std::vector<int> renderIterations{0, 1, 2};
   bool noTrajectory = false;
 };
 
@@ -44,6 +46,7 @@ std::string traceLine(const IterationRecord& it) {
   nlohmann::json j;
   j["iteration"] = it.iteration;
   j["step"] = it.step;
+  j["positions"] = points(it.positions);
   j["pbest"] = points(it.pbest);
   j["fitness"] = it.fitness;
   j["groups"] = it.groups;
@@ -82,12 +85,16 @@ int run(const RunArgs& args) {
   options.recordTrajectory = !args.noTrajectory || args.render;
   std::unique_ptr<std::ofstream> trace;
   const std::string tracePath = (std::filesystem::path(args.out) / "iterations.jsonl").string();
+  std::vector<IterationRecord> toDraw;  // iterations to render (with --render --trace)
   if (args.trace) {
     trace = std::make_unique<std::ofstream>(tracePath, std::ios::trunc);
     if (!*trace) throw ConfigError({tracePath, 0}, "--trace", "cannot write the trace file");
-    options.onIteration = [&trace](const IterationRecord& it) {
+    options.onIteration = [&](const IterationRecord& it) {
       *trace << traceLine(it);
       trace->flush();  // a long or interrupted mission still leaves a readable log
+      if (args.render && std::count(args.renderIterations.begin(), args.renderIterations.end(), it.iteration)) {
+        toDraw.push_back(it);
+      }
     };
   }
 
@@ -107,6 +114,14 @@ int run(const RunArgs& args) {
       const std::string name = "snapshot-" + std::to_string(s) + ".svg";
       writeFileAtomically((std::filesystem::path(args.out) / name).string(),
                           renderSnapshotSvg(sc.world, record, sc.swarm.robots, s, sc.swarm.radius));
+      written.push_back(name);
+    }
+    for (const IterationRecord& it : toDraw) {
+      std::vector<bool> found(record.targets.size(), false);
+      for (const CaptureEvent& c : record.captures) found[c.target] = found[c.target] || c.step < it.step;
+      const std::string name = "iteration-" + std::to_string(it.iteration) + ".svg";
+      writeFileAtomically((std::filesystem::path(args.out) / name).string(),
+                          renderIterationSvg(sc.world, it, record.targets, found, sc.swarm.radius));
       written.push_back(name);
     }
     writeFileAtomically((std::filesystem::path(args.out) / "progress.svg").string(),
@@ -161,6 +176,10 @@ void addRunCommand(CLI::App& app) {
   cmd->add_flag("--render", args->render, "write SVG snapshots (paper Fig. 3 style) and a progress plot");
   cmd->add_option("--render-steps", args->renderSteps, "steps to draw snapshots at")->delimiter(',')->capture_default_str();
   cmd->add_flag("--trace", args->trace, "write iterations.jsonl: every iteration's groups, goals, costs, assignment");
+  cmd->add_option("--render-iterations", args->renderIterations,
+                  "with --render --trace: iterations to draw (groups, centres, goals, assignment)")
+      ->delimiter(',')
+      ->capture_default_str();
   cmd->add_flag("--no-trajectory", args->noTrajectory, "do not write trajectory.csv");
   cmd->callback([args] { select([args] { return run(*args); }); });
 }

@@ -23,7 +23,7 @@ endforeach()
 gtest_discover_tests(rbso_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Integration tests: the CLI as a user runs it.
-add_executable(rbso_integration_tests apps/cli_test.cpp apps/plan_cli_test.cpp)
+add_executable(rbso_integration_tests apps/cli_test.cpp apps/plan_cli_test.cpp apps/trace_test.cpp)
 target_link_libraries(rbso_integration_tests PRIVATE rbso::core GTest::gtest_main nlohmann_json::nlohmann_json rbso_warnings)
 target_compile_definitions(rbso_integration_tests PRIVATE ${RBSO_TEST_DEFINITIONS} RBSO_BINARY="$<TARGET_FILE:rbso>")
 add_dependencies(rbso_integration_tests rbso)

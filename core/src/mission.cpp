@@ -151,6 +151,7 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
     IterationRecord it;
     it.iteration = record.iterations;
     it.step = step;
+    it.positions = view.positions;
     it.pbest = view.pbestPositions;
     it.fitness = view.pbestFitness;
     it.groups = decision.groups;

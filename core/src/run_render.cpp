@@ -63,6 +63,53 @@ std::string renderSnapshotSvg(const World& world, const RunRecord& record, int r
   return canvas.str();
 }
 
+std::string renderIterationSvg(const World& world, const IterationRecord& it, const std::vector<Vec2>& targets,
+                               const std::vector<bool>& targetFound, double robotRadius) {
+  SvgCanvas canvas = worldCanvas(world, "iteration " + std::to_string(it.iteration) + " (step " +
+                                            std::to_string(it.step) + "): " + std::to_string(it.groups.size()) +
+                                            " groups");
+  const double px = canvas.unitsPerPixel();
+  const double markR = std::max(robotRadius, 2.5 * px);
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const bool found = t < targetFound.size() && targetFound[t];
+    canvas.circle(targets[t], markR, found ? "fill:#d62728;stroke:none" : "fill:#1e9e3a;stroke:none");
+  }
+  std::vector<int> groupOf(it.pbest.size(), -1);
+  for (std::size_t g = 0; g < it.groups.size(); ++g) {
+    for (int robot : it.groups[g]) {
+      if (robot >= 0 && robot < static_cast<int>(groupOf.size())) groupOf[robot] = static_cast<int>(g);
+    }
+  }
+  // Assignment lines under everything else.
+  for (std::size_t i = 0; i < it.assignment.size() && i < it.positions.size(); ++i) {
+    const int goal = it.assignment[i];
+    if (goal < 0 || goal >= static_cast<int>(it.goals.size())) continue;
+    canvas.line(it.positions[i], it.goals[goal],
+                "stroke:#888888;stroke-dasharray:" + svgLength(canvas, 4) + "," + svgLength(canvas, 3) +
+                    ";stroke-width:" + svgLength(canvas, 1));
+  }
+  for (std::size_t i = 0; i < it.positions.size(); ++i) {
+    canvas.circle(it.positions[i], markR, "fill:none;stroke:#000000;stroke-width:" + svgLength(canvas, 1));
+  }
+  for (const Vec2& g : it.goals) {
+    const double s = 4.0 * px;
+    const std::string style = "stroke:#000000;stroke-width:" + svgLength(canvas, 1.5);
+    canvas.line(g - Vec2(s, s), g + Vec2(s, s), style);
+    canvas.line(g - Vec2(s, -s), g + Vec2(s, -s), style);
+  }
+  for (std::size_t i = 0; i < it.pbest.size(); ++i) {
+    const int g = groupOf[i];
+    canvas.circle(it.pbest[i], 3.0 * px, std::string("stroke:none;fill:") + (g >= 0 ? pathColour(g) : "#000000"));
+  }
+  for (std::size_t g = 0; g < it.centers.size(); ++g) {
+    const int c = it.centers[g];
+    if (c < 0 || c >= static_cast<int>(it.pbest.size())) continue;
+    canvas.circle(it.pbest[c], 7.0 * px,
+                  std::string("fill:none;stroke-width:") + svgLength(canvas, 2) + ";stroke:" + pathColour(static_cast<int>(g)));
+  }
+  return canvas.str();
+}
+
 std::string renderProgressSvg(const RunRecord& record, double dt, const std::string& title) {
   // The chart's own frame: 700 x 350 units for the plot area, axes labelled in data units.
   constexpr double kW = 700.0, kH = 350.0;

@@ -41,6 +41,7 @@ struct CaptureEvent {
 struct IterationRecord {
   int iteration = 0;
   int step = 0;  ///< the step at the iteration's start
+  std::vector<Vec2> positions;  ///< robot positions at the iteration's start
   std::vector<Vec2> pbest;
   std::vector<double> fitness;
   std::vector<std::vector<int>> groups;
