@@ -3,5 +3,6 @@ rbso_add_library(allocation
     src/hungarian.cpp
     src/greedy.cpp
     src/cost_models.cpp
+    src/geodesic_cost_model.cpp
     src/builtin_allocation.cpp
-  PUBLIC_DEPS rbso_core)
+  PUBLIC_DEPS rbso_core rbso_planning)

@@ -8,7 +8,7 @@
 
 namespace rbso::cli {
 
-/// Registers `rbso map info|validate|render`.
+/// Registers `rbso map info|validate|convert|render|generate`.
 void addMapCommands(CLI::App& app);
 
 /// Registers `rbso plan` and `rbso planners`.

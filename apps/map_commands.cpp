@@ -2,6 +2,7 @@
 
 #include "rbso/core/error.hpp"
 #include "rbso/core/file_io.hpp"
+#include "rbso/core/grid_formats.hpp"
 #include "rbso/core/map_generator.hpp"
 #include "rbso/core/map_io.hpp"
 #include "rbso/core/placement.hpp"
@@ -10,9 +11,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
+#include <sstream>
 
 namespace rbso::cli {
 namespace {
@@ -35,15 +42,25 @@ struct GenerateArgs {
   double clearance = 5.0;
 };
 
+struct ConvertArgs {
+  std::string in;
+  std::string out;
+  std::string to;           // native | movingai | ros | ppm; "" = from the output's extension
+  double resolution = 0.0;  // cell side for rasterising; 0 = the input grid's own (1 for native maps)
+};
+
 /// A map file, or a scenario file (then its map with its listed targets and robot starts).
 struct LoadedMap {
   World world;
   bool fromScenario = false;
   double robotRadius = 5.0;
+  std::optional<GridFile> grid;  ///< the grid, when the map is a grid format
+  double loadSeconds = 0.0;      ///< time to read the map (and merge a grid's cells)
 };
 
 LoadedMap loadMapOrScenario(const std::string& path) {
   LoadedMap m;
+  const auto t0 = std::chrono::steady_clock::now();
   if (looksLikeScenario(path)) {
     const Scenario s = loadScenario(path);
     const Placement placed = placeEntities(s);  // the mission's own placement for this seed
@@ -52,9 +69,17 @@ LoadedMap loadMapOrScenario(const std::string& path) {
     m.world.robotStarts = placed.robotStarts;
     m.fromScenario = true;
     m.robotRadius = s.swarm.radius;
+    if (!s.mapFile.empty()) {  // a map file (not embedded): keep its grid, if it is one
+      const std::string mapPath = (std::filesystem::path(path).parent_path() / s.mapFile).string();
+      if (gridFormatOf(mapPath)) m.grid = loadGridFile(mapPath);
+    }
+  } else if (gridFormatOf(path)) {
+    m.grid = loadGridFile(path);
+    m.world = m.grid->grid.toWorld(m.grid->name);
   } else {
     m.world = loadMap(path);
   }
+  m.loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return m;
 }
 
@@ -67,12 +92,16 @@ int info(const MapArgs& args) {
   for (const Shape& s : w.obstacles) {
     kinds[s.index() == 0 ? "rect" : s.index() == 1 ? "circle" : "polygon"]++;
   }
-  const double freeArea = w.freeArea();
+  const GridMap* g = m.grid ? &m.grid->grid : nullptr;
+  // A grid's free area is exact: its free cells; otherwise sampled.
+  const double freeArea =
+      g ? static_cast<double>(g->freeCells()) * g->resolution() * g->resolution() : w.freeArea();
+  const std::string format = m.grid ? formatName(m.grid->format) : "native";
   if (args.json) {
     nlohmann::json j;
     j["file"] = args.file;
     j["kind"] = m.fromScenario ? "scenario" : "map";
-    j["format"] = "native";
+    j["format"] = format;
     j["name"] = w.name;
     j["bounds"] = {{"min", pointJson(w.bounds.min)}, {"max", pointJson(w.bounds.max)}};
     j["obstacles"] = w.obstacles.size();
@@ -81,11 +110,31 @@ int info(const MapArgs& args) {
     j["free_fraction"] = freeArea / (w.bounds.width() * w.bounds.height());
     j["targets"] = w.targets.size();
     j["robot_starts"] = w.robotStarts.size();
+    if (g) {
+      j["width"] = g->width();
+      j["height"] = g->height();
+      j["resolution"] = g->resolution();
+      j["origin"] = pointJson(g->origin());
+      j["cells"] = static_cast<std::int64_t>(g->width()) * g->height();
+      j["free_cells"] = g->freeCells();
+      j["occupied_cells"] = g->count(CellState::Occupied);
+      j["unknown_cells"] = g->count(CellState::Unknown);
+      j["unknown_as"] = g->unknownFree() ? "free" : "occupied";
+      if (!m.grid->image.empty()) j["image"] = m.grid->image;
+    }
+    j["load_time_s"] = m.loadSeconds;
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << args.file << " (" << (m.fromScenario ? "scenario" : "map") << ", native)\n"
-              << "  name:        " << w.name << "\n"
-              << "  bounds:      [" << w.bounds.min.x() << ", " << w.bounds.min.y() << "] - ["
+    std::cout << args.file << " (" << (m.fromScenario ? "scenario" : "map") << ", " << format << ")\n"
+              << "  name:        " << w.name << "\n";
+    if (g) {
+      std::cout << "  grid:        " << g->width() << " x " << g->height() << " cells of " << g->resolution()
+                << ", origin [" << g->origin().x() << ", " << g->origin().y() << "]\n"
+                << "  cells:       " << g->freeCells() << " free, " << g->count(CellState::Occupied)
+                << " occupied, " << g->count(CellState::Unknown) << " unknown ("
+                << (g->unknownFree() ? "free" : "blocked") << ")\n";
+    }
+    std::cout << "  bounds:      [" << w.bounds.min.x() << ", " << w.bounds.min.y() << "] - ["
               << w.bounds.max.x() << ", " << w.bounds.max.y() << "]  (" << w.bounds.width() << " x "
               << w.bounds.height() << ")\n"
               << "  obstacles:   " << w.obstacles.size() << "  (" << kinds["rect"] << " rect, "
@@ -93,15 +142,85 @@ int info(const MapArgs& args) {
               << "  free area:   " << freeArea << "  ("
               << 100.0 * freeArea / (w.bounds.width() * w.bounds.height()) << "% of the bounds)\n"
               << "  targets:     " << w.targets.size() << "\n"
-              << "  robot starts: " << w.robotStarts.size() << "\n";
+              << "  robot starts: " << w.robotStarts.size() << "\n"
+              << "  load time:   " << m.loadSeconds << " s\n";
   }
   return 0;
 }
 
 int validateMap(const MapArgs& args) {
   const LoadedMap m = loadMapOrScenario(args.file);
-  std::cout << args.file << ": ok (" << (m.fromScenario ? "scenario, " : "") << m.world.obstacles.size()
-            << " obstacles, " << m.world.targets.size() << " targets)\n";
+  std::cout << args.file << ": ok (" << (m.fromScenario ? "scenario, " : "");
+  if (m.grid) {
+    std::cout << formatName(m.grid->format) << ", " << m.grid->grid.width() << " x " << m.grid->grid.height()
+              << " cells, " << m.grid->grid.freeCells() << " free, ";
+  }
+  std::cout << m.world.obstacles.size() << " obstacles, " << m.world.targets.size() << " targets)\n";
+  return 0;
+}
+
+int convert(const ConvertArgs& args) {
+  const SourceLocation cli{"command line", 0};
+  static const std::map<std::string, std::string> kByExtension{
+      {".yaml", "native"}, {".yml", "native"}, {".map", "movingai"}, {".ppm", "ppm"}};
+  static const std::map<std::string, GridFormat> kGridFormats{
+      {"movingai", GridFormat::MovingAi}, {"ros", GridFormat::RosMapServer}, {"ppm", GridFormat::OmplPpm}};
+  std::string to = args.to;
+  if (to.empty()) {
+    std::string ext = std::filesystem::path(args.out).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const auto it = kByExtension.find(ext);
+    if (it == kByExtension.end()) {
+      throw ConfigError(cli, "OUT",
+                        "cannot tell the format from '" + ext +
+                            "': end OUT in .yaml (native), .map (MovingAI) or .ppm, or give --to "
+                            "(ROS: --to ros OUT.yaml)");
+    }
+    to = it->second;
+  }
+  if (to != "native" && !kGridFormats.count(to)) {
+    throw ConfigError(cli, "--to", "unknown format '" + to + "' (known: native, movingai, ros, ppm)");
+  }
+  if (args.resolution < 0.0 || !std::isfinite(args.resolution)) {
+    throw ConfigError(cli, "--resolution", "must be a finite number > 0");
+  }
+  const LoadedMap m = loadMapOrScenario(args.in);
+  const bool sameGrid = m.grid && (args.resolution == 0.0 || args.resolution == m.grid->grid.resolution());
+  auto grid = [&]() -> GridMap {
+    if (sameGrid) return m.grid->grid;
+    try {
+      return rasterize(m.world, args.resolution > 0.0 ? args.resolution : 1.0);
+    } catch (const GeometryError& ex) {
+      throw ConfigError(cli, "--resolution", ex.what());
+    }
+  };
+  std::ostringstream note;
+  if (to == "native") {
+    std::string header = "# converted by rbso from " + args.in;
+    World world = m.world;
+    if (m.grid || args.resolution > 0.0) {  // through the grid: exactly its blocked cells
+      const GridMap g = grid();
+      world = g.toWorld(m.world.name);
+      std::ostringstream h;
+      h.precision(17);
+      h << " (" << (m.grid ? formatName(m.grid->format) : std::string("native")) << "): " << g.width()
+        << " x " << g.height() << " cells of " << g.resolution() << ", origin [" << g.origin().x() << ", "
+        << g.origin().y() << "]; back to a grid: rbso map convert THIS OUT.map --resolution "
+        << g.resolution();
+      header += h.str();
+      note << g.width() << " x " << g.height() << " cells, ";
+    }
+    writeFileAtomically(args.out, header + "\n" + mapToYaml(world));
+    note << world.obstacles.size() << " obstacles";
+  } else {
+    const GridMap g = grid();
+    saveGridMap(g, kGridFormats.at(to), args.out);
+    note << to << ", " << g.width() << " x " << g.height() << " cells, " << g.freeCells() << " free";
+    if (!m.world.targets.empty() || !m.world.robotStarts.empty()) {
+      note << "; targets and robot starts are not kept";
+    }
+  }
+  std::cout << "wrote " << args.out << " (" << note.str() << ")\n";
   return 0;
 }
 
@@ -140,14 +259,15 @@ void select(std::function<int()> action) { g_action = std::move(action); }
 int runSelected() { return g_action ? g_action() : 0; }
 
 void addMapCommands(CLI::App& app) {
-  CLI::App* map = app.add_subcommand("map", "Inspect, validate and draw maps (or a scenario's map)");
+  CLI::App* map = app.add_subcommand("map", "Inspect, validate, convert and draw maps (or a scenario's map)");
   map->require_subcommand(1);
   auto args = std::make_shared<MapArgs>();
   auto addFile = [&](CLI::App* sub) {
     sub->add_option("MAP", args->file, "map file, or a scenario file (its map, targets, starts)")->required();
   };
 
-  CLI::App* infoCmd = map->add_subcommand("info", "Bounds, obstacle count and free area of a map");
+  CLI::App* infoCmd =
+      map->add_subcommand("info", "Bounds, obstacles and free area of a map (and a grid map's cells)");
   addFile(infoCmd);
   infoCmd->add_flag("--json", args->json, "print JSON instead of text");
   infoCmd->callback([args] { select([args] { return info(*args); }); });
@@ -155,6 +275,20 @@ void addMapCommands(CLI::App& app) {
   CLI::App* validateCmd = map->add_subcommand("validate", "Check a map file; exit 2 with the first error");
   addFile(validateCmd);
   validateCmd->callback([args] { select([args] { return validateMap(*args); }); });
+
+  auto conv = std::make_shared<ConvertArgs>();
+  CLI::App* convertCmd = map->add_subcommand(
+      "convert",
+      "Write a map in another format: native YAML (rectangles), MovingAI .map, ROS .yaml + .pgm, PPM");
+  convertCmd->add_option("IN", conv->in, "map file of any format (or a scenario: its map)")->required();
+  convertCmd->add_option("OUT", conv->out, "output file; its extension picks the format unless --to is given")
+      ->required();
+  convertCmd->add_option("--to", conv->to,
+                         "native, movingai, ros (OUT is the .yaml; the .pgm goes beside it) or ppm");
+  convertCmd->add_option(
+      "--resolution", conv->resolution,
+      "cell side, units, for turning a native map into a grid (default: the input grid's, or 1)");
+  convertCmd->callback([conv] { select([conv] { return convert(*conv); }); });
 
   CLI::App* renderCmd = map->add_subcommand("render", "Draw a map as SVG (y up)");
   addFile(renderCmd);

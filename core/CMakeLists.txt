@@ -8,6 +8,11 @@ rbso_add_library(core
     src/params.cpp
     src/file_io.cpp
     src/map_io.cpp
+    src/grid_map.cpp
+    src/grid_formats.cpp
+    src/pnm_image.cpp
+    src/ros_map.cpp
+    src/movingai_map.cpp
     src/scenario.cpp
     src/placement.cpp
     src/components.cpp

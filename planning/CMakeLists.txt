@@ -2,6 +2,10 @@ rbso_add_library(planning
   SOURCES
     src/free_space.cpp
     src/bug_planner.cpp
+    src/geodesic_planner.cpp
     src/builtin_planners.cpp
+    src/ompl_catalog.cpp
+    src/ompl_graph.cpp
+    src/ompl_planner.cpp
   PUBLIC_DEPS rbso_core
-  PRIVATE_DEPS Boost::headers)
+  PRIVATE_DEPS Boost::headers rbso::ompl_deps)

@@ -14,6 +14,11 @@ add_executable(rbso_unit_tests
   core/mission_test.cpp
   core/map_generator_test.cpp
   core/svg_test.cpp
+  core/grid_map_test.cpp
+  core/grid_formats_test.cpp
+  core/real_grid_maps_test.cpp
+  core/bad_grid_maps_test.cpp
+  apps/real_maps_test.cpp
   collision/collision_world_test.cpp)
 target_link_libraries(rbso_unit_tests PRIVATE rbso::rbso GTest::gtest_main GTest::gmock rbso_warnings)
 target_compile_definitions(rbso_unit_tests PRIVATE ${RBSO_TEST_DEFINITIONS})
@@ -23,7 +28,8 @@ endforeach()
 gtest_discover_tests(rbso_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Integration tests: the CLI as a user runs it.
-add_executable(rbso_integration_tests apps/cli_test.cpp apps/plan_cli_test.cpp apps/trace_test.cpp)
+add_executable(rbso_integration_tests apps/cli_test.cpp apps/plan_cli_test.cpp apps/trace_test.cpp
+  apps/grid_maps_cli_test.cpp)
 target_link_libraries(rbso_integration_tests PRIVATE rbso::core GTest::gtest_main nlohmann_json::nlohmann_json rbso_warnings)
 target_compile_definitions(rbso_integration_tests PRIVATE ${RBSO_TEST_DEFINITIONS} RBSO_BINARY="$<TARGET_FILE:rbso>")
 add_dependencies(rbso_integration_tests rbso)

@@ -1,6 +1,7 @@
 #include "rbso/allocation/builtin_allocation.hpp"
 
 #include "rbso/allocation/cost_models.hpp"
+#include "rbso/allocation/geodesic_cost_model.hpp"
 #include "rbso/allocation/greedy.hpp"
 #include "rbso/allocation/hungarian.hpp"
 
@@ -24,6 +25,9 @@ void registerBuiltinAllocation() {
   models.add(
       "euclidean", [](const CostModelContext& c) { return std::make_unique<EuclideanCostModel>(c); },
       "straight-line distance, obstacles ignored (the paper's)");
+  models.add(
+      "geodesic", [](const CostModelContext& c) { return std::make_unique<GeodesicCostModel>(c); },
+      "exact shortest-path length among the inflated obstacles (visibility graph); plans nothing");
 }
 
 }  // namespace rbso

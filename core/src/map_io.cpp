@@ -3,8 +3,11 @@
 #include "map_io_detail.hpp"
 #include "rbso/core/error.hpp"
 #include "rbso/core/file_io.hpp"
+#include "rbso/core/grid_formats.hpp"
 #include "yaml_util.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <sstream>
 
@@ -137,10 +140,26 @@ World parseMap(const std::string& yamlText, const std::string& file) {
 World loadMap(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) readTextFile(path, "map", true);  // says why not
-  const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext != ".yaml" && ext != ".yml") {
+  if (gridFormatOf(path)) {
+    const GridFile f = loadGridFile(path);
+    return f.grid.toWorld(f.name);
+  }
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".scen") {
+    throw MapFormatError(
+        {path, 0}, "format",
+        "a MovingAI scenario (.scen) lists queries, it is not a map: load the .map it names");
+  }
+  if (ext == ".pgm") {
     throw MapFormatError({path, 0}, "format",
-                         "unsupported map format '" + ext + "' (supported: native .yaml)");
+                         "a PGM image alone is not a map: load the ROS map_server .yaml that names it");
+  }
+  if (ext != ".yaml" && ext != ".yml") {
+    throw MapFormatError(
+        {path, 0}, "format",
+        "unsupported map format '" + ext +
+            "' (supported: native .yaml, ROS map_server .yaml + .pgm, MovingAI .map, OMPL .ppm)");
   }
   return parseMap(readTextFile(path, "map", true), path);
 }

@@ -5,6 +5,7 @@
 #include "rbso/core/rng.hpp"
 
 #include <cmath>
+#include <sstream>
 
 namespace rbso {
 namespace {
@@ -12,6 +13,25 @@ namespace {
 // Stream identifiers: each random part of placement draws from its own generator.
 constexpr std::uint64_t kTargetStream = 0x7461726765747301ULL;
 constexpr std::uint64_t kRobotStream = 0x726f626f74730002ULL;
+
+constexpr std::uint64_t kProbeStream = 0x70726f6265000003ULL;
+
+// Called when placement failed: if not even one robot disc fits anywhere, say that (a radius meant
+// for metres on a map in cells is the usual cause) instead of counting what did fit.
+void requireRoomForOneRobot(const Scenario& s) {
+  Rng probe(mixSeed(s.seed, kProbeStream));
+  try {
+    sampleFreePoints(s.world, 1, s.swarm.radius, 0.0, probe);
+  } catch (const GeometryError&) {
+    std::ostringstream r;
+    r << s.swarm.radius;
+    throw ConfigError(
+        s.where("swarm.radius"), "swarm.radius",
+        "a robot disc of radius " + r.str() + " fits nowhere in the free space of map '" + s.world.name +
+            "' (radius and speed are in map units: cells for MovingAI and PPM maps, metres for ROS "
+            "maps; set a smaller swarm.radius)");
+  }
+}
 
 std::vector<Vec2> aroundPoint(const World& world, const SwarmConfig& swarm, Rng& rng) {
   std::vector<Vec2> starts;
@@ -43,6 +63,7 @@ Placement placeEntities(const Scenario& s) {
       placement.targets = sampleFreePoints(s.world, s.targets.random, s.swarm.radius,
                                            2.0 * s.signal.captureDistance, rng);
     } catch (const GeometryError& ex) {
+      requireRoomForOneRobot(s);
       throw ConfigError(s.where("targets.random"), "targets.random", std::string("targets do not fit: ") + ex.what());
     }
   }
@@ -71,6 +92,7 @@ Placement placeEntities(const Scenario& s) {
   const double region = swarm.start.aroundSet ? M_PI * std::pow(swarm.start.spread + swarm.radius, 2)
                                               : s.world.freeArea(200);
   if (needed > 0.9 * region) {
+    requireRoomForOneRobot(s);
     throw ConfigError(s.where("swarm.robots"), "swarm.robots",
                       std::to_string(swarm.robots) + " robots of radius " + std::to_string(swarm.radius) +
                           " cannot fit in the free space they may start in");
@@ -85,6 +107,7 @@ Placement placeEntities(const Scenario& s) {
     }
   }
   if (static_cast<int>(placement.robotStarts.size()) < swarm.robots) {
+    if (placement.robotStarts.empty()) requireRoomForOneRobot(s);
     throw ConfigError(s.where("swarm.robots"), "swarm.robots",
                       "only " + std::to_string(placement.robotStarts.size()) + " of " +
                           std::to_string(swarm.robots) + " robots fit without overlapping" +

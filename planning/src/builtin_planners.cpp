@@ -2,6 +2,8 @@
 
 #include "rbso/core/planner.hpp"
 #include "rbso/planning/bug_planner.hpp"
+#include "rbso/planning/geodesic_planner.hpp"
+#include "rbso/planning/ompl_planner.hpp"
 
 #include <memory>
 #include <mutex>
@@ -16,6 +18,9 @@ void registerBuiltinPlanners() {
     registry.add(
         "bug", [](const PlannerContext& c) { return std::make_unique<BugPlanner>(c); },
         "Bug family, reactive; Bug2 unless planner.variant says bug0 | bug1 | tangent");
+    registry.add(
+        "geodesic", [](const PlannerContext& c) { return std::make_unique<GeodesicPlanner>(c); },
+        "exact shortest paths among the inflated obstacles (visibility graph + Dijkstra)");
     const struct {
       const char* name;
       const char* summary;
@@ -30,6 +35,12 @@ void registerBuiltinPlanners() {
       registry.add(
           variant, [variant](const PlannerContext& c) { return std::make_unique<BugPlanner>(c, variant); },
           f.summary);
+    }
+    // OMPL's geometric planners (ompl_planner.hpp), each under its lowercase name.
+    for (const std::string& name : omplPlannerNames()) {
+      registry.add(
+          name, [name](const PlannerContext& c) { return std::make_unique<OmplPlanner>(c, name); },
+          "OMPL " + omplPlannerSummary(name));
     }
   });
 }

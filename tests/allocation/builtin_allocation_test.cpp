@@ -59,7 +59,7 @@ TEST(AssignerRegistry, RefusesUnknownNamesAndParameters) {
   withParam.params = {{"epsilon", "0.1", where}};
   EXPECT_THROW(assignerRegistry().create("hungarian", withParam, where, "allocation.solver"), ConfigError);
   EXPECT_THROW(assignerRegistry().create("greedy", withParam, where, "allocation.solver"), ConfigError);
-  EXPECT_THROW(costModelRegistry().create("geodesic", {}, where, "allocation.cost"), UnknownNameError);
+  EXPECT_THROW(costModelRegistry().create("travel_time", {}, where, "allocation.cost"), UnknownNameError);
 }
 
 }  // namespace

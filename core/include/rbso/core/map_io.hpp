@@ -18,7 +18,10 @@
 
 namespace rbso {
 
-/// Reads a map file of any supported format.
+/// Reads a map file of any supported format: native YAML; a ROS map_server YAML (a top-level
+/// `image` key) with its PGM; a MovingAI `.map`; an OMPL `.ppm` maze (grid_formats.hpp). A grid map
+/// becomes its exact World (GridMap::toWorld): bounds = the grid's extent, obstacles = merged
+/// rectangles covering exactly the blocked cells.
 /// @throws MapFormatError "<file>:<line>: <key>: <what>" for anything unreadable or invalid:
 /// missing file, directory, empty or binary file, bad YAML, unknown key, wrong type, non-finite
 /// number, empty or inverted box, degenerate or self-intersecting polygon, target or robot start

@@ -1,0 +1,71 @@
+#include "rbso/allocation/geodesic_cost_model.hpp"
+
+#include "rbso/core/error.hpp"
+#include "rbso/core/params.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+namespace rbso {
+namespace {
+
+void checkPoints(const std::vector<Vec2>& points, const char* what) {
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (!points[k].allFinite()) {
+      throw Error(std::string("geodesic cost model: ") + what + " " + std::to_string(k) + " is not finite");
+    }
+  }
+}
+
+}  // namespace
+
+GeodesicCostModel::GeodesicCostModel(const CostModelContext& context) {
+  if (context.collision == nullptr) throw Error("geodesic cost model: no collision checker given");
+  GeodesicParams params;
+  ParamSet set("allocation");
+  set.add("circle_segments", params.circleSegments, Interval::closed(8, 1024),
+          "segments per circle of the C-space corners of the geodesic costs; more: closer to the optimum");
+  set.bind(context.params);
+  PlannerContext plannerContext;
+  plannerContext.collision = context.collision;
+  plannerContext.params = {{"circle_segments", std::to_string(params.circleSegments), {}}};
+  planner_ = std::make_unique<GeodesicPlanner>(plannerContext);
+  penalty_ = unreachablePenalty(context.collision->world());
+}
+
+GeodesicCostModel::~GeodesicCostModel() = default;
+
+CostTable GeodesicCostModel::costs(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                                   double robotRadius) {
+  checkPoints(starts, "start");
+  checkPoints(goals, "goal");
+  if (!std::isfinite(robotRadius) || robotRadius <= 0.0) {
+    throw Error("geodesic cost model: robot radius " + std::to_string(robotRadius) + " is not > 0");
+  }
+  const int rows = static_cast<int>(starts.size());
+  const int cols = static_cast<int>(goals.size());
+  CostTable table;
+  table.costs = CostMatrix(rows, cols);
+  const StopCondition noLimit;
+  for (int r = 0; r < rows; ++r) {
+    const auto begin = std::chrono::steady_clock::now();
+    const std::vector<PlanResult> row =
+        planner_->planMany({starts[r], starts[r], robotRadius}, goals, noLimit);
+    table.planningTime += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    for (int c = 0; c < cols; ++c) {
+      const PlanResult& result = row[static_cast<std::size_t>(c)];
+      ++table.queries;
+      if (result.solved()) {
+        table.costs(r, c) = result.length;
+      } else {
+        ++table.failures;
+        const Vec2 end = result.path.empty() ? starts[r] : result.path.back();
+        table.costs(r, c) = penalty_ + (goals[c] - end).norm();
+      }
+    }
+  }
+  return table;
+}
+
+}  // namespace rbso

@@ -1,0 +1,855 @@
+#include "rbso/planning/ompl_planner.hpp"
+
+#include "ompl_catalog.hpp"
+#include "ompl_graph.hpp"
+#include "rbso/core/error.hpp"
+#include "rbso/core/rng.hpp"
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ProjectionEvaluator.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/samplers/UniformValidStateSampler.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+#include <utility>
+
+namespace rbso {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using ompl_detail::findSpec;
+using ompl_detail::LazyGraph;
+using ompl_detail::PlannerSpec;
+using ompl_detail::Route;
+using ompl_detail::RouteKind;
+using ompl_detail::RowKind;
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+Vec2 toVec(const ob::State* s) {
+  const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+  return {v[0], v[1]};
+}
+
+void fromVec(const Vec2& p, ob::State* s) {
+  double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+  v[0] = p.x();
+  v[1] = p.y();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Seeding. OMPL seeds every ompl::RNG it constructs from one process-wide generator. A run (one
+// planner with its samplers) draws its seeds from its own SeedStream: whatever creates RNGs (the
+// planner's construction and setup, state samplers, valid-state samplers, informed samplers, the path
+// simplifier) does so under seedMutex() right after seeding the global generator from the stream.
+
+std::recursive_mutex& seedMutex() {
+  static std::recursive_mutex mutex;
+  return mutex;
+}
+
+class SeedStream {
+ public:
+  explicit SeedStream(std::uint64_t base) : base_(base) {}
+  /// A seed in [1, 2^31 - 1] (OMPL wants non-zero 32-bit seeds).
+  std::uint32_t next() { return static_cast<std::uint32_t>(mixSeed(base_, counter_++) % 2147483646u) + 1u; }
+
+ private:
+  std::uint64_t base_;
+  std::atomic<std::uint64_t> counter_{0};
+};
+using SeedStreamPtr = std::shared_ptr<SeedStream>;
+
+template <class F>
+auto seeded(SeedStream& seeds, F&& f) {
+  std::lock_guard<std::recursive_mutex> lock(seedMutex());
+  ompl::RNG::setSeed(seeds.next());
+  return f();
+}
+
+// Libraries do not print: OMPL's default console handler is switched off (a handler a user installed
+// stays).
+void silenceOmpl() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (dynamic_cast<ompl::msg::OutputHandlerSTD*>(ompl::msg::getOutputHandler()) != nullptr) {
+      ompl::msg::noOutputHandler();
+    }
+  });
+}
+
+std::uint64_t bits(double x) {
+  std::uint64_t u = 0;
+  std::memcpy(&u, &x, sizeof u);
+  return u;
+}
+
+std::uint64_t mixPoint(std::uint64_t h, const Vec2& p) {
+  return mixSeed(mixSeed(h, bits(p.x())), bits(p.y()));
+}
+
+// ---------------------------------------------------------------------------------------------
+// The problem: the plane, disc validity, swept-disc motions.
+
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint32_t seed) : RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+class PlaneSpace : public ob::RealVectorStateSpace {
+ public:
+  explicit PlaneSpace(SeedStreamPtr seeds) : RealVectorStateSpace(2), seeds_(std::move(seeds)) {}
+  ob::StateSamplerPtr allocDefaultStateSampler() const override {
+    return seeded(*seeds_, [this]() -> ob::StateSamplerPtr {
+      return std::make_shared<SeededSampler>(this, seeds_->next());
+    });
+  }
+
+ private:
+  SeedStreamPtr seeds_;
+};
+
+// The identity projection with explicit bounds and cells (OMPL 1.5's RealVectorIdentityProjection
+// trips an Eigen assertion in Debian's build: ProjEST, KPIECE, SBL, PDST, ... use projections).
+class PlaneProjection : public ob::ProjectionEvaluator {
+ public:
+  explicit PlaneProjection(const ob::StateSpace* space) : ProjectionEvaluator(space) {}
+  unsigned int getDimension() const override { return 2; }
+  void defaultCellSizes() override {}
+  void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> projection) const override {
+    const double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    projection(0) = v[0];
+    projection(1) = v[1];
+  }
+};
+
+class DiscValidity : public ob::StateValidityChecker {
+ public:
+  DiscValidity(const ob::SpaceInformationPtr& si, const CollisionChecker* checker, double r)
+      : StateValidityChecker(si), checker_(checker), r_(r) {}
+  bool isValid(const ob::State* state) const override { return checker_->discFree(toVec(state), r_); }
+
+ private:
+  const CollisionChecker* checker_;
+  double r_;
+};
+
+class SweptDiscMotion : public ob::MotionValidator {
+ public:
+  SweptDiscMotion(const ob::SpaceInformationPtr& si, const CollisionChecker* checker, double r)
+      : MotionValidator(si), checker_(checker), r_(r) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    return checker_->sweptDiscFree(toVec(s1), toVec(s2), r_);
+  }
+  // The free prefix by bisection (sweeps of prefixes are monotone: a prefix of a free sweep is free).
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& lastValid) const override {
+    const Vec2 a = toVec(s1), b = toVec(s2);
+    if (checker_->sweptDiscFree(a, b, r_)) return true;
+    double lo = 0.0, hi = 1.0;
+    if (checker_->discFree(a, r_)) {
+      for (int i = 0; i < 40; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (checker_->sweptDiscFree(a, a + mid * (b - a), r_) ? lo : hi) = mid;
+      }
+    }
+    if (lastValid.first != nullptr) fromVec(a + lo * (b - a), lastValid.first);
+    lastValid.second = lo;
+    return false;
+  }
+
+ private:
+  const CollisionChecker* checker_;
+  double r_;
+};
+
+class LengthObjective : public ob::PathLengthOptimizationObjective {
+ public:
+  LengthObjective(const ob::SpaceInformationPtr& si, SeedStreamPtr seeds)
+      : PathLengthOptimizationObjective(si), seeds_(std::move(seeds)) {}
+  ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr& pdef,
+                                                   unsigned int maxCalls) const override {
+    return seeded(*seeds_,
+                  [&] { return PathLengthOptimizationObjective::allocInformedStateSampler(pdef, maxCalls); });
+  }
+
+ private:
+  SeedStreamPtr seeds_;
+};
+
+// A tree row's goal: never satisfied (the tree grows for the whole budget), but sampleable at the
+// row's goals so goal-biased planners grow towards them.
+class RowGoal : public ob::GoalSampleableRegion {
+ public:
+  RowGoal(const ob::SpaceInformationPtr& si, std::vector<Vec2> goals)
+      : GoalSampleableRegion(si), goals_(std::move(goals)) {}
+  double distanceGoal(const ob::State* state) const override {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Vec2& g : goals_) best = std::min(best, (toVec(state) - g).norm());
+    return best;
+  }
+  bool isSatisfied(const ob::State* /*state*/) const override { return false; }
+  bool isSatisfied(const ob::State* state, double* distance) const override {
+    if (distance != nullptr) *distance = distanceGoal(state);
+    return false;
+  }
+  void sampleGoal(ob::State* state) const override { fromVec(goals_[next_++ % goals_.size()], state); }
+  unsigned int maxSampleCount() const override { return static_cast<unsigned int>(goals_.size()); }
+
+ private:
+  std::vector<Vec2> goals_;
+  mutable std::atomic<std::size_t> next_{0};  // prrt samples from several threads
+};
+
+// One planner run: its seeds, problem and planner.
+struct Run {
+  SeedStreamPtr seeds;
+  ob::SpaceInformationPtr si;
+  ob::ProblemDefinitionPtr pdef;
+  ob::PlannerPtr planner;
+};
+
+ob::PlannerTerminationCondition makePtc(Clock::time_point deadline, int iterations) {
+  auto count = std::make_shared<std::atomic<long long>>(0);
+  return ob::PlannerTerminationCondition([deadline, iterations, count] {
+    if (iterations > 0 && count->fetch_add(1) >= iterations) return true;
+    return Clock::now() >= deadline;
+  });
+}
+
+// ---------------------------------------------------------------------------------------------
+// OMPL parameters: types inferred from OMPL's range suggestions ("0,1" boolean, "lo:hi" or
+// "lo:step:hi" numbers, "a,b,c" choices), values checked strictly before OMPL sees them.
+
+struct OmplParamType {
+  std::string type = "string";
+  std::vector<std::string> choices;
+  bool hasLo = false;
+  double lo = 0.0;
+};
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  std::istringstream in(s);
+  while (std::getline(in, cur, sep)) out.push_back(cur);
+  return out;
+}
+
+bool parseNumber(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  const char* begin = s.c_str();
+  char* end = nullptr;
+  out = std::strtod(begin, &end);
+  return end == begin + s.size() && std::isfinite(out);
+}
+
+OmplParamType inferType(const std::string& range, const std::string& value) {
+  OmplParamType t;
+  if (range == "0,1") {
+    t.type = "boolean";
+  } else if (range.find(':') != std::string::npos) {
+    const std::vector<std::string> parts = split(range, ':');
+    double lo = 0.0;
+    if (!parts.empty() && parseNumber(parts.front(), lo)) {
+      t.hasLo = true;
+      t.lo = lo;
+    }
+    t.type =
+        (range.find('.') == std::string::npos && value.find('.') == std::string::npos) ? "integer" : "real";
+  } else if (range.find(',') != std::string::npos) {
+    t.choices = split(range, ',');
+  } else {
+    double v = 0.0;
+    if (parseNumber(value, v)) t.type = "real";
+  }
+  return t;
+}
+
+std::string displayValue(const OmplParamType& t, const std::string& value) {
+  if (t.type == "boolean") return value == "0" ? "false" : (value == "1" ? "true" : value);
+  return value;
+}
+
+// The value as OMPL should get it, or an error message.
+bool normalise(const OmplParamType& t, const std::string& value, std::string& out, std::string& why) {
+  if (t.type == "boolean") {
+    if (value == "true" || value == "1")
+      out = "1";
+    else if (value == "false" || value == "0")
+      out = "0";
+    else {
+      why = "expected true or false, got '" + value + "'";
+      return false;
+    }
+    return true;
+  }
+  if (t.type == "integer" || t.type == "real") {
+    double v = 0.0;
+    if (!parseNumber(value, v)) {
+      why = "expected a number, got '" + value + "'";
+      return false;
+    }
+    if (t.type == "integer") {
+      if (v != std::floor(v) || std::abs(v) > 2e9) {
+        why = "expected an integer, got '" + value + "'";
+        return false;
+      }
+      out = std::to_string(static_cast<long long>(v));
+    } else {
+      out = value;
+    }
+    if (t.hasLo && v < t.lo) {
+      std::ostringstream s;
+      s << "must be >= " << t.lo << " (OMPL's suggested range), got " << value;
+      why = s.str();
+      return false;
+    }
+    return true;
+  }
+  if (!t.choices.empty() && std::find(t.choices.begin(), t.choices.end(), value) == t.choices.end()) {
+    std::string list;
+    for (const std::string& c : t.choices) list += (list.empty() ? "" : " | ") + c;
+    why = "expected one of " + list + ", got '" + value + "'";
+    return false;
+  }
+  out = value;
+  return true;
+}
+
+std::string rangeText(const OmplParamType& t, const std::string& range) {
+  if (t.type == "boolean" || range.empty()) return "";
+  if (!t.choices.empty()) {
+    std::string list;
+    for (const std::string& c : t.choices) list += (list.empty() ? "" : " | ") + c;
+    return list;
+  }
+  const std::vector<std::string> parts = split(range, ':');
+  if (parts.size() >= 2) return "[" + parts.front() + ", " + parts.back() + "] suggested";
+  return range;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+const std::vector<std::string>& omplPlannerNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const PlannerSpec& s : ompl_detail::catalog()) out.push_back(s.name);
+    return out;
+  }();
+  return names;
+}
+
+namespace {
+
+UnknownNameError unknownPlanner(const std::string& name) {
+  std::string known;
+  for (const std::string& n : omplPlannerNames()) known += (known.empty() ? "" : ", ") + n;
+  return UnknownNameError({}, "planner.name", "unknown OMPL planner '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace
+
+std::string omplPlannerSummary(const std::string& name) {
+  const PlannerSpec* spec = findSpec(name);
+  if (spec == nullptr) throw unknownPlanner(name);
+  return spec->summary;
+}
+
+struct OmplPlanner::Impl {
+  const CollisionChecker* checker = nullptr;
+  const PlannerSpec* spec = nullptr;
+  std::uint64_t seed = 1;
+  OmplParams params;
+  ParamSet paramSet{"planner"};
+  std::vector<std::pair<std::string, std::string>> omplValues;  // the user's, normalised, in order
+  std::vector<ParamInfo> omplInfo;                              // every OMPL parameter, current values
+  RowKind rowKind = RowKind::Pairs;
+
+  struct Roadmap {
+    Run run;
+    std::unique_ptr<LazyGraph> graph;
+    double buildSeconds = 0.0;
+    bool complete = false;
+  };
+  std::map<double, Roadmap> roadmaps;  // by robot radius
+
+  const World& world() const { return checker->world(); }
+
+  // Everything for one run, under the seeding lock. `radius` 0 gives the unshrunk bounds (the probe).
+  Run makeRun(double radius, std::uint64_t seedBase, const Vec2* start,
+              const std::function<ob::GoalPtr(const ob::SpaceInformationPtr&)>& goal) const {
+    Run run;
+    run.seeds = std::make_shared<SeedStream>(seedBase);
+    seeded(*run.seeds, [&] {
+      const Rect& b = world().bounds;
+      auto space = std::make_shared<PlaneSpace>(run.seeds);
+      ob::RealVectorBounds bounds(2);
+      bounds.setLow(0, b.min.x() + radius);
+      bounds.setLow(1, b.min.y() + radius);
+      bounds.setHigh(0, b.max.x() - radius);
+      bounds.setHigh(1, b.max.y() - radius);
+      space->setBounds(bounds);
+      run.si = std::make_shared<ob::SpaceInformation>(space);
+      run.si->setStateValidityChecker(std::make_shared<DiscValidity>(run.si, checker, radius));
+      run.si->setMotionValidator(std::make_shared<SweptDiscMotion>(run.si, checker, radius));
+      SeedStreamPtr seeds = run.seeds;
+      run.si->setValidStateSamplerAllocator(
+          [seeds](const ob::SpaceInformation* si) -> ob::ValidStateSamplerPtr {
+            return seeded(*seeds, [si] { return std::make_shared<ob::UniformValidStateSampler>(si); });
+          });
+      run.si->setup();
+      auto projection = std::make_shared<PlaneProjection>(space.get());
+      const double cell = std::max(b.width(), b.height()) / 20.0;
+      projection->setCellSizes({cell, cell});
+      projection->setBounds(bounds);
+      projection->setup();
+      space->registerDefaultProjection(projection);
+      run.pdef = std::make_shared<ob::ProblemDefinition>(run.si);
+      run.pdef->setOptimizationObjective(std::make_shared<LengthObjective>(run.si, run.seeds));
+      if (start != nullptr) {
+        ob::ScopedState<> s(space);
+        fromVec(*start, s.get());
+        run.pdef->addStartState(s);
+      }
+      if (goal) run.pdef->setGoal(goal(run.si));
+      run.planner = spec->make(run.si);
+      for (const auto& [key, value] : omplValues) run.planner->params().setParam(key, value);
+      if (start != nullptr || spec->kind == RowKind::Roadmap) {  // not for the probe (QRRT needs a start)
+        run.planner->setProblemDefinition(run.pdef);
+        run.planner->setup();
+      }
+    });
+    return run;
+  }
+
+  // ---- results ----
+
+  // A path made honest: from exactly the start, every segment sweptDiscFree (cut at the first that
+  // is not), ending exactly at the goal when it reaches or sees it.
+  PlanResult finish(std::vector<Vec2> points, const Vec2& start, const Vec2& goal, double r,
+                    Clock::time_point t0) const {
+    PlanResult result;
+    std::vector<Vec2> path{start};
+    for (const Vec2& p : points) {
+      if (p != path.back()) path.push_back(p);
+    }
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      if (!checker->sweptDiscFree(path[i - 1], path[i], r)) {
+        path.resize(i);
+        break;
+      }
+    }
+    bool reached = path.back() == goal;
+    if (!reached && checker->sweptDiscFree(path.back(), goal, r)) {
+      const double scale = std::max(world().bounds.width(), world().bounds.height());
+      if (path.size() >= 2 && (path.back() - goal).norm() <= 1e-9 * scale &&
+          checker->sweptDiscFree(path[path.size() - 2], goal, r)) {
+        path.back() = goal;
+      } else {
+        path.push_back(goal);
+      }
+      reached = true;
+    }
+    result.status = reached ? PlanStatus::ExactSolution
+                            : (path.size() > 1 ? PlanStatus::ApproximateSolution : PlanStatus::Timeout);
+    result.path = std::move(path);
+    result.length = pathLength(result.path);
+    result.planningTime = seconds(t0);
+    return result;
+  }
+
+  // One round of OMPL's PathSimplifier (deterministic for a seed: a fixed amount of work).
+  std::vector<Vec2> simplified(const ob::SpaceInformationPtr& si, const std::vector<Vec2>& points,
+                               std::uint64_t seedBase) const {
+    if (!params.simplify || points.size() < 3) return points;
+    og::PathGeometric path(si);
+    ob::State* s = si->allocState();
+    for (const Vec2& p : points) {
+      fromVec(p, s);
+      path.append(s);
+    }
+    si->freeState(s);
+    SeedStream seeds(seedBase);
+    auto simplifier = seeded(seeds, [&] { return std::make_shared<og::PathSimplifier>(si); });
+    simplifier->simplify(path, ob::PlannerTerminationCondition([] { return true; }), true);
+    std::vector<Vec2> out;
+    out.reserve(path.getStateCount());
+    for (std::size_t i = 0; i < path.getStateCount(); ++i) out.push_back(toVec(path.getState(i)));
+    return out;
+  }
+
+  static std::vector<Vec2> points(const og::PathGeometric& path) {
+    std::vector<Vec2> out;
+    for (std::size_t i = 0; i < path.getStateCount(); ++i) out.push_back(toVec(path.getState(i)));
+    return out;
+  }
+
+  // ---- one pair: the ordinary OMPL solve ----
+
+  PlanResult solvePair(const Vec2& start, const Vec2& goal, double r, const StopCondition& stop) const {
+    const auto t0 = Clock::now();
+    const std::uint64_t seedBase = mixSeed(mixPoint(mixPoint(mixSeed(seed, 0x70a1), start), goal), bits(r));
+    const double scale = std::max(world().bounds.width(), world().bounds.height());
+    Run run = makeRun(r, seedBase, &start, [&](const ob::SpaceInformationPtr& si) {
+      auto g = std::make_shared<ob::GoalState>(si);
+      ob::ScopedState<> s(si->getStateSpace());
+      fromVec(goal, s.get());
+      g->setState(s);
+      g->setThreshold(1e-9 * scale);
+      return g;
+    });
+    const Clock::time_point deadline = std::min(stop.deadline, t0 + toDuration(params.timeLimit));
+    const ob::PlannerStatus status = solve(run, makePtc(deadline, params.iterations));
+    std::vector<Vec2> pts;
+    if (status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
+      auto path = std::dynamic_pointer_cast<og::PathGeometric>(run.pdef->getSolutionPath());
+      if (path) pts = simplified(run.si, points(*path), mixSeed(seedBase, 1));
+    }
+    return finish(std::move(pts), start, goal, r, t0);
+  }
+
+  ob::PlannerStatus solve(Run& run, const ob::PlannerTerminationCondition& ptc) const {
+    try {
+      return run.planner->solve(ptc);
+    } catch (const ompl::Exception& e) {
+      throw Error("ompl planner " + spec->name + ": " + e.what());
+    }
+  }
+
+  static Clock::duration toDuration(double s) {
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::min(s, 1e9)));
+  }
+
+  // ---- rows by graph search ----
+
+  LazyGraph exportGraph(const ob::Planner& planner, const ob::SpaceInformationPtr& si, const Vec2* root,
+                        int* rootIndex) const {
+    ob::PlannerData data(si);
+    planner.getPlannerData(data);
+    std::vector<Vec2> vertices(data.numVertices());
+    std::vector<std::pair<int, int>> edges;
+    std::vector<unsigned int> out;
+    for (unsigned int i = 0; i < data.numVertices(); ++i) {
+      vertices[i] = toVec(data.getVertex(i).getState());
+      data.getEdges(i, out);
+      for (unsigned int j : out) edges.emplace_back(static_cast<int>(i), static_cast<int>(j));
+    }
+    if (rootIndex != nullptr) {
+      *rootIndex = -1;
+      for (std::size_t i = 0; i < vertices.size() && root != nullptr; ++i) {
+        if (vertices[i] == *root) {
+          *rootIndex = static_cast<int>(i);
+          break;
+        }
+      }
+    }
+    return LazyGraph(std::move(vertices), edges, !spec->lazyEdges);
+  }
+
+  std::vector<PlanResult> fromRoutes(const std::vector<Route>& routes, const ob::SpaceInformationPtr& si,
+                                     const Vec2& start, const std::vector<Vec2>& goals, double r,
+                                     std::uint64_t seedBase, Clock::time_point t0) const {
+    std::vector<PlanResult> results(goals.size());
+    for (std::size_t g = 0; g < goals.size(); ++g) {
+      std::vector<Vec2> pts = routes[g].path;
+      if (routes[g].kind != RouteKind::None) pts = simplified(si, pts, mixPoint(seedBase, goals[g]));
+      results[g] = finish(std::move(pts), start, goals[g], r, t0);
+    }
+    const double shared = seconds(t0) / static_cast<double>(std::max<std::size_t>(goals.size(), 1));
+    for (PlanResult& res : results) res.planningTime = shared;
+    return results;
+  }
+
+  Roadmap& roadmap(double r, const StopCondition& stop) {
+    auto it = roadmaps.find(r);
+    if (it == roadmaps.end()) {
+      Roadmap fresh;
+      fresh.run = makeRun(r, mixSeed(mixSeed(seed, 0x4d4d), bits(r)), nullptr, nullptr);
+      it = roadmaps.emplace(r, std::move(fresh)).first;
+    }
+    Roadmap& rm = it->second;
+    if (!rm.complete) {
+      const auto t0 = Clock::now();
+      const std::size_t target = static_cast<std::size_t>(params.roadmapVertices);
+      const Clock::time_point deadline =
+          std::min(stop.deadline, t0 + toDuration(params.roadmapTime - rm.buildSeconds));
+      ob::Planner& planner = *rm.run.planner;
+      const ob::PlannerTerminationCondition ptc(
+          [&] { return spec->milestones(planner) >= target || Clock::now() >= deadline; });
+      try {
+        spec->grow(planner, ptc);
+      } catch (const ompl::Exception& e) {
+        throw Error("ompl planner " + spec->name + ": " + e.what());
+      }
+      const bool gaveUp = !ptc();  // the planner stopped on its own (SPARS: max_failures)
+      rm.buildSeconds += seconds(t0);
+      rm.complete = gaveUp || spec->milestones(planner) >= target || rm.buildSeconds >= params.roadmapTime;
+      rm.graph = std::make_unique<LazyGraph>(exportGraph(planner, rm.run.si, nullptr, nullptr));
+    }
+    return rm;
+  }
+
+  std::vector<PlanResult> roadmapRow(const Vec2& start, const std::vector<Vec2>& goals, double r,
+                                     const StopCondition& stop) {
+    const auto t0 = Clock::now();
+    Roadmap& rm = roadmap(r, stop);
+    const std::vector<Route> routes =
+        rm.graph->routes(*checker, r, start, -1, goals, params.connectNeighbors);
+    const std::uint64_t seedBase = mixSeed(mixPoint(mixSeed(seed, 0x726f), start), bits(r));
+    return fromRoutes(routes, rm.run.si, start, goals, r, seedBase, t0);
+  }
+
+  std::vector<PlanResult> treeRow(const Vec2& start, const std::vector<Vec2>& goals, double r,
+                                  const StopCondition& stop) const {
+    const auto t0 = Clock::now();
+    std::uint64_t seedBase = mixSeed(mixPoint(mixSeed(seed, 0x7472), start), bits(r));
+    for (const Vec2& g : goals) seedBase = mixPoint(seedBase, g);
+    Run run = makeRun(r, seedBase, &start, [&](const ob::SpaceInformationPtr& si) {
+      return std::make_shared<RowGoal>(si, goals);
+    });
+    const Clock::time_point deadline = std::min(stop.deadline, t0 + toDuration(params.timeLimit));
+    solve(run, makePtc(deadline, params.iterations));
+    int root = -1;
+    LazyGraph graph = exportGraph(*run.planner, run.si, &start, &root);
+    const std::vector<Route> routes = graph.routes(*checker, r, start, root, goals, params.connectNeighbors);
+    return fromRoutes(routes, run.si, start, goals, r, seedBase, t0);
+  }
+
+  std::vector<PlanResult> pairsRow(const Vec2& start, const std::vector<Vec2>& goals, double r,
+                                   const StopCondition& stop) const {
+    std::vector<PlanResult> results(goals.size());
+    std::size_t workers = params.threads > 0 ? static_cast<std::size_t>(params.threads)
+                                             : std::max(1u, std::thread::hardware_concurrency());
+    if (spec->multiThreaded) workers = 1;
+    workers = std::min(workers, goals.size());
+    std::atomic<std::size_t> next{0};
+    std::exception_ptr failure;
+    std::mutex failureMutex;
+    auto work = [&] {
+      for (std::size_t i = next++; i < goals.size(); i = next++) {
+        try {
+          results[i] = solvePair(start, goals[i], r, stop);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(failureMutex);
+          if (!failure) failure = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::thread> threads;
+    for (std::size_t t = 1; t < workers; ++t) threads.emplace_back(work);
+    work();
+    for (std::thread& t : threads) t.join();
+    if (failure) std::rethrow_exception(failure);
+    return results;
+  }
+};
+
+OmplPlanner::OmplPlanner(const PlannerContext& context, const std::string& name)
+    : impl_(std::make_unique<Impl>()) {
+  silenceOmpl();
+  Impl& m = *impl_;
+  m.spec = findSpec(name);
+  if (m.spec == nullptr) throw unknownPlanner(name);
+  if (context.collision == nullptr)
+    throw Error("ompl planner " + name + ": the planner context has no collision checker");
+  m.checker = context.collision;
+  m.seed = context.seed;
+  const PlannerSpec& spec = *m.spec;
+  const bool roadmap = spec.kind == RowKind::Roadmap;
+  m.params.rowStrategy = spec.kind == RowKind::Tree ? "tree" : "pairs";
+  ParamSet& ps = m.paramSet;
+  ps.add("time_limit", m.params.timeLimit, Interval::positive(),
+         roadmap ? "s per query; unused by roadmap planners (graph searches take milliseconds)"
+                 : "s per query: one solve, one pair of a pairs row, or the tree of a tree row")
+      .add("simplify", m.params.simplify, "run one round of OMPL's PathSimplifier on every path")
+      .add("objective", m.params.objective, {"path_length"}, "optimisation objective");
+  if (roadmap) {
+    ps.add("roadmap_vertices", m.params.roadmapVertices, Interval::closed(1, 1e8),
+           "milestones the roadmap is grown to, once per robot radius (deterministic)")
+        .add("roadmap_time", m.params.roadmapTime, Interval::positive(),
+             "s, most time spent growing the roadmap, over all queries");
+  } else {
+    ps.add("iterations", m.params.iterations, Interval::closed(0, 2e9),
+           "stop a run after this many termination checks (~iterations), 0: time_limit only; deterministic")
+        .add("threads", m.params.threads, Interval::closed(0, 1024),
+             "worker threads of a pairs row, 0: one per hardware thread; results do not depend on it");
+  }
+  if (roadmap || spec.treeCapable) {
+    ps.add("connect_neighbors", m.params.connectNeighbors, Interval::closed(1, 1e6),
+           "nearest graph vertices a start or goal is joined to in graph searches");
+  }
+  if (spec.treeCapable) {
+    ps.add("row_strategy", m.params.rowStrategy, {"tree", "pairs"},
+           "planMany: one tree per row (tree) or one solve per pair (pairs)");
+  }
+  ParamEntries own, ompl;
+  for (const ParamEntry& e : context.params) (ps.has(e.key) ? own : ompl).push_back(e);
+  ps.bind(own);
+  m.rowKind = roadmap ? RowKind::Roadmap : (m.params.rowStrategy == "tree" ? RowKind::Tree : RowKind::Pairs);
+
+  // The OMPL parameters, checked on a probe planner.
+  Run probe = m.makeRun(0.0, m.seed, nullptr, nullptr);
+  ob::ParamSet& ops = probe.planner->params();
+  std::map<std::string, OmplParamType> types;
+  for (const auto& [key, param] : ops.getParams())
+    types[key] = inferType(param->getRangeSuggestion(), param->getValue());
+  for (const ParamEntry& e : ompl) {
+    const std::string key = "planner." + e.key;
+    if (!ops.hasParam(e.key)) {
+      std::string valid;
+      for (const ParamInfo& info : ps.describe()) valid += (valid.empty() ? "" : ", ") + info.key;
+      for (const auto& kv : ops.getParams()) valid += ", " + kv.first;
+      throw ConfigError(e.where, key, "unknown parameter of " + name + " (valid: " + valid + ")");
+    }
+    std::string value, why;
+    if (!normalise(types[e.key], e.value, value, why)) throw ConfigError(e.where, key, why);
+    bool ok = false;
+    try {
+      ok = ops.setParam(e.key, value);
+    } catch (const std::exception& ex) {
+      throw ConfigError(e.where, key, std::string("OMPL rejects '") + e.value + "': " + ex.what());
+    }
+    if (!ok) throw ConfigError(e.where, key, "OMPL rejects '" + e.value + "'");
+    m.omplValues.emplace_back(e.key, value);
+  }
+  for (const auto& [key, param] : ops.getParams()) {
+    const OmplParamType& t = types[key];
+    m.omplInfo.push_back({key, t.type, rangeText(t, param->getRangeSuggestion()),
+                          displayValue(t, param->getValue()),
+                          "OMPL " + probe.planner->getName() + " parameter"});
+  }
+}
+
+OmplPlanner::~OmplPlanner() = default;
+
+const std::string& OmplPlanner::name() const { return impl_->spec->name; }
+const OmplParams& OmplPlanner::settings() const { return impl_->params; }
+
+std::string OmplPlanner::rowStrategy() const {
+  switch (impl_->rowKind) {
+    case RowKind::Roadmap:
+      return "roadmap";
+    case RowKind::Tree:
+      return "tree";
+    case RowKind::Pairs:
+      break;
+  }
+  return "pairs";
+}
+
+PlannerCaps OmplPlanner::caps() const {
+  PlannerCaps caps;
+  caps.multiQuery = impl_->rowKind == RowKind::Roadmap;
+  caps.reactive = false;
+  caps.optimizing = impl_->spec->optimizing;
+  caps.deterministic =
+      !impl_->spec->multiThreaded && (impl_->rowKind == RowKind::Roadmap || impl_->params.iterations > 0);
+  return caps;
+}
+
+std::vector<ParamInfo> OmplPlanner::params() const {
+  std::vector<ParamInfo> out = impl_->paramSet.describe();
+  out.insert(out.end(), impl_->omplInfo.begin(), impl_->omplInfo.end());
+  return out;
+}
+
+namespace {
+
+void checkRadius(double r, const std::string& name) {
+  if (!std::isfinite(r) || !(r > 0.0)) {
+    throw GeometryError("ompl planner " + name + ": robot radius " + std::to_string(r) + " is not > 0");
+  }
+}
+
+PlanResult refused(PlanStatus status, const Vec2& start) {
+  PlanResult r;
+  r.status = status;
+  r.path = {start};
+  return r;
+}
+
+}  // namespace
+
+PlanResult OmplPlanner::plan(const PlanRequest& request, const StopCondition& stop) {
+  Impl& m = *impl_;
+  checkRadius(request.robotRadius, name());
+  const double r = request.robotRadius;
+  if (!request.start.allFinite() || !m.checker->discFree(request.start, r)) {
+    return refused(PlanStatus::InvalidStart, request.start);
+  }
+  if (!request.goal.allFinite() || !m.checker->discFree(request.goal, r)) {
+    return refused(PlanStatus::InvalidGoal, request.start);
+  }
+  if (m.rowKind == RowKind::Roadmap) return m.roadmapRow(request.start, {request.goal}, r, stop).front();
+  return m.solvePair(request.start, request.goal, r, stop);
+}
+
+std::vector<PlanResult> OmplPlanner::planMany(const PlanRequest& request, const std::vector<Vec2>& goals,
+                                              const StopCondition& stop) {
+  Impl& m = *impl_;
+  checkRadius(request.robotRadius, name());
+  const double r = request.robotRadius;
+  std::vector<PlanResult> results(goals.size());
+  if (!request.start.allFinite() || !m.checker->discFree(request.start, r)) {
+    for (PlanResult& res : results) res = refused(PlanStatus::InvalidStart, request.start);
+    return results;
+  }
+  std::vector<Vec2> valid;
+  std::vector<std::size_t> index;
+  for (std::size_t g = 0; g < goals.size(); ++g) {
+    if (goals[g].allFinite() && m.checker->discFree(goals[g], r)) {
+      valid.push_back(goals[g]);
+      index.push_back(g);
+    } else {
+      results[g] = refused(PlanStatus::InvalidGoal, request.start);
+    }
+  }
+  if (valid.empty()) return results;
+  std::vector<PlanResult> solved;
+  switch (m.rowKind) {
+    case RowKind::Roadmap:
+      solved = m.roadmapRow(request.start, valid, r, stop);
+      break;
+    case RowKind::Tree:
+      solved = m.treeRow(request.start, valid, r, stop);
+      break;
+    case RowKind::Pairs:
+      solved = m.pairsRow(request.start, valid, r, stop);
+      break;
+  }
+  for (std::size_t i = 0; i < index.size(); ++i) results[index[i]] = std::move(solved[i]);
+  return results;
+}
+
+}  // namespace rbso

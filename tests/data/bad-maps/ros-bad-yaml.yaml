@@ -1,0 +1,2 @@
+image: good.pgm
+resolution: [0.05

@@ -1,0 +1,364 @@
+#include "rbso/planning/ompl_planner.hpp"
+
+#include "exact_checker.hpp"
+#include "rbso/collision/collision_world.hpp"
+#include "rbso/core/error.hpp"
+#include "rbso/core/planner.hpp"
+#include "rbso/planning/builtin_planners.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rbso {
+namespace {
+
+using test::pathClear;
+
+constexpr double kRadius = 5.0;
+// Per-query budget in these tests: small, so that the suite over ~50 planners stays fast.
+constexpr const char* kTimeLimit = "0.1";
+
+std::vector<std::string> registeredPlanners() {
+  registerBuiltinPlanners();
+  return plannerRegistry().names();
+}
+
+bool declares(const Planner& planner, const std::string& key) {
+  const std::vector<ParamInfo> infos = planner.params();
+  return std::any_of(infos.begin(), infos.end(), [&](const ParamInfo& i) { return i.key == key; });
+}
+
+const ParamInfo* findParam(const std::vector<ParamInfo>& infos, const std::string& key) {
+  for (const ParamInfo& i : infos) {
+    if (i.key == key) return &i;
+  }
+  return nullptr;
+}
+
+// A planner by registry name; OMPL planners get the test's small budgets (others take no such keys).
+std::unique_ptr<Planner> makePlanner(const std::string& name, const CollisionChecker& checker,
+                                     ParamEntries params = {}, std::uint64_t seed = 1) {
+  registerBuiltinPlanners();
+  PlannerContext context{&checker, {}, seed};
+  const std::unique_ptr<Planner> probe = plannerRegistry().create(name, context, {"test", 0}, "planner.name");
+  if (declares(*probe, "time_limit")) context.params.push_back({"time_limit", kTimeLimit, {"test", 0}});
+  if (declares(*probe, "roadmap_vertices"))
+    context.params.push_back({"roadmap_vertices", "400", {"test", 0}});
+  for (ParamEntry& e : params) context.params.push_back(std::move(e));
+  return plannerRegistry().create(name, context, {"test", 0}, "planner.name");
+}
+
+World emptyWorld() {
+  World w;
+  w.bounds = {{0.0, 0.0}, {200.0, 200.0}};
+  return w;
+}
+
+// A box and a disc across the diagonal from (20, 20) to (180, 180), and a box off it.
+World easyWorld() {
+  World w = emptyWorld();
+  w.obstacles.push_back(Rect{{60.0, 60.0}, {110.0, 100.0}});
+  w.obstacles.push_back(Circle{{140.0, 140.0}, 15.0});
+  w.obstacles.push_back(Rect{{30.0, 130.0}, {60.0, 160.0}});
+  return w;
+}
+
+// The goal (180, 180) sits in a room closed by two walls and the map bounds.
+World enclosedGoalWorld() {
+  World w = emptyWorld();
+  w.obstacles.push_back(Rect{{150.0, 150.0}, {200.0, 156.0}});
+  w.obstacles.push_back(Rect{{150.0, 150.0}, {156.0, 200.0}});
+  w.obstacles.push_back(Rect{{40.0, 0.0}, {60.0, 120.0}});
+  return w;
+}
+
+// What every result must satisfy, by an independent exact check.
+void expectHonest(const World& world, const PlanResult& result, const Vec2& start, const Vec2& goal,
+                  const std::string& what) {
+  SCOPED_TRACE(what + " (" + toString(result.status) + ")");
+  ASSERT_FALSE(result.path.empty());
+  EXPECT_EQ(result.path.front(), start);
+  if (result.status == PlanStatus::ExactSolution) {
+    EXPECT_EQ(result.path.back(), goal);
+    EXPECT_GE(result.length, (goal - start).norm() - 1e-9);
+  }
+  std::string why;
+  EXPECT_TRUE(pathClear(world, result.path, kRadius, &why)) << why;
+  EXPECT_NEAR(result.length, pathLength(result.path), 1e-9);
+}
+
+class EveryPlanner : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryPlanner, FindsAClearPathOnAnEasyMap) {
+  const World world = easyWorld();
+  const CollisionWorld collision(world);
+  auto planner = makePlanner(GetParam(), collision);
+  const Vec2 start(20.0, 20.0), goal(180.0, 180.0);
+  const PlanResult result = planner->plan({start, goal, kRadius}, StopCondition{});
+  ASSERT_EQ(result.status, PlanStatus::ExactSolution);
+  expectHonest(world, result, start, goal, "plan");
+}
+
+TEST_P(EveryPlanner, EnclosedGoalIsNotSolved) {
+  const World world = enclosedGoalWorld();
+  const CollisionWorld collision(world);
+  auto planner = makePlanner(GetParam(), collision);
+  const Vec2 start(20.0, 20.0), goal(180.0, 180.0);
+  ASSERT_TRUE(collision.discFree(goal, kRadius));
+  const PlanResult result = planner->plan({start, goal, kRadius}, StopCondition::after(5.0));
+  EXPECT_NE(result.status, PlanStatus::ExactSolution);
+  expectHonest(world, result, start, goal, "plan");
+}
+
+TEST_P(EveryPlanner, StartOrGoalInCollisionIsRefused) {
+  const World world = easyWorld();
+  const CollisionWorld collision(world);
+  auto planner = makePlanner(GetParam(), collision);
+  const Vec2 start(80.0, 80.0), goal(180.0, 180.0);  // inside the first box
+  const PlanResult result = planner->plan({start, goal, kRadius}, StopCondition{});
+  EXPECT_EQ(result.status, PlanStatus::InvalidStart);
+  ASSERT_EQ(result.path.size(), 1u);
+  EXPECT_EQ(result.path.front(), start);
+  const PlanResult touchingWall = planner->plan({{2.0, 100.0}, goal, kRadius}, StopCondition{});
+  EXPECT_EQ(touchingWall.status, PlanStatus::InvalidStart);
+  const PlanResult goalInBox = planner->plan({{20.0, 20.0}, start, kRadius}, StopCondition{});
+  EXPECT_EQ(goalInBox.status, PlanStatus::InvalidGoal);
+  EXPECT_EQ(goalInBox.path.size(), 1u);
+}
+
+TEST_P(EveryPlanner, UnknownParameterIsAnErrorListingTheValidOnes) {
+  const CollisionWorld collision(easyWorld());
+  auto planner = makePlanner(GetParam(), collision);
+  ASSERT_FALSE(planner->params().empty());
+  const std::string someValidKey = planner->params().front().key;
+  try {
+    makePlanner(GetParam(), collision, {{"no_such_key", "1", {"scenario.yaml", 7}}});
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("scenario.yaml:7"), std::string::npos) << what;
+    EXPECT_NE(what.find("planner.no_such_key"), std::string::npos) << what;
+    EXPECT_NE(what.find(someValidKey), std::string::npos) << what;
+  }
+}
+
+TEST_P(EveryPlanner, PlanManyAnswersARowHonestly) {
+  const World world = easyWorld();
+  const CollisionWorld collision(world);
+  auto planner = makePlanner(GetParam(), collision);
+  const Vec2 start(20.0, 20.0);
+  const std::vector<Vec2> goals{{180.0, 180.0}, {20.0, 180.0}, {80.0, 80.0}, {185.0, 30.0}, {25.0, 25.0}};
+  const std::vector<PlanResult> row = planner->planMany({start, start, kRadius}, goals, StopCondition{});
+  ASSERT_EQ(row.size(), goals.size());
+  for (std::size_t g = 0; g < goals.size(); ++g) {
+    if (g == 2) {  // inside a box
+      EXPECT_EQ(row[g].status, PlanStatus::InvalidGoal);
+      continue;
+    }
+    expectHonest(world, row[g], start, goals[g], "goal " + std::to_string(g));
+  }
+  EXPECT_EQ(row[4].status, PlanStatus::ExactSolution);  // in sight of the start
+  int solved = 0;
+  for (const PlanResult& r : row) solved += r.solved() ? 1 : 0;
+  EXPECT_GE(solved, 3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Registered, EveryPlanner, ::testing::ValuesIn(registeredPlanners()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+
+// ---- OMPL specifics ----
+
+TEST(OmplPlanner, RegistersEveryPlannerTheIssueNames) {
+  registerBuiltinPlanners();
+  for (const char* name :
+       {"rrt",     "rrtconnect",  "rrtstar", "informedrrtstar", "sorrtstar", "rrtsharp", "rrtxstatic",
+        "lbtrrt",  "trrt",        "bitstar", "abitstar",        "aitstar",   "prm",      "prmstar",
+        "lazyprm", "lazyprmstar", "spars",   "spars2",          "fmt",       "bfmt",     "est",
+        "biest",   "sbl",         "kpiece1", "bkpiece1",        "lbkpiece1", "stride",   "pdst",
+        "sst"}) {
+    EXPECT_TRUE(plannerRegistry().has(name)) << name;
+    EXPECT_FALSE(plannerRegistry().summary(name).empty()) << name;
+  }
+}
+
+TEST(OmplPlanner, CapsAndRowStrategies) {
+  const CollisionWorld collision(easyWorld());
+  PlannerContext context{&collision, {}, 1};
+  const OmplPlanner prm(context, "prm");
+  EXPECT_EQ(prm.rowStrategy(), "roadmap");
+  EXPECT_TRUE(prm.caps().multiQuery);
+  EXPECT_TRUE(prm.caps().deterministic);
+  EXPECT_FALSE(prm.caps().reactive);
+  const OmplPlanner rrtstar(context, "rrtstar");
+  EXPECT_EQ(rrtstar.rowStrategy(), "tree");
+  EXPECT_TRUE(rrtstar.caps().optimizing);
+  EXPECT_FALSE(rrtstar.caps().multiQuery);
+  EXPECT_FALSE(rrtstar.caps().deterministic);  // time-limited
+  const OmplPlanner rrtconnect(context, "rrtconnect");
+  EXPECT_EQ(rrtconnect.rowStrategy(), "pairs");
+  EXPECT_FALSE(rrtconnect.caps().optimizing);
+  context.params = {{"iterations", "500", {}}, {"row_strategy", "tree", {}}};
+  const OmplPlanner rrt(context, "rrt");
+  EXPECT_EQ(rrt.rowStrategy(), "tree");
+  EXPECT_TRUE(rrt.caps().deterministic);
+  EXPECT_THROW(OmplPlanner(context, "rrtconnect"), ConfigError);  // row_strategy: not tree-capable
+  EXPECT_THROW(OmplPlanner(context, "no_such_planner"), UnknownNameError);
+}
+
+TEST(OmplPlanner, OmplParameterSetByNameTakesEffectAndIsListed) {
+  const World world = easyWorld();
+  const CollisionWorld collision(world);
+  PlannerContext context{
+      &collision, {{"range", "15", {}}, {"simplify", "false", {}}, {"goal_bias", "0.2", {}}}, 3};
+  OmplPlanner rrt(context, "rrt");
+  const std::vector<ParamInfo> infos = rrt.params();
+  const ParamInfo* range = findParam(infos, "range");
+  ASSERT_NE(range, nullptr);
+  EXPECT_EQ(std::stod(range->value), 15.0);
+  EXPECT_EQ(range->type, "real");
+  ASSERT_NE(findParam(infos, "goal_bias"), nullptr);
+  EXPECT_EQ(std::stod(findParam(infos, "goal_bias")->value), 0.2);
+  ASSERT_NE(findParam(infos, "time_limit"), nullptr);
+  const Vec2 start(20.0, 20.0), goal(180.0, 180.0);
+  const PlanResult result = rrt.plan({start, goal, kRadius}, StopCondition{});
+  ASSERT_EQ(result.status, PlanStatus::ExactSolution);
+  expectHonest(world, result, start, goal, "rrt");
+  for (std::size_t i = 1; i < result.path.size(); ++i) {
+    EXPECT_LE((result.path[i] - result.path[i - 1]).norm(), 15.0 + 1e-9) << "segment " << i;
+  }
+}
+
+TEST(OmplPlanner, BadOmplValuesAreConfigErrors) {
+  const CollisionWorld collision(easyWorld());
+  const auto make = [&](const std::string& name, const std::string& key, const std::string& value) {
+    PlannerContext context{&collision, {{key, value, {"s.yaml", 3}}}, 1};
+    OmplPlanner planner(context, name);
+  };
+  EXPECT_THROW(make("rrt", "range", "-1"), ConfigError);
+  EXPECT_THROW(make("rrt", "range", "far"), ConfigError);
+  EXPECT_THROW(make("rrt", "range", "5m"), ConfigError);
+  EXPECT_THROW(make("prm", "max_nearest_neighbors", "2.5"), ConfigError);
+  EXPECT_THROW(make("rrtstar", "delay_collision_checking", "maybe"), ConfigError);
+  EXPECT_THROW(make("rrt", "time_limit", "0"), ConfigError);
+  EXPECT_THROW(make("rrt", "objective", "clearance"), ConfigError);
+  EXPECT_NO_THROW(make("rrtstar", "delay_collision_checking", "false"));
+  EXPECT_NO_THROW(make("prm", "max_nearest_neighbors", "15"));
+  try {
+    make("prmstar", "max_nearest_neighbors", "15");  // PRM* chooses k itself: not one of its keys
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.yaml:3"), std::string::npos) << e.what();
+  }
+}
+
+TEST(OmplPlanner, SameSeedSameRoadmapAndPaths) {
+  const World world = easyWorld();
+  const CollisionWorld collision(world);
+  const Vec2 start(20.0, 20.0);
+  const std::vector<Vec2> goals{{180.0, 180.0}, {20.0, 180.0}, {185.0, 30.0}};
+  for (const char* name : {"prm", "lazyprmstar"}) {
+    auto a = makePlanner(name, collision, {}, 11);
+    auto b = makePlanner(name, collision, {}, 11);
+    const auto rowA = a->planMany({start, start, kRadius}, goals, StopCondition{});
+    const auto rowB = b->planMany({start, start, kRadius}, goals, StopCondition{});
+    for (std::size_t g = 0; g < goals.size(); ++g) {
+      EXPECT_EQ(rowA[g].path, rowB[g].path) << name << " goal " << g;
+      // A single query is the same graph search as the row's entry.
+      const PlanResult single = a->plan({start, goals[g], kRadius}, StopCondition{});
+      EXPECT_EQ(single.path, rowA[g].path) << name << " goal " << g;
+    }
+  }
+}
+
+TEST(OmplPlanner, PairsDoNotDependOnTheThreadCount) {
+  const World world = easyWorld();
+  const CollisionWorld collision(world);
+  const Vec2 start(20.0, 20.0);
+  const std::vector<Vec2> goals{{180.0, 180.0}, {20.0, 180.0}, {185.0, 30.0}, {100.0, 20.0}};
+  auto one = makePlanner("rrtconnect", collision, {{"threads", "1", {}}}, 5);
+  auto two = makePlanner("rrtconnect", collision, {{"threads", "2", {}}}, 5);
+  const auto rowOne = one->planMany({start, start, kRadius}, goals, StopCondition{});
+  const auto rowTwo = two->planMany({start, start, kRadius}, goals, StopCondition{});
+  for (std::size_t g = 0; g < goals.size(); ++g) {
+    ASSERT_TRUE(rowOne[g].solved());
+    EXPECT_EQ(rowOne[g].path, rowTwo[g].path) << "goal " << g;
+    const PlanResult single = one->plan({start, goals[g], kRadius}, StopCondition{});
+    EXPECT_EQ(single.path, rowOne[g].path) << "goal " << g;
+  }
+}
+
+TEST(OmplPlanner, IterationLimitedTreeRowsRepeat) {
+  const World world = easyWorld();
+  const CollisionWorld collision(world);
+  const Vec2 start(20.0, 20.0);
+  const std::vector<Vec2> goals{{180.0, 180.0}, {20.0, 180.0}};
+  const ParamEntries params{{"iterations", "1500", {}}, {"time_limit", "5", {}}};
+  auto a = makePlanner("rrtstar", collision, params, 8);
+  auto b = makePlanner("rrtstar", collision, params, 8);
+  const auto rowA = a->planMany({start, start, kRadius}, goals, StopCondition{});
+  const auto rowB = b->planMany({start, start, kRadius}, goals, StopCondition{});
+  for (std::size_t g = 0; g < goals.size(); ++g) {
+    ASSERT_TRUE(rowA[g].solved());
+    EXPECT_EQ(rowA[g].path, rowB[g].path) << "goal " << g;
+  }
+}
+
+TEST(OmplPlanner, RoadmapRowsAreNoShorterThanTheGeodesicOptimum) {
+  const World world = easyWorld();
+  const CollisionWorld collision(world);
+  registerBuiltinPlanners();
+  if (!plannerRegistry().has("geodesic")) GTEST_SKIP() << "no geodesic planner registered";
+  auto geodesic = plannerRegistry().create("geodesic", {&collision, {}, 1}, {"test", 0}, "planner.name");
+  const std::vector<Vec2> starts{{20.0, 20.0}, {180.0, 180.0}, {90.0, 40.0}};
+  const std::vector<Vec2> goals{{180.0, 180.0}, {20.0, 180.0}, {185.0, 30.0}, {150.0, 100.0}, {45.0, 170.0}};
+  for (const char* name : {"prm", "prmstar"}) {
+    auto planner = makePlanner(name, collision);
+    for (const Vec2& s : starts) {
+      const auto row = planner->planMany({s, s, kRadius}, goals, StopCondition{});
+      const auto best = geodesic->planMany({s, s, kRadius}, goals, StopCondition{});
+      for (std::size_t g = 0; g < goals.size(); ++g) {
+        expectHonest(world, row[g], s, goals[g], name);
+        ASSERT_TRUE(row[g].solved()) << name << " goal " << g;
+        ASSERT_TRUE(best[g].solved());
+        EXPECT_GE(row[g].length, best[g].length * (1.0 - 1e-3)) << name << " goal " << g;
+        EXPECT_LE(row[g].length, best[g].length * 1.5) << name << " goal " << g;
+      }
+    }
+  }
+}
+
+TEST(OmplPlanner, EachRadiusHasItsOwnRoadmap) {
+  const World world = easyWorld();
+  const CollisionWorld collision(world);
+  auto planner = makePlanner("prm", collision);
+  const Vec2 start(20.0, 20.0), goal(180.0, 180.0);
+  for (double r : {5.0, 2.0, 8.0}) {
+    const PlanResult result = planner->plan({start, goal, r}, StopCondition{});
+    ASSERT_EQ(result.status, PlanStatus::ExactSolution) << r;
+    std::string why;
+    EXPECT_TRUE(pathClear(world, result.path, r, &why)) << why;
+  }
+  EXPECT_THROW(planner->plan({start, goal, 0.0}, StopCondition{}), GeometryError);
+}
+
+TEST(OmplPlanner, InvalidGoalsInARowAreMarked) {
+  const World world = easyWorld();
+  const CollisionWorld collision(world);
+  auto planner = makePlanner("rrtstar", collision);
+  const Vec2 start(20.0, 20.0);
+  const auto row =
+      planner->planMany({start, start, kRadius}, {{80.0, 80.0}, {180.0, 180.0}}, StopCondition{});
+  EXPECT_EQ(row[0].status, PlanStatus::InvalidGoal);
+  EXPECT_EQ(row[1].status, PlanStatus::ExactSolution);
+  const auto refused =
+      planner->planMany({{80.0, 80.0}, {80.0, 80.0}, kRadius}, {{180.0, 180.0}}, StopCondition{});
+  EXPECT_EQ(refused[0].status, PlanStatus::InvalidStart);
+}
+
+}  // namespace
+}  // namespace rbso
