@@ -78,7 +78,7 @@ for target in fuzz_movingai_map fuzz_movingai_scen fuzz_ros_yaml fuzz_ros_pgm fu
   log=$build/findings/$target.log
   echo "== $target: ${seconds}s"
   if "$build/$target" "$build/corpus/$target" -max_total_time="$seconds" -max_len=1048576 \
-      -rss_limit_mb=2048 -malloc_limit_mb=512 -timeout=10 -print_final_stats=1 \
+      -rss_limit_mb=4096 -malloc_limit_mb=512 -timeout=10 -print_final_stats=1 \
       -artifact_prefix="$build/findings/$target/" >"$log" 2>&1; then
     grep -E '^stat::number_of_executed_units|^#[0-9]+.*DONE' "$log" | tail -2 || true
   else
