@@ -300,15 +300,19 @@ void addMapCommands(CLI::App& app) {
   genCmd->add_option("--out", gen->out, "output map file (native YAML)")->required();
   genCmd->add_option("--name", gen->name, "map name")->capture_default_str();
   genCmd->add_option("--seed", gen->seed, "random seed")->capture_default_str();
-  genCmd->add_option("--size", gen->size, "bounds width and height, units")->expected(2)->capture_default_str();
+  genCmd->add_option("--size", gen->size, "bounds width and height, units")
+      ->expected(2)
+      ->capture_default_str();
   genCmd->add_option("--count", gen->spec.count, "number of rectangles")->capture_default_str();
-  genCmd->add_option("--min-size", gen->spec.minSize, "smallest rectangle side, units")->capture_default_str();
+  genCmd->add_option("--min-size", gen->spec.minSize, "smallest rectangle side, units")
+      ->capture_default_str();
   genCmd->add_option("--max-size", gen->spec.maxSize, "largest rectangle side, units")->capture_default_str();
   genCmd->add_option("--min-gap", gen->spec.minGap, "clearance between rectangles and to the edge, units")
       ->capture_default_str();
   genCmd->add_option("--targets", gen->targets, "targets to list in the map, placed in free space")
       ->capture_default_str();
-  genCmd->add_option("--clearance", gen->clearance, "free radius around each target, units")->capture_default_str();
+  genCmd->add_option("--clearance", gen->clearance, "free radius around each target, units")
+      ->capture_default_str();
   genCmd->callback([gen] { select([gen] { return generate(*gen); }); });
 }
 

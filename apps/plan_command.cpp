@@ -48,7 +48,8 @@ std::unique_ptr<Planner> makePlanner(const std::string& name, const CollisionChe
   const SourceLocation where{"--planner", 0};
   PlannerContext context{&collision, entries, seed};
   std::unique_ptr<Planner> planner = plannerRegistry().create(name, context, where, "planner.name");
-  const bool timeSet = std::any_of(entries.begin(), entries.end(), [](const ParamEntry& e) { return e.key == "time_limit"; });
+  const bool timeSet =
+      std::any_of(entries.begin(), entries.end(), [](const ParamEntry& e) { return e.key == "time_limit"; });
   if (!timeSet && declares(*planner, "time_limit")) {
     std::ostringstream value;
     value << timeLimit;
@@ -65,7 +66,8 @@ int plan(const PlanArgs& args) {
   const CollisionWorld collision(world);
   const SourceLocation cli{"command line", 0};
   if (!(args.radius > 0.0) || !std::isfinite(args.radius)) throw ConfigError(cli, "--radius", "must be > 0");
-  if (!(args.timeLimit > 0.0) || !std::isfinite(args.timeLimit)) throw ConfigError(cli, "--time-limit", "must be > 0");
+  if (!(args.timeLimit > 0.0) || !std::isfinite(args.timeLimit))
+    throw ConfigError(cli, "--time-limit", "must be > 0");
   const Vec2 start(args.start[0], args.start[1]), goal(args.goal[0], args.goal[1]);
   for (const auto& [key, p] : {std::pair<const char*, Vec2>{"--start", start}, {"--goal", goal}}) {
     if (!p.allFinite()) throw ConfigError(cli, key, "is not a finite point");
@@ -112,7 +114,8 @@ int planners(const PlannersArgs& args) {
   nlohmann::json all = nlohmann::json::array();
   std::ostringstream text;
   for (const std::string& name : plannerRegistry().names()) {
-    const std::unique_ptr<Planner> planner = plannerRegistry().create(name, {&collision, {}, 1}, {"planners", 0}, name);
+    const std::unique_ptr<Planner> planner =
+        plannerRegistry().create(name, {&collision, {}, 1}, {"planners", 0}, name);
     const PlannerCaps caps = planner->caps();
     nlohmann::json j;
     j["name"] = name;
@@ -124,7 +127,10 @@ int planners(const PlannersArgs& args) {
     nlohmann::json params = nlohmann::json::array();
     text << name << "  " << plannerRegistry().summary(name) << "\n";
     for (const ParamInfo& info : planner->params()) {
-      params.push_back({{"key", info.key}, {"type", info.type}, {"range", info.range}, {"default", info.value},
+      params.push_back({{"key", info.key},
+                        {"type", info.type},
+                        {"range", info.range},
+                        {"default", info.value},
                         {"doc", info.doc}});
       text << "    " << std::left << std::setw(26) << info.key << std::setw(9) << info.type << std::setw(22)
            << (info.range.empty() ? "-" : info.range) << " default " << info.value << "\n";

@@ -92,7 +92,8 @@ int run(const RunArgs& args) {
     options.onIteration = [&](const IterationRecord& it) {
       *trace << traceLine(it);
       trace->flush();  // a long or interrupted mission still leaves a readable log
-      if (args.render && std::count(args.renderIterations.begin(), args.renderIterations.end(), it.iteration)) {
+      if (args.render &&
+          std::count(args.renderIterations.begin(), args.renderIterations.end(), it.iteration)) {
         toDraw.push_back(it);
       }
     };
@@ -124,8 +125,9 @@ int run(const RunArgs& args) {
                           renderIterationSvg(sc.world, it, record.targets, found, sc.swarm.radius));
       written.push_back(name);
     }
-    writeFileAtomically((std::filesystem::path(args.out) / "progress.svg").string(),
-                        renderProgressSvg(record, sc.mission.dt, sc.world.name + ", seed " + std::to_string(sc.seed)));
+    writeFileAtomically(
+        (std::filesystem::path(args.out) / "progress.svg").string(),
+        renderProgressSvg(record, sc.mission.dt, sc.world.name + ", seed " + std::to_string(sc.seed)));
     written.push_back("progress.svg");
   }
 
@@ -150,10 +152,11 @@ int run(const RunArgs& args) {
   o << std::setprecision(1) << "  steps          " << record.steps << "  (" << simulated << " s simulated), "
     << record.iterations << " iterations\n";
   o << "  path length    " << record.pathLengthTotal << " units driven in all\n";
-  o << "  collisions     " << record.robotRobotCollisions << " robot-robot, " << record.robotObstacleCollisions
-    << " robot-obstacle; " << record.stuckEvents << " stuck robot-iterations\n";
-  o << std::setprecision(3) << "  planning       " << record.planningQueries << " queries, " << record.planningFailures
-    << " not solved, " << record.planningTime << " s\n";
+  o << "  collisions     " << record.robotRobotCollisions << " robot-robot, "
+    << record.robotObstacleCollisions << " robot-obstacle; " << record.stuckEvents
+    << " stuck robot-iterations\n";
+  o << std::setprecision(3) << "  planning       " << record.planningQueries << " queries, "
+    << record.planningFailures << " not solved, " << record.planningTime << " s\n";
   o << "  wall time      " << wall << " s  (real-time factor " << std::setprecision(0)
     << (wall > 0 ? simulated / wall : 0.0) << "x)\n";
   o << "  wrote          " << args.out << "/{";
@@ -168,14 +171,18 @@ int run(const RunArgs& args) {
 void addRunCommand(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Run one RBSO mission of a scenario");
-  cmd->add_option("SCENARIO", args->scenario, "scenario file, or a map file (run with the default scenario)")->required();
+  cmd->add_option("SCENARIO", args->scenario, "scenario file, or a map file (run with the default scenario)")
+      ->required();
   cmd->add_option("--planner", args->planner, "planner name (overrides planner.name)");
   cmd->add_option("--seed", args->seed, "random seed (overrides seed)");
   cmd->add_option("--set", args->sets, "override a setting, e.g. --set strategy.p_one=0.3 (repeatable)");
   cmd->add_option("--out", args->out, "output folder")->capture_default_str();
   cmd->add_flag("--render", args->render, "write SVG snapshots (paper Fig. 3 style) and a progress plot");
-  cmd->add_option("--render-steps", args->renderSteps, "steps to draw snapshots at")->delimiter(',')->capture_default_str();
-  cmd->add_flag("--trace", args->trace, "write iterations.jsonl: every iteration's groups, goals, costs, assignment");
+  cmd->add_option("--render-steps", args->renderSteps, "steps to draw snapshots at")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_flag("--trace", args->trace,
+                "write iterations.jsonl: every iteration's groups, goals, costs, assignment");
   cmd->add_option("--render-iterations", args->renderIterations,
                   "with --render --trace: iterations to draw (groups, centres, goals, assignment)")
       ->delimiter(',')

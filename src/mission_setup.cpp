@@ -25,8 +25,9 @@ MissionSetup::MissionSetup(Scenario scenario) : scenario_(std::move(scenario)) {
   collision_ = std::make_unique<CollisionWorld>(scenario_.world);
 
   const ComponentConfig& p = scenario_.planner;
-  planner_ = plannerRegistry().create(p.name, {collision_.get(), p.params, mixSeed(scenario_.seed, kPlannerStream)},
-                                      p.nameWhere, "planner.name");
+  planner_ =
+      plannerRegistry().create(p.name, {collision_.get(), p.params, mixSeed(scenario_.seed, kPlannerStream)},
+                               p.nameWhere, "planner.name");
 
   // allocation.solver names the assigner, allocation.cost the cost model; the other
   // allocation.* keys belong to the cost model.
@@ -42,19 +43,20 @@ MissionSetup::MissionSetup(Scenario scenario) : scenario_(std::move(scenario)) {
       modelParams.push_back(e);
     }
   }
-  costModel_ = costModelRegistry().create(costName_, {planner_.get(), collision_.get(), modelParams}, costWhere,
-                                          "allocation.cost");
+  costModel_ = costModelRegistry().create(costName_, {planner_.get(), collision_.get(), modelParams},
+                                          costWhere, "allocation.cost");
   assigner_ = assignerRegistry().create(a.name, {{}}, a.nameWhere, "allocation.solver");
 
   const ComponentConfig& s = scenario_.strategy;
-  strategy_ = strategyRegistry().create(s.name, {collision_.get(), scenario_.swarm.radius, s.params}, s.nameWhere,
-                                        "strategy.name");
+  strategy_ = strategyRegistry().create(s.name, {collision_.get(), scenario_.swarm.radius, s.params},
+                                        s.nameWhere, "strategy.name");
 }
 
 MissionSetup::~MissionSetup() = default;
 
 RunRecord MissionSetup::run(const MissionOptions& options) {
-  MissionComponents components{strategy_.get(), costModel_.get(), assigner_.get(), planner_.get(), collision_.get()};
+  MissionComponents components{strategy_.get(), costModel_.get(), assigner_.get(), planner_.get(),
+                               collision_.get()};
   return runMission(scenario_, components, options);
 }
 
@@ -71,7 +73,8 @@ Settings MissionSetup::resolvedConfig() const {
     }
   }
   // The cost model as chosen (default included).
-  auto cost = std::find_if(out.begin(), out.end(), [](const auto& kv) { return kv.first == "allocation.cost"; });
+  auto cost =
+      std::find_if(out.begin(), out.end(), [](const auto& kv) { return kv.first == "allocation.cost"; });
   if (cost == out.end()) out.emplace_back("allocation.cost", costName_);
   return out;
 }

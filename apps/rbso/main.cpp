@@ -11,8 +11,9 @@
 #include <iostream>
 
 int main(int argc, char** argv) {
-  CLI::App app{"rbso: multi-target search by robot swarms (Robotic Brain Storm Optimization) with "
-               "pluggable motion planners"};
+  CLI::App app{
+      "rbso: multi-target search by robot swarms (Robotic Brain Storm Optimization) with "
+      "pluggable motion planners"};
   app.set_version_flag("--version", std::string("rbso ") + RBSO_VERSION);
   app.require_subcommand(1);
   rbso::cli::addRunCommand(app);

@@ -11,12 +11,18 @@ namespace rbso {
 
 const char* toString(PlanStatus status) {
   switch (status) {
-    case PlanStatus::ExactSolution: return "exact_solution";
-    case PlanStatus::ApproximateSolution: return "approximate_solution";
-    case PlanStatus::Trapped: return "trapped";
-    case PlanStatus::Timeout: return "timeout";
-    case PlanStatus::InvalidStart: return "invalid_start";
-    case PlanStatus::InvalidGoal: return "invalid_goal";
+    case PlanStatus::ExactSolution:
+      return "exact_solution";
+    case PlanStatus::ApproximateSolution:
+      return "approximate_solution";
+    case PlanStatus::Trapped:
+      return "trapped";
+    case PlanStatus::Timeout:
+      return "timeout";
+    case PlanStatus::InvalidStart:
+      return "invalid_start";
+    case PlanStatus::InvalidGoal:
+      return "invalid_goal";
   }
   return "unknown";
 }
@@ -24,9 +30,9 @@ const char* toString(PlanStatus status) {
 StopCondition StopCondition::after(double seconds) {
   StopCondition stop;
   if (std::isfinite(seconds) && seconds < 1e9) {
-    stop.deadline = std::chrono::steady_clock::now() +
-                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                        std::chrono::duration<double>(seconds));
+    stop.deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                               std::chrono::duration<double>(seconds));
   }
   return stop;
 }

@@ -153,8 +153,10 @@ double segmentDistance(const Shape& shape, const Vec2& a, const Vec2& b) {
           return std::max(0.0, pointSegmentDistance(s.center, a, b) - s.radius);
         } else {
           const std::vector<Vec2> ring = [&] {
-            if constexpr (std::is_same_v<T, Rect>) return rectRing(s);
-            else return s.vertices();
+            if constexpr (std::is_same_v<T, Rect>)
+              return rectRing(s);
+            else
+              return s.vertices();
           }();
           // Both endpoints are outside, so the segment meets the shape iff it crosses an edge;
           // otherwise the distance is attained between an endpoint and an edge or a vertex and
@@ -177,8 +179,7 @@ double segmentDistance(const Shape& shape, const Vec2& a, const Vec2& b) {
       shape);
 }
 
-std::optional<double> rayHit(const Shape& shape, const Vec2& origin, const Vec2& direction,
-                             double range) {
+std::optional<double> rayHit(const Shape& shape, const Vec2& origin, const Vec2& direction, double range) {
   if (contains(shape, origin)) return 0.0;
   const std::optional<double> t = std::visit(
       [&](const auto& s) -> std::optional<double> {
@@ -229,9 +230,12 @@ double area(const Shape& shape) {
   return std::visit(
       [](const auto& s) -> double {
         using T = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<T, Rect>) return s.width() * s.height();
-        else if constexpr (std::is_same_v<T, Circle>) return M_PI * s.radius * s.radius;
-        else return signedArea(s.vertices());
+        if constexpr (std::is_same_v<T, Rect>)
+          return s.width() * s.height();
+        else if constexpr (std::is_same_v<T, Circle>)
+          return M_PI * s.radius * s.radius;
+        else
+          return signedArea(s.vertices());
       },
       shape);
 }

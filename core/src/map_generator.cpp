@@ -80,8 +80,8 @@ World generateRectMap(const RectMapSpec& spec, Rng& rng) {
   return world;
 }
 
-std::vector<Vec2> sampleFreePoints(const World& world, int n, double clearance, double separation,
-                                   Rng& rng, const std::vector<Vec2>& avoid) {
+std::vector<Vec2> sampleFreePoints(const World& world, int n, double clearance, double separation, Rng& rng,
+                                   const std::vector<Vec2>& avoid) {
   if (n < 0) throw GeometryError("free points: count must be >= 0");
   if (!finite(clearance) || clearance < 0.0) {
     throw GeometryError("free points: clearance must be a finite number >= 0");
@@ -113,9 +113,9 @@ std::vector<Vec2> sampleFreePoints(const World& world, int n, double clearance, 
     }
   }
   if (static_cast<int>(points.size()) < n) {
-    throw GeometryError("free points: only " + std::to_string(points.size()) + " of " +
-                        std::to_string(n) + " points with clearance " + num(clearance) +
-                        " and separation " + num(separation) + " fit in " +
+    throw GeometryError("free points: only " + std::to_string(points.size()) + " of " + std::to_string(n) +
+                        " points with clearance " + num(clearance) + " and separation " + num(separation) +
+                        " fit in " +
                         (world.name.empty() ? std::string("the map") : "map '" + world.name + "'") +
                         " after " + std::to_string(maxDraws) + " draws");
   }

@@ -181,7 +181,8 @@ std::string mapToYaml(const World& world) {
             os << "  - circle: {center: " << pt(o.center) << ", radius: " << num(o.radius) << "}\n";
           } else {
             os << "  - polygon: [";
-            for (std::size_t i = 0; i < o.vertices().size(); ++i) os << (i ? ", " : "") << pt(o.vertices()[i]);
+            for (std::size_t i = 0; i < o.vertices().size(); ++i)
+              os << (i ? ", " : "") << pt(o.vertices()[i]);
             os << "]\n";
           }
         },

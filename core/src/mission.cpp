@@ -204,8 +204,10 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
           for (int k = 0; k < 12; ++k) {
             const double mid = 0.5 * (lo + hi);
             const Advance b = advanceAlong(robot, mid);
-            if (!overlapsOtherRobot(i, b.pos) && obstacleFree(robot.pos, b)) lo = mid;
-            else hi = mid;
+            if (!overlapsOtherRobot(i, b.pos) && obstacleFree(robot.pos, b))
+              lo = mid;
+            else
+              hi = mid;
           }
           if (lo > 1e-6) {
             a = advanceAlong(robot, lo);

@@ -112,9 +112,12 @@ ParamSet& ParamSet::add(const std::string& key, int& ref, Interval range, std::s
 ParamSet& ParamSet::add(const std::string& key, bool& ref, std::string doc) {
   return addSlot({{key, "boolean", "true|false", "", std::move(doc)},
                   [&ref](const ParamEntry& e, const std::string& full) {
-                    if (e.value == "true" || e.value == "True") ref = true;
-                    else if (e.value == "false" || e.value == "False") ref = false;
-                    else fail(e, full, "expected true or false, got '" + e.value + "'");
+                    if (e.value == "true" || e.value == "True")
+                      ref = true;
+                    else if (e.value == "false" || e.value == "False")
+                      ref = false;
+                    else
+                      fail(e, full, "expected true or false, got '" + e.value + "'");
                   },
                   [&ref] { return std::string(ref ? "true" : "false"); }});
 }
@@ -135,11 +138,10 @@ ParamSet& ParamSet::add(const std::string& key, std::string& ref, std::vector<st
 }
 
 ParamSet& ParamSet::add(const std::string& key, Vec2& ref, std::string doc) {
-  return addSlot({{key, "point", "", "", std::move(doc)},
-                  [&ref](const ParamEntry& e, const std::string& full) {
-                    ref = parsePoint(e, full, loadFlow(e, full));
-                  },
-                  [&ref] { return fmt(ref); }});
+  return addSlot(
+      {{key, "point", "", "", std::move(doc)},
+       [&ref](const ParamEntry& e, const std::string& full) { ref = parsePoint(e, full, loadFlow(e, full)); },
+       [&ref] { return fmt(ref); }});
 }
 
 ParamSet& ParamSet::add(const std::string& key, std::vector<Vec2>& ref, std::string doc) {
@@ -162,11 +164,13 @@ std::vector<std::string> ParamSet::bind(const ParamEntries& entries) const {
   std::vector<std::string> set;
   for (const ParamEntry& e : entries) {
     const std::string full = section_.empty() ? e.key : section_ + "." + e.key;
-    auto slot = std::find_if(slots_.begin(), slots_.end(), [&](const Slot& s) { return s.info.key == e.key; });
+    auto slot =
+        std::find_if(slots_.begin(), slots_.end(), [&](const Slot& s) { return s.info.key == e.key; });
     if (slot == slots_.end()) {
       std::string known;
       for (const Slot& s : slots_) known += (known.empty() ? "" : ", ") + s.info.key;
-      throw ConfigError(e.where, full, "unknown key (known: " + (known.empty() ? std::string("none") : known) + ")");
+      throw ConfigError(e.where, full,
+                        "unknown key (known: " + (known.empty() ? std::string("none") : known) + ")");
     }
     slot->set(e, full);
     set.push_back(e.key);
@@ -205,7 +209,8 @@ ParamEntries entriesUnder(const ParamEntries& entries, const std::string& sectio
   ParamEntries out;
   const std::string prefix = section + ".";
   for (const ParamEntry& e : entries) {
-    if (e.key.compare(0, prefix.size(), prefix) == 0) out.push_back({e.key.substr(prefix.size()), e.value, e.where});
+    if (e.key.compare(0, prefix.size(), prefix) == 0)
+      out.push_back({e.key.substr(prefix.size()), e.value, e.where});
   }
   return out;
 }

@@ -60,11 +60,12 @@ Placement placeEntities(const Scenario& s) {
   } else {
     Rng rng(mixSeed(s.seed, kTargetStream));
     try {
-      placement.targets = sampleFreePoints(s.world, s.targets.random, s.swarm.radius,
-                                           2.0 * s.signal.captureDistance, rng);
+      placement.targets =
+          sampleFreePoints(s.world, s.targets.random, s.swarm.radius, 2.0 * s.signal.captureDistance, rng);
     } catch (const GeometryError& ex) {
       requireRoomForOneRobot(s);
-      throw ConfigError(s.where("targets.random"), "targets.random", std::string("targets do not fit: ") + ex.what());
+      throw ConfigError(s.where("targets.random"), "targets.random",
+                        std::string("targets do not fit: ") + ex.what());
     }
   }
 
@@ -73,13 +74,15 @@ Placement placeEntities(const Scenario& s) {
     placement.robotStarts = swarm.start.positions;
     for (std::size_t i = 0; i < placement.robotStarts.size(); ++i) {
       if (!s.world.discFree(placement.robotStarts[i], swarm.radius)) {
-        throw ConfigError(s.where("swarm.start.positions"), "swarm.start.positions[" + std::to_string(i) + "]",
+        throw ConfigError(s.where("swarm.start.positions"),
+                          "swarm.start.positions[" + std::to_string(i) + "]",
                           "robot disc of radius " + std::to_string(swarm.radius) +
                               " overlaps an obstacle or the bounds there");
       }
       for (std::size_t j = 0; j < i; ++j) {
         if ((placement.robotStarts[i] - placement.robotStarts[j]).norm() < 2.0 * swarm.radius) {
-          throw ConfigError(s.where("swarm.start.positions"), "swarm.start.positions[" + std::to_string(i) + "]",
+          throw ConfigError(s.where("swarm.start.positions"),
+                            "swarm.start.positions[" + std::to_string(i) + "]",
                             "overlaps robot " + std::to_string(j));
         }
       }
@@ -89,8 +92,8 @@ Placement placeEntities(const Scenario& s) {
 
   // A quick capacity check first, so that an impossible swarm gets a clear message at once.
   const double needed = swarm.robots * M_PI * swarm.radius * swarm.radius;
-  const double region = swarm.start.aroundSet ? M_PI * std::pow(swarm.start.spread + swarm.radius, 2)
-                                              : s.world.freeArea(200);
+  const double region =
+      swarm.start.aroundSet ? M_PI * std::pow(swarm.start.spread + swarm.radius, 2) : s.world.freeArea(200);
   if (needed > 0.9 * region) {
     requireRoomForOneRobot(s);
     throw ConfigError(s.where("swarm.robots"), "swarm.robots",

@@ -39,7 +39,8 @@ json valueJson(const std::string& text) {
   double v = 0.0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec == std::errc() && end == text.data() + text.size() && std::isfinite(v)) {
-    if (text.find_first_of(".eE") == std::string::npos && std::abs(v) < 9e15) return static_cast<long long>(v);
+    if (text.find_first_of(".eE") == std::string::npos && std::abs(v) < 9e15)
+      return static_cast<long long>(v);
     return v;
   }
   if (!text.empty() && text.front() == '[') {
@@ -84,11 +85,13 @@ std::string resultsJson(const Scenario& scenario, const RunRecord& record, const
   for (const Vec2& t : record.targets) targets.push_back(pointJson(t));
   json starts = json::array();
   for (const Vec2& s : record.robotStarts) starts.push_back(pointJson(s));
-  j["world"] = {{"name", scenario.world.name},
-                {"bounds", {{"min", pointJson(scenario.world.bounds.min)}, {"max", pointJson(scenario.world.bounds.max)}}},
-                {"obstacles", obstacles},
-                {"targets", targets},
-                {"robot_starts", starts}};
+  j["world"] = {
+      {"name", scenario.world.name},
+      {"bounds",
+       {{"min", pointJson(scenario.world.bounds.min)}, {"max", pointJson(scenario.world.bounds.max)}}},
+      {"obstacles", obstacles},
+      {"targets", targets},
+      {"robot_starts", starts}};
   j["robot_radius"] = scenario.swarm.radius;
   j["targets_total"] = total;
   j["targets_found"] = record.targetsFound();
@@ -99,13 +102,17 @@ std::string resultsJson(const Scenario& scenario, const RunRecord& record, const
   j["steps_to_all"] = optionalStep(total > 0 ? record.stepOfCapture(total) : std::optional<int>(0));
   j["iterations"] = record.iterations;
   j["path_length_total"] = record.pathLengthTotal;
-  j["collisions"] = {{"robot_robot", record.robotRobotCollisions}, {"robot_obstacle", record.robotObstacleCollisions}};
-  j["planning"] = {{"queries", record.planningQueries}, {"failures", record.planningFailures}, {"time_s", record.planningTime}};
+  j["collisions"] = {{"robot_robot", record.robotRobotCollisions},
+                     {"robot_obstacle", record.robotObstacleCollisions}};
+  j["planning"] = {{"queries", record.planningQueries},
+                   {"failures", record.planningFailures},
+                   {"time_s", record.planningTime}};
   j["stuck_events"] = record.stuckEvents;
   j["wall_time_s"] = info.wallTime;
   json captures = json::array();
   for (const CaptureEvent& c : record.captures) {
-    captures.push_back({{"step", c.step}, {"target", c.target}, {"robot", c.robot}, {"position", pointJson(c.position)}});
+    captures.push_back(
+        {{"step", c.step}, {"target", c.target}, {"robot", c.robot}, {"position", pointJson(c.position)}});
   }
   j["captures"] = captures;
   return j.dump(2) + "\n";

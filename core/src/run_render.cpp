@@ -39,21 +39,24 @@ std::string renderSnapshotSvg(const World& world, const RunRecord& record, int r
       if (path.size() >= 2) {
         const Vec2 a = path[path.size() - 1] - path[path.size() - 2];
         const Vec2 b = p - path.back();
-        const bool straightOn = std::abs(a.x() * b.y() - a.y() * b.x()) <= 1e-9 * a.norm() * b.norm() &&
-                                a.dot(b) > 0.0;
-        if (straightOn) path.back() = p;
-        else if (b.squaredNorm() > 0.0) path.push_back(p);
+        const bool straightOn =
+            std::abs(a.x() * b.y() - a.y() * b.x()) <= 1e-9 * a.norm() * b.norm() && a.dot(b) > 0.0;
+        if (straightOn)
+          path.back() = p;
+        else if (b.squaredNorm() > 0.0)
+          path.push_back(p);
         continue;
       }
       if (path.empty() || p != path.back()) path.push_back(p);
     }
-    canvas.polyline(path, std::string("fill:none;stroke-opacity:0.8;stroke:") + pathColour(i) + ";stroke-width:" + thin);
+    canvas.polyline(
+        path, std::string("fill:none;stroke-opacity:0.8;stroke:") + pathColour(i) + ";stroke-width:" + thin);
   }
   const double markR = std::max(robotRadius, 2.0 * canvas.unitsPerPixel());
   for (std::size_t t = 0; t < record.targets.size(); ++t) {
-    const bool found = std::any_of(record.captures.begin(), record.captures.end(), [&](const CaptureEvent& c) {
-      return c.target == static_cast<int>(t) && c.step <= step;
-    });
+    const bool found =
+        std::any_of(record.captures.begin(), record.captures.end(),
+                    [&](const CaptureEvent& c) { return c.target == static_cast<int>(t) && c.step <= step; });
     canvas.circle(record.targets[t], markR, found ? "fill:#d62728;stroke:none" : "fill:#1e9e3a;stroke:none");
   }
   for (int i = 0; i < robots && recorded > 0; ++i) {
@@ -63,11 +66,12 @@ std::string renderSnapshotSvg(const World& world, const RunRecord& record, int r
   return canvas.str();
 }
 
-std::string renderIterationSvg(const World& world, const IterationRecord& it, const std::vector<Vec2>& targets,
-                               const std::vector<bool>& targetFound, double robotRadius) {
-  SvgCanvas canvas = worldCanvas(world, "iteration " + std::to_string(it.iteration) + " (step " +
-                                            std::to_string(it.step) + "): " + std::to_string(it.groups.size()) +
-                                            " groups");
+std::string renderIterationSvg(const World& world, const IterationRecord& it,
+                               const std::vector<Vec2>& targets, const std::vector<bool>& targetFound,
+                               double robotRadius) {
+  SvgCanvas canvas =
+      worldCanvas(world, "iteration " + std::to_string(it.iteration) + " (step " + std::to_string(it.step) +
+                             "): " + std::to_string(it.groups.size()) + " groups");
   const double px = canvas.unitsPerPixel();
   const double markR = std::max(robotRadius, 2.5 * px);
   for (std::size_t t = 0; t < targets.size(); ++t) {
@@ -99,13 +103,15 @@ std::string renderIterationSvg(const World& world, const IterationRecord& it, co
   }
   for (std::size_t i = 0; i < it.pbest.size(); ++i) {
     const int g = groupOf[i];
-    canvas.circle(it.pbest[i], 3.0 * px, std::string("stroke:none;fill:") + (g >= 0 ? pathColour(g) : "#000000"));
+    canvas.circle(it.pbest[i], 3.0 * px,
+                  std::string("stroke:none;fill:") + (g >= 0 ? pathColour(g) : "#000000"));
   }
   for (std::size_t g = 0; g < it.centers.size(); ++g) {
     const int c = it.centers[g];
     if (c < 0 || c >= static_cast<int>(it.pbest.size())) continue;
     canvas.circle(it.pbest[c], 7.0 * px,
-                  std::string("fill:none;stroke-width:") + svgLength(canvas, 2) + ";stroke:" + pathColour(static_cast<int>(g)));
+                  std::string("fill:none;stroke-width:") + svgLength(canvas, 2) +
+                      ";stroke:" + pathColour(static_cast<int>(g)));
   }
   return canvas.str();
 }

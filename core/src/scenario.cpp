@@ -42,7 +42,8 @@ std::string combineName(SignalCombine c) { return c == SignalCombine::Max ? "max
 ParamSet signalParams(SignalParams& s, std::string& combine) {
   ParamSet p("signal");
   p.add("a", s.a, Interval::positive(), "attenuation coefficient a (paper eq. 1)")
-      .add("influence_radius", s.influenceRadius, Interval::positive(), "R: a target is silent beyond it, units")
+      .add("influence_radius", s.influenceRadius, Interval::positive(),
+           "R: a target is silent beyond it, units")
       .add("capture_distance", s.captureDistance, Interval::positive(), "epsilon: capture distance, units")
       .add("combine", combine, {"max", "sum"}, "how several targets' signals combine");
   return p;
@@ -75,9 +76,12 @@ void bindComponent(ComponentConfig& c, const ParamEntries& entries, const std::s
       c.nameWhere = e.where;
     } else {
       // A later entry for the same key (an override) replaces the earlier one.
-      auto it = std::find_if(c.params.begin(), c.params.end(), [&](const ParamEntry& p) { return p.key == e.key; });
-      if (it != c.params.end()) *it = e;
-      else c.params.push_back(e);
+      auto it =
+          std::find_if(c.params.begin(), c.params.end(), [&](const ParamEntry& p) { return p.key == e.key; });
+      if (it != c.params.end())
+        *it = e;
+      else
+        c.params.push_back(e);
     }
   }
 }
@@ -87,8 +91,8 @@ void bindComponent(ComponentConfig& c, const ParamEntries& entries, const std::s
 namespace {
 
 // The scenario under `root`; `presetWorld` (a map file given instead of a scenario) replaces `map:`.
-Scenario parseScenarioNode(const YAML::Node& root, const std::string& file, const std::vector<ParamEntry>& overrides,
-                           const World* presetWorld) {
+Scenario parseScenarioNode(const YAML::Node& root, const std::string& file,
+                           const std::vector<ParamEntry>& overrides, const World* presetWorld) {
   detail::checkKeys<E>(root, file, "", kTopKeys);
   Scenario sc;
   sc.file = file;
@@ -128,9 +132,12 @@ Scenario parseScenarioNode(const YAML::Node& root, const std::string& file, cons
     }
   }
   if (const YAML::Node n = root["targets"]) {
-    if (n.IsSequence()) entries.push_back({"targets.listed", detail::flowText(n), {file, detail::lineOf(n)}});
-    else if (n.IsMap()) detail::flatten<E>(n, file, "targets", entries);
-    else detail::raise<E>(file, n, "targets", "expected {random: N} or a list of points");
+    if (n.IsSequence())
+      entries.push_back({"targets.listed", detail::flowText(n), {file, detail::lineOf(n)}});
+    else if (n.IsMap())
+      detail::flatten<E>(n, file, "targets", entries);
+    else
+      detail::raise<E>(file, n, "targets", "expected {random: N} or a list of points");
   }
   if (const YAML::Node n = root["seed"]) {
     if (!n.IsScalar()) detail::raise<E>(file, n, "seed", "expected a non-negative integer");
@@ -143,8 +150,9 @@ Scenario parseScenarioNode(const YAML::Node& root, const std::string& file, cons
     const std::string section = o.key.substr(0, o.key.find('.'));
     if (section == "map" || section == "name" ||
         std::find(kTopKeys.begin(), kTopKeys.end(), section) == kTopKeys.end()) {
-      throw ConfigError(o.where, o.key, "cannot be set (settable: seed, swarm.*, targets.*, signal.*, "
-                                        "mission.*, strategy.*, planner.*, allocation.*)");
+      throw ConfigError(o.where, o.key,
+                        "cannot be set (settable: seed, swarm.*, targets.*, signal.*, "
+                        "mission.*, strategy.*, planner.*, allocation.*)");
     }
     entries.push_back(o);
   }
@@ -269,7 +277,8 @@ bool looksLikeScenario(const std::string& path) {
   try {
     const YAML::Node root = YAML::LoadFile(path);
     if (!root.IsMap()) return false;
-    for (const char* key : {"map", "swarm", "mission", "seed", "signal", "strategy", "planner", "allocation"}) {
+    for (const char* key :
+         {"map", "swarm", "mission", "seed", "signal", "strategy", "planner", "allocation"}) {
       if (root[key]) return true;
     }
   } catch (const std::exception&) {  // not YAML, unreadable: not a scenario; the map reader explains

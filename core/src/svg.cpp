@@ -24,9 +24,15 @@ std::string escape(const std::string& text, bool attribute) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
       case '"':
         if (attribute) {
           out += "&quot;";
@@ -34,7 +40,8 @@ std::string escape(const std::string& text, bool attribute) {
         }
         out += c;
         break;
-      default: out += c;
+      default:
+        out += c;
     }
   }
   return out;
@@ -92,15 +99,14 @@ double SvgCanvas::y(double wy) const { return view_.min.y() + view_.max.y() - wy
 
 void SvgCanvas::rect(const Rect& r, const std::string& style) {
   const int d = decimalsFor(scale_inv_);
-  body_ << "<rect x=\"" << fmt(x(r.min.x()), d) << "\" y=\"" << fmt(y(r.max.y()), d)
-        << "\" width=\"" << fmt(r.width(), d) << "\" height=\"" << fmt(r.height(), d) << "\""
-        << styleAttr(style) << "/>\n";
+  body_ << "<rect x=\"" << fmt(x(r.min.x()), d) << "\" y=\"" << fmt(y(r.max.y()), d) << "\" width=\""
+        << fmt(r.width(), d) << "\" height=\"" << fmt(r.height(), d) << "\"" << styleAttr(style) << "/>\n";
 }
 
 void SvgCanvas::circle(const Vec2& center, double radius, const std::string& style) {
   const int d = decimalsFor(scale_inv_);
-  body_ << "<circle cx=\"" << fmt(x(center.x()), d) << "\" cy=\"" << fmt(y(center.y()), d)
-        << "\" r=\"" << fmt(radius, d) << "\"" << styleAttr(style) << "/>\n";
+  body_ << "<circle cx=\"" << fmt(x(center.x()), d) << "\" cy=\"" << fmt(y(center.y()), d) << "\" r=\""
+        << fmt(radius, d) << "\"" << styleAttr(style) << "/>\n";
 }
 
 void SvgCanvas::polygon(const std::vector<Vec2>& ring, const std::string& style) {
@@ -129,8 +135,7 @@ void SvgCanvas::line(const Vec2& a, const Vec2& b, const std::string& style) {
         << fmt(x(b.x()), d) << "\" y2=\"" << fmt(y(b.y()), d) << "\"" << styleAttr(style) << "/>\n";
 }
 
-void SvgCanvas::text(const Vec2& at, const std::string& content, double sizePx,
-                     const std::string& style) {
+void SvgCanvas::text(const Vec2& at, const std::string& content, double sizePx, const std::string& style) {
   const int d = decimalsFor(scale_inv_);
   body_ << "<text x=\"" << fmt(x(at.x()), d) << "\" y=\"" << fmt(y(at.y()), d) << "\" font-size=\""
         << fmt(sizePx * scale_inv_, d) << "\" font-family=\"sans-serif\"" << styleAttr(style) << ">"
@@ -160,8 +165,8 @@ std::string SvgCanvas::str() const {
   const std::string vx = fmt(view_.min.x() - m, d), vy = fmt(view_.min.y() - m, d);
   const std::string vw = fmt(view_.width() + 2.0 * m, d), vh = fmt(view_.height() + 2.0 * m, d);
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << fmt(widthPx_, 2)
-      << "\" height=\"" << fmt(heightPx_, 2) << "\" viewBox=\"" << vx << ' ' << vy << ' ' << vw
-      << ' ' << vh << "\">\n";
+      << "\" height=\"" << fmt(heightPx_, 2) << "\" viewBox=\"" << vx << ' ' << vy << ' ' << vw << ' ' << vh
+      << "\">\n";
   out << "<rect x=\"" << vx << "\" y=\"" << vy << "\" width=\"" << vw << "\" height=\"" << vh
       << "\" fill=\"white\"/>\n";
   out << body_.str();

@@ -53,7 +53,8 @@ void checkKeys(const YAML::Node& map, const std::string& file, const std::string
                const std::vector<std::string>& allowed) {
   std::set<std::string> seen;
   for (const auto& kv : map) {
-    if (!kv.first.IsScalar()) raise<E>(file, kv.first, prefix.empty() ? "yaml" : prefix, "keys must be plain names");
+    if (!kv.first.IsScalar())
+      raise<E>(file, kv.first, prefix.empty() ? "yaml" : prefix, "keys must be plain names");
     const std::string key = kv.first.Scalar();
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string known;
@@ -74,8 +75,8 @@ template <class E>
 double real(const YAML::Node& node, const std::string& file, const std::string& key) {
   if (!node.IsScalar()) raise<E>(file, node, key, "expected a number");
   const std::string& text = node.Scalar();
-  static const std::set<std::string> kYamlNonFinite = {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF",
-                                                        "-.inf", "-.Inf", "-.INF", "+.inf", "+.Inf", "+.INF"};
+  static const std::set<std::string> kYamlNonFinite = {".nan",  ".NaN",  ".NAN",  ".inf",  ".Inf",  ".INF",
+                                                       "-.inf", "-.Inf", "-.INF", "+.inf", "+.Inf", "+.INF"};
   if (kYamlNonFinite.count(text)) raise<E>(file, node, key, "number is not finite: '" + text + "'");
   const char* begin = text.c_str();
   char* end = nullptr;
@@ -115,11 +116,12 @@ inline std::string flowText(const YAML::Node& node) {
 /// The leaves of a mapping as ParamEntries with dotted keys; sequences stay whole values.
 /// `skip` names top-level keys to leave out (e.g. "name" of a component).
 template <class E>
-void flatten(const YAML::Node& map, const std::string& file, const std::string& prefix,
-             ParamEntries& out, const std::string& skip = "") {
+void flatten(const YAML::Node& map, const std::string& file, const std::string& prefix, ParamEntries& out,
+             const std::string& skip = "") {
   std::set<std::string> seen;
   for (const auto& kv : map) {
-    if (!kv.first.IsScalar()) raise<E>(file, kv.first, prefix.empty() ? "yaml" : prefix, "keys must be plain names");
+    if (!kv.first.IsScalar())
+      raise<E>(file, kv.first, prefix.empty() ? "yaml" : prefix, "keys must be plain names");
     const std::string key = kv.first.Scalar();
     if (!seen.insert(key).second) raise<E>(file, kv.first, key, "duplicate key");
     if (prefix.empty() && key == skip) continue;

@@ -58,7 +58,8 @@ int main(int argc, char** argv) {
         "straight_or_bug", [](const rbso::PlannerContext& c) { return std::make_unique<StraightOrBug>(c); },
         "straight segment when free, else Bug2");
 
-    rbso::MissionSetup mission(rbso::loadScenario(argv[1], {{"planner.name", "straight_or_bug", {"example", 0}}}));
+    rbso::MissionSetup mission(
+        rbso::loadScenario(argv[1], {{"planner.name", "straight_or_bug", {"example", 0}}}));
     const rbso::RunRecord run = mission.run();
     std::cout << "planner straight_or_bug: " << run.targetsFound() << "/" << run.targets.size()
               << " targets in " << run.steps << " steps; " << StraightOrBug::straight_ << " straight, "

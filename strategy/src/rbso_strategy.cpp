@@ -34,8 +34,9 @@ GenerationParams generationParams(const RbsoParams& p, const World& world) {
   GenerationParams g;
   g.pOne = p.pOne;
   g.pCenter = p.pCenter;
-  g.stepScale = p.stepScale > 0.0 ? p.stepScale
-                               : kDefaultStepScaleFactor * std::max(world.bounds.width(), world.bounds.height());
+  g.stepScale = p.stepScale > 0.0
+                    ? p.stepScale
+                    : kDefaultStepScaleFactor * std::max(world.bounds.width(), world.bounds.height());
   g.slope = p.slope;
   g.redraws = p.redraws;
   return g;

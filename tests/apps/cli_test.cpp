@@ -99,8 +99,10 @@ TEST(CliBadInput, EveryBadRunScenarioExitsTwoWithItsMessage) {
 
 TEST(CliBadInput, BadSetOverridesExitTwo) {
   const std::string paper = (kSource / "maps/paper.yaml").string();
-  for (const char* set : {"strategy.p_one=2", "swarm.speed=fast", "nosuch.key=1", "planner.name=nope", "p_one"}) {
-    const Outcome o = runRbso("run '" + paper + "' --set " + set + " --out '" + (scratch() / "x").string() + "'");
+  for (const char* set :
+       {"strategy.p_one=2", "swarm.speed=fast", "nosuch.key=1", "planner.name=nope", "p_one"}) {
+    const Outcome o =
+        runRbso("run '" + paper + "' --set " + set + " --out '" + (scratch() / "x").string() + "'");
     EXPECT_EQ(o.code, 2) << set;
     EXPECT_EQ(lineCount(o.err), 1) << o.err;
   }

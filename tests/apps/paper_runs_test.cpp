@@ -33,7 +33,8 @@ fs::path scratch(const std::string& name) {
 }
 
 int runRbso(const std::string& args, const fs::path& log) {
-  const std::string cmd = std::string("'") + RBSO_BINARY + "' " + args + " >'" + log.string() + "' 2>&1 </dev/null";
+  const std::string cmd =
+      std::string("'") + RBSO_BINARY + "' " + args + " >'" + log.string() + "' 2>&1 </dev/null";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
 }
@@ -82,8 +83,9 @@ struct Checked {
 Checked runAndCheck(int seed) {
   const fs::path out = scratch("seed" + std::to_string(seed));
   const std::string scenario = std::string(RBSO_SOURCE_DIR) + "/maps/paper.yaml";
-  const int code = runRbso("run '" + scenario + "' --seed " + std::to_string(seed) + " --out '" + out.string() + "'",
-                           out / "log.txt");
+  const int code =
+      runRbso("run '" + scenario + "' --seed " + std::to_string(seed) + " --out '" + out.string() + "'",
+              out / "log.txt");
   EXPECT_EQ(code, 0) << std::ifstream(out / "log.txt").rdbuf();
   const json results = readJson(out / "results.json");
   const double r = results["robot_radius"];
@@ -103,7 +105,8 @@ Checked runAndCheck(int seed) {
   for (const auto& positions : traj) {
     for (int i = 0; i < robots; ++i) {
       const P& p = positions[i];
-      if (p.x - r < bx0 - 1e-9 || p.x + r > bx1 + 1e-9 || p.y - r < by0 - 1e-9 || p.y + r > by1 + 1e-9) ++outside;
+      if (p.x - r < bx0 - 1e-9 || p.x + r > bx1 + 1e-9 || p.y - r < by0 - 1e-9 || p.y + r > by1 + 1e-9)
+        ++outside;
       for (const json& rect : rects) robotObstacle += boxDistance(p, rect) < r - 1e-9;
       for (int j = i + 1; j < robots; ++j) {
         robotRobot += std::hypot(p.x - positions[j].x, p.y - positions[j].y) < 2 * r - 1e-9;
@@ -125,7 +128,8 @@ Checked runAndCheck(int seed) {
     EXPECT_LE(std::hypot(p.x - tx, p.y - ty), eps + 1e-9) << "seed " << seed;
   }
   fs::remove_all(out);
-  return {results["steps"].get<int>(), results["targets_found"].get<int>(), results["targets_total"].get<int>()};
+  return {results["steps"].get<int>(), results["targets_found"].get<int>(),
+          results["targets_total"].get<int>()};
 }
 
 class PaperRuns : public ::testing::TestWithParam<int> {};
@@ -146,7 +150,9 @@ TEST(PaperRun, SameSeedGivesIdenticalCapturesAndSteps) {
   json first;
   for (int k = 0; k < 2; ++k) {
     const fs::path out = scratch("repeat" + std::to_string(k));
-    ASSERT_EQ(runRbso("run '" + scenario + "' --seed 7 --no-trajectory --out '" + out.string() + "'", out / "log.txt"), 0);
+    ASSERT_EQ(runRbso("run '" + scenario + "' --seed 7 --no-trajectory --out '" + out.string() + "'",
+                      out / "log.txt"),
+              0);
     const json results = readJson(out / "results.json");
     if (k == 0) {
       first = results;

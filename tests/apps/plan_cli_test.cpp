@@ -39,7 +39,8 @@ fs::path scratch() {
 
 Outcome rbsoCli(const std::string& args) {
   const fs::path out = scratch() / "out.txt", err = scratch() / "err.txt";
-  const std::string cmd = std::string("'") + RBSO_BINARY + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const std::string cmd =
+      std::string("'") + RBSO_BINARY + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : 128, slurp(out), slurp(err)};
 }
@@ -97,8 +98,8 @@ TEST(PlanCli, EveryPlannerReportsAnEnclosedGoalUnsolvedAndExitsZero) {
                         "  - rect: {min: [200, 200], max: [210, 300]}\n"
                         "  - rect: {min: [290, 200], max: [300, 300]}\n";
   for (const std::string& name : plannerNames()) {
-    const Outcome o = rbsoCli("plan --map '" + map.string() + "' --start 50,50 --goal 250,250 --planner " + name +
-                              " --time-limit 0.2 --json");
+    const Outcome o = rbsoCli("plan --map '" + map.string() + "' --start 50,50 --goal 250,250 --planner " +
+                              name + " --time-limit 0.2 --json");
     ASSERT_EQ(o.code, 0) << name << ": " << o.err;
     const json j = json::parse(o.out);
     EXPECT_FALSE(j["solved"].get<bool>()) << name;
@@ -133,8 +134,8 @@ TEST(RunCli, EveryRegisteredPlannerRunsAMission) {
                              "mission: {max_steps: 400, max_steps_per_iteration: 200}\n";
   for (const std::string& name : plannerNames()) {
     const fs::path out = scratch() / ("run-" + name);
-    const Outcome o = rbsoCli("run '" + scenario.string() + "' --planner " + name + " --no-trajectory --out '" +
-                              out.string() + "'");
+    const Outcome o = rbsoCli("run '" + scenario.string() + "' --planner " + name +
+                              " --no-trajectory --out '" + out.string() + "'");
     ASSERT_EQ(o.code, 0) << name << ": " << o.err;
     const json r = json::parse(slurp(out / "results.json"));
     EXPECT_EQ(r["config"]["planner"]["name"], name);

@@ -58,7 +58,9 @@ TEST(Trace, IterationsLogPartitionsRobotsAndAssignsOptimally) {
   std::ofstream(scenario) << "map: " << RBSO_SOURCE_DIR << "/maps/paper-map.yaml\n"
                           << "seed: 3\nswarm: {robots: 7}\ntargets: {random: 4}\n"
                              "mission: {max_steps: 3000, max_steps_per_iteration: 300}\n";
-  ASSERT_EQ(rbsoCli("run '" + scenario.string() + "' --trace --no-trajectory --out '" + (dir / "out").string() + "'"), 0);
+  ASSERT_EQ(rbsoCli("run '" + scenario.string() + "' --trace --no-trajectory --out '" +
+                    (dir / "out").string() + "'"),
+            0);
   const std::vector<json> trace = readTrace(dir / "out" / "iterations.jsonl");
   std::ifstream resultsFile(dir / "out" / "results.json");
   const json results = json::parse(resultsFile);
@@ -67,7 +69,8 @@ TEST(Trace, IterationsLogPartitionsRobotsAndAssignsOptimally) {
   int previousStep = -1;
   for (const json& it : trace) {
     SCOPED_TRACE("iteration " + std::to_string(it["iteration"].get<int>()));
-    for (const char* key : {"iteration", "step", "pbest", "fitness", "groups", "centers", "goals", "costs", "assignment"}) {
+    for (const char* key :
+         {"iteration", "step", "pbest", "fitness", "groups", "centers", "goals", "costs", "assignment"}) {
       ASSERT_TRUE(it.contains(key)) << key;
     }
     EXPECT_GT(it["step"].get<int>(), previousStep);
@@ -117,8 +120,10 @@ TEST(Trace, IterationsLogPartitionsRobotsAndAssignsOptimally) {
 
 TEST(Trace, IsOffByDefault) {
   const fs::path dir = scratch("off");
-  ASSERT_EQ(rbsoCli("run '" + std::string(RBSO_SOURCE_DIR) + "/maps/office.yaml' --set mission.max_steps=200 "
-                    "--no-trajectory --out '" + (dir / "out").string() + "'"),
+  ASSERT_EQ(rbsoCli("run '" + std::string(RBSO_SOURCE_DIR) +
+                    "/maps/office.yaml' --set mission.max_steps=200 "
+                    "--no-trajectory --out '" +
+                    (dir / "out").string() + "'"),
             0);
   EXPECT_FALSE(fs::exists(dir / "out" / "iterations.jsonl"));
   EXPECT_TRUE(fs::exists(dir / "out" / "results.json"));

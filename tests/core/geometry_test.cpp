@@ -61,7 +61,7 @@ TEST(Shapes, DistancesMatchHandComputedValues) {
   EXPECT_DOUBLE_EQ(distance(Rect{{0, 0}, {1, 1}}, {0.5, 0.5}), 0.0);
   EXPECT_DOUBLE_EQ(distance(Circle{{0, 0}, 1}, {3, 4}), 4.0);
   const Shape l = Polygon({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
-  EXPECT_NEAR(distance(l, {2, 2}), 1.0, 1e-12);  // nearest points (2, 1) and (1, 2)
+  EXPECT_NEAR(distance(l, {2, 2}), 1.0, 1e-12);             // nearest points (2, 1) and (1, 2)
   EXPECT_NEAR(distance(l, {3, 3}), std::sqrt(5.0), 1e-12);  // nearest is the corner (2, 1)
   EXPECT_DOUBLE_EQ(segmentDistance(Rect{{0, 0}, {1, 1}}, {-1, 2}, {2, 2}), 1.0);
   EXPECT_DOUBLE_EQ(segmentDistance(Rect{{0, 0}, {1, 1}}, {-1, 0.5}, {2, 0.5}), 0.0);  // crosses
@@ -81,9 +81,9 @@ TEST(Shapes, RayHitsTheNearestBoundaryPoint) {
 // it is in one of its triangles.
 TEST(Triangulate, CoversThePolygonExactly) {
   const std::vector<Polygon> polygons = {
-      Polygon({{0, 0}, {4, 0}, {4, 1}, {1, 1}, {1, 3}, {4, 3}, {4, 4}, {0, 4}}),  // C shape
+      Polygon({{0, 0}, {4, 0}, {4, 1}, {1, 1}, {1, 3}, {4, 3}, {4, 4}, {0, 4}}),        // C shape
       Polygon({{0, 0}, {10, 0}, {10, 10}, {8, 2}, {6, 10}, {4, 2}, {2, 10}, {0, 10}}),  // comb
-      Polygon({{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}}),  // collinear vertex
+      Polygon({{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}}),                                // collinear vertex
   };
   Rng rng(7);
   for (const Polygon& poly : polygons) {
@@ -95,7 +95,8 @@ TEST(Triangulate, CoversThePolygonExactly) {
     for (int i = 0; i < 2000; ++i) {
       const Vec2 p(rng.uniform(box.min.x(), box.max.x()), rng.uniform(box.min.y(), box.max.y()));
       bool inTriangle = false;
-      for (const auto& t : triangles) inTriangle = inTriangle || contains(Shape{Polygon({t[0], t[1], t[2]})}, p);
+      for (const auto& t : triangles)
+        inTriangle = inTriangle || contains(Shape{Polygon({t[0], t[1], t[2]})}, p);
       EXPECT_EQ(inTriangle, contains(Shape{poly}, p)) << p.transpose();
     }
   }

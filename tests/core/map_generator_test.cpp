@@ -201,9 +201,8 @@ TEST(ShippedMaps, FreeSpaceIsConnectedForPaperRobot) {
     const auto [components, cells] = freeComponents(w, 5.0, 5.0);
     EXPECT_EQ(components, 1) << name;
     EXPECT_GT(cells, 1000) << name;
-    const bool hasPolygon = std::any_of(w.obstacles.begin(), w.obstacles.end(), [](const Shape& s) {
-      return std::holds_alternative<Polygon>(s);
-    });
+    const bool hasPolygon = std::any_of(w.obstacles.begin(), w.obstacles.end(),
+                                        [](const Shape& s) { return std::holds_alternative<Polygon>(s); });
     EXPECT_TRUE(hasPolygon) << name << " should have a concave polygon obstacle";
     Rng rng(1);
     const std::vector<Vec2> targets = sampleFreePoints(w, 10, 5.0, 20.0, rng);

@@ -71,7 +71,8 @@ TEST(MapIo, SaveIsAtomicAndLoadable) {
 
 TEST(MapIo, ErrorsNameFileLineAndKey) {
   try {
-    parseMap("bounds: {min: [0, 0], max: [10, 10]}\nobstacles:\n  - rect: {min: [1, 1], max: [0, 2]}\n", "m.yaml");
+    parseMap("bounds: {min: [0, 0], max: [10, 10]}\nobstacles:\n  - rect: {min: [1, 1], max: [0, 2]}\n",
+             "m.yaml");
     FAIL() << "no error";
   } catch (const MapFormatError& e) {
     EXPECT_EQ(e.where().file, "m.yaml");

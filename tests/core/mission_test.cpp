@@ -171,7 +171,8 @@ mission: {max_steps: 400, max_steps_per_iteration: 200}
 }
 
 TEST(Mission, SameScenarioGivesTheSameRun) {
-  const char* yaml = R"(map: {bounds: {min: [0, 0], max: [500, 500]}, obstacles: [{rect: {min: [200, 200], max: [260, 260]}}]}
+  const char* yaml =
+      R"(map: {bounds: {min: [0, 0], max: [500, 500]}, obstacles: [{rect: {min: [200, 200], max: [260, 260]}}]}
 seed: 4
 swarm: {robots: 3}
 targets: {random: 3}

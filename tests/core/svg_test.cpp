@@ -38,8 +38,7 @@ World sampleWorld() {
   w.obstacles.push_back(Rect{{20.0, 20.0}, {60.0, 80.0}});
   w.obstacles.push_back(Rect{{100.0, 120.0}, {160.0, 180.0}});
   w.obstacles.push_back(Circle{{300.0, 100.0}, 25.0});
-  w.obstacles.push_back(
-      Polygon({{200, 20}, {260, 20}, {260, 80}, {240, 80}, {240, 40}, {200, 40}}));
+  w.obstacles.push_back(Polygon({{200, 20}, {260, 20}, {260, 80}, {240, 80}, {240, 40}, {200, 40}}));
   w.targets = {Vec2(80.0, 150.0), Vec2(350.0, 30.0), Vec2(370.0, 170.0)};
   w.robotStarts = {Vec2(10.0, 190.0), Vec2(30.0, 190.0)};
   return w;
@@ -153,8 +152,7 @@ TEST(RenderWorldSvg, HigherTargetIsHigherOnThePage) {
   const std::size_t first = svg.find("<circle");
   const std::size_t second = svg.find("<circle", first + 1);
   ASSERT_NE(second, std::string::npos);
-  EXPECT_LT(attribute(svg.substr(first), "<circle", "cy"),
-            attribute(svg.substr(second), "<circle", "cy"));
+  EXPECT_LT(attribute(svg.substr(first), "<circle", "cy"), attribute(svg.substr(second), "<circle", "cy"));
 }
 
 }  // namespace

@@ -16,7 +16,8 @@ struct CostMatrix {
   int cols = 0;
   std::vector<double> values;  ///< rows * cols, finite
   CostMatrix() = default;
-  CostMatrix(int r, int c, double fill = 0.0) : rows(r), cols(c), values(static_cast<std::size_t>(r) * c, fill) {}
+  CostMatrix(int r, int c, double fill = 0.0)
+      : rows(r), cols(c), values(static_cast<std::size_t>(r) * c, fill) {}
   double& operator()(int r, int c) { return values[static_cast<std::size_t>(r) * cols + c]; }
   double operator()(int r, int c) const { return values[static_cast<std::size_t>(r) * cols + c]; }
 };

@@ -13,11 +13,11 @@ namespace rbso {
 
 /// The costs of one iteration, with the plan behind every entry where the model planned one.
 struct CostTable {
-  CostMatrix costs;                          ///< finite; unreachable pairs carry `penalty`
+  CostMatrix costs;                              ///< finite; unreachable pairs carry `penalty`
   std::vector<std::optional<PlanResult>> plans;  ///< rows * cols, empty when the model plans nothing
-  int queries = 0;                           ///< planner queries made
-  int failures = 0;                          ///< queries without an exact solution
-  double planningTime = 0.0;                 ///< s, summed over queries
+  int queries = 0;                               ///< planner queries made
+  int failures = 0;                              ///< queries without an exact solution
+  double planningTime = 0.0;                     ///< s, summed over queries
   const PlanResult* plan(int r, int c) const {
     if (plans.empty()) return nullptr;
     const auto& p = plans[static_cast<std::size_t>(r) * costs.cols + c];

@@ -63,8 +63,7 @@ double distance(const Shape& shape, const Vec2& p);
 double segmentDistance(const Shape& shape, const Vec2& a, const Vec2& b);
 /// Distance from `origin` along the unit vector `direction` to the first point of the shape, if
 /// it is reached within `range` (0 when origin is inside the shape).
-std::optional<double> rayHit(const Shape& shape, const Vec2& origin, const Vec2& direction,
-                             double range);
+std::optional<double> rayHit(const Shape& shape, const Vec2& origin, const Vec2& direction, double range);
 /// Smallest axis-aligned rectangle containing the shape.
 Rect boundingBox(const Shape& shape);
 /// Area of the shape.

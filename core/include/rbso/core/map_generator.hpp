@@ -13,11 +13,11 @@ namespace rbso {
 /// Parameters of a random-rectangle map. Sizes and gaps in map units.
 struct RectMapSpec {
   Rect bounds{{0.0, 0.0}, {1000.0, 1000.0}};
-  int count = 20;          ///< number of rectangles, >= 0
-  double minSize = 40.0;   ///< smallest side length, > 0
-  double maxSize = 160.0;  ///< largest side length, >= minSize
-  double minGap = 30.0;    ///< minimum clearance between rectangles and to the bounds' edge, >= 0
-  int maxAttempts = 10000; ///< placement attempts before giving up on the remaining rectangles
+  int count = 20;           ///< number of rectangles, >= 0
+  double minSize = 40.0;    ///< smallest side length, > 0
+  double maxSize = 160.0;   ///< largest side length, >= minSize
+  double minGap = 30.0;     ///< minimum clearance between rectangles and to the bounds' edge, >= 0
+  int maxAttempts = 10000;  ///< placement attempts before giving up on the remaining rectangles
 };
 
 /// Random axis-aligned rectangles placed by rejection so that every two are at least minGap apart
@@ -28,7 +28,7 @@ World generateRectMap(const RectMapSpec& spec, Rng& rng);
 /// `n` points uniformly drawn where a disc of radius `clearance` is free in `world`, at least
 /// `separation` apart from each other and from `avoid`. Deterministic for a given Rng state.
 /// @throws GeometryError when the points do not fit (after a bounded number of draws).
-std::vector<Vec2> sampleFreePoints(const World& world, int n, double clearance, double separation,
-                                   Rng& rng, const std::vector<Vec2>& avoid = {});
+std::vector<Vec2> sampleFreePoints(const World& world, int n, double clearance, double separation, Rng& rng,
+                                   const std::vector<Vec2>& avoid = {});
 
 }  // namespace rbso

@@ -40,7 +40,7 @@ struct CaptureEvent {
 /// Everything decided in one iteration (the `--trace` record of SPEC section 8).
 struct IterationRecord {
   int iteration = 0;
-  int step = 0;  ///< the step at the iteration's start
+  int step = 0;                 ///< the step at the iteration's start
   std::vector<Vec2> positions;  ///< robot positions at the iteration's start
   std::vector<Vec2> pbest;
   std::vector<double> fitness;

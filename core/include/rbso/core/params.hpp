@@ -56,8 +56,7 @@ class ParamSet {
   ParamSet& add(const std::string& key, double& ref, Interval range, std::string doc);
   ParamSet& add(const std::string& key, int& ref, Interval range, std::string doc);
   ParamSet& add(const std::string& key, bool& ref, std::string doc);
-  ParamSet& add(const std::string& key, std::string& ref, std::vector<std::string> choices,
-                std::string doc);
+  ParamSet& add(const std::string& key, std::string& ref, std::vector<std::string> choices, std::string doc);
   ParamSet& add(const std::string& key, Vec2& ref, std::string doc);
   ParamSet& add(const std::string& key, std::vector<Vec2>& ref, std::string doc);
 

@@ -17,9 +17,9 @@ using Settings = std::vector<std::pair<std::string, std::string>>;
 
 /// Facts about a run that the record does not hold.
 struct RunInfo {
-  std::string version;     ///< rbso version
-  double wallTime = 0.0;   ///< s, of the whole run
-  Settings config;         ///< fully resolved configuration (scenario + components' parameters)
+  std::string version;    ///< rbso version
+  double wallTime = 0.0;  ///< s, of the whole run
+  Settings config;        ///< fully resolved configuration (scenario + components' parameters)
 };
 
 /// The results.json document (SPEC section 8, issue 3's field list) as text.

@@ -17,11 +17,11 @@ namespace rbso {
 
 /// Where robots start.
 struct SwarmStart {
-  bool random = true;             ///< uniformly in free space (when no `around` and no positions)
-  Vec2 around{0.0, 0.0};          ///< deployment point, used when `aroundSet`
+  bool random = true;     ///< uniformly in free space (when no `around` and no positions)
+  Vec2 around{0.0, 0.0};  ///< deployment point, used when `aroundSet`
   bool aroundSet = false;
-  double spread = 50.0;           ///< units, > 0: robots start within this distance of `around`
-  std::vector<Vec2> positions;    ///< listed starts, one per robot, when not empty
+  double spread = 50.0;         ///< units, > 0: robots start within this distance of `around`
+  std::vector<Vec2> positions;  ///< listed starts, one per robot, when not empty
 };
 
 /// The swarm: homogeneous disc robots.
@@ -34,8 +34,8 @@ struct SwarmConfig {
 
 /// Where targets are.
 struct TargetsConfig {
-  int random = 10;             ///< number of targets placed in free space, when `listed` is empty
-  std::vector<Vec2> listed;    ///< explicit targets (the map's own targets when it lists some)
+  int random = 10;           ///< number of targets placed in free space, when `listed` is empty
+  std::vector<Vec2> listed;  ///< explicit targets (the map's own targets when it lists some)
 };
 
 /// Time and step budgets of a mission (SPEC section 3).
@@ -48,14 +48,14 @@ struct MissionConfig {
 /// A component's raw settings; `name` selects the implementation from its registry.
 struct ComponentConfig {
   std::string name;
-  ParamEntries params;  ///< everything but `name`, bound later by the component
+  ParamEntries params;         ///< everything but `name`, bound later by the component
   SourceLocation nameWhere{};  ///< where `name` was set (file line 0: the default)
 };
 
 /// A complete scenario. Defaults are the paper's (Table 2).
 struct Scenario {
-  std::string file;      ///< the scenario file ("" when built in code)
-  std::string mapFile;   ///< the map file as written in the scenario ("" when embedded)
+  std::string file;     ///< the scenario file ("" when built in code)
+  std::string mapFile;  ///< the map file as written in the scenario ("" when embedded)
   World world;
   std::uint64_t seed = 1;
   SwarmConfig swarm;

@@ -15,9 +15,9 @@ enum class SignalCombine { Max, Sum };
 
 /// Parameters of the signal model.
 struct SignalParams {
-  double a = 10.0;                ///< attenuation coefficient, > 0 (paper Table 2: 10)
-  double influenceRadius = 100.0; ///< R, units, > 0: beyond it a target is silent
-  double captureDistance = 10.0;  ///< epsilon, units, > 0 and <= R: capture when this close
+  double a = 10.0;                 ///< attenuation coefficient, > 0 (paper Table 2: 10)
+  double influenceRadius = 100.0;  ///< R, units, > 0: beyond it a target is silent
+  double captureDistance = 10.0;   ///< epsilon, units, > 0 and <= R: capture when this close
   SignalCombine combine = SignalCombine::Max;
 };
 
