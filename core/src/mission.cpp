@@ -148,17 +148,20 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
     record.planningFailures += table.failures;
     record.planningTime += table.planningTime;
 
+    // The iteration's record is assembled only for a listener (the trace): no copies otherwise.
     IterationRecord it;
-    it.iteration = record.iterations;
-    it.step = step;
-    it.positions = view.positions;
-    it.pbest = view.pbestPositions;
-    it.fitness = view.pbestFitness;
-    it.groups = decision.groups;
-    it.centers = decision.centers;
-    it.goals = decision.goals;
-    it.costs = table.costs;
-    it.assignment = assignment;
+    if (options.onIteration) {
+      it.iteration = record.iterations;
+      it.step = step;
+      it.positions = view.positions;
+      it.pbest = view.pbestPositions;
+      it.fitness = view.pbestFitness;
+      it.groups = decision.groups;
+      it.centers = decision.centers;
+      it.goals = decision.goals;
+      it.costs = table.costs;
+      it.assignment = assignment;
+    }
 
     // Hand every robot the path behind its cost, planning only where the cost model did not.
     for (int i = 0; i < n; ++i) {
