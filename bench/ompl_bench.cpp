@@ -1,7 +1,7 @@
 // OMPL planners filling the path-length cost matrix of one RBSO iteration: 20 robots x 20 goals on the
 // paper map (maps/paper-map.yaml: 1000 x 1000, 20 rectangles), robot radius 5, FCL collision world,
 // every planner with the same per-query time limit (kTimeLimit).
-// - ours: one planner for the mission, one planMany row per robot (the path_length cost model);
+// - ours: one planner for the mission, one planRows call (the path_length cost model);
 //   first_ms is the first matrix (roadmaps are built during it), ms the second (structures kept).
 // - naive: 400 plan() calls, each on a fresh planner with the same time limit (a fresh roadmap
 //   planner gets the time limit for its roadmap too, as OMPL's PRM::solve would).
@@ -73,9 +73,11 @@ const Scene& scene() {
   return s;
 }
 
-std::unique_ptr<rbso::Planner> makePlanner(const std::string& name, bool naive, std::uint64_t seed) {
+std::unique_ptr<rbso::Planner> makePlanner(const std::string& name, bool naive, std::uint64_t seed,
+                                           const rbso::ParamEntries& extra = {}) {
   const Scene& s = scene();
   rbso::PlannerContext context{s.collision.get(), {{"time_limit", kTimeLimit, {}}}, seed};
+  context.params.insert(context.params.end(), extra.begin(), extra.end());
   if (naive && (name == "prm" || name == "prmstar" || name == "lazyprm" || name == "lazyprmstar")) {
     context.params.push_back({"roadmap_time", kTimeLimit, {}});
     context.params.push_back({"roadmap_vertices", "100000000", {}});
@@ -111,8 +113,7 @@ MatrixStats oursMatrix(rbso::Planner& planner) {
   const Scene& s = scene();
   std::vector<rbso::PlanResult> all;
   const auto t0 = Clock::now();
-  for (const Vec2& r : s.robots) {
-    std::vector<rbso::PlanResult> row = planner.planMany({r, r, kRadius}, s.goals, rbso::StopCondition{});
+  for (auto& row : planner.planRows(s.robots, s.goals, kRadius, rbso::StopCondition{})) {
     for (auto& x : row) all.push_back(std::move(x));
   }
   return summarise(all, std::chrono::duration<double>(Clock::now() - t0).count());
@@ -132,10 +133,11 @@ MatrixStats naiveMatrix(const std::string& name) {
   return summarise(all, std::chrono::duration<double>(Clock::now() - t0).count());
 }
 
-void BM_OmplCostMatrix(benchmark::State& state, const char* name, bool withNaive) {
+void BM_OmplCostMatrix(benchmark::State& state, const char* name, bool withNaive,
+                       rbso::ParamEntries extra = {}) {
   MatrixStats first, second, naive;
   for (auto _ : state) {
-    auto planner = makePlanner(name, false, 1);
+    auto planner = makePlanner(name, false, 1, extra);
     first = oursMatrix(*planner);
     second = oursMatrix(*planner);
     if (withNaive) naive = naiveMatrix(name);
@@ -169,5 +171,12 @@ RBSO_OMPL_MATRIX(informedrrtstar, false);
 RBSO_OMPL_MATRIX(fmt, false);
 RBSO_OMPL_MATRIX(rrt, false);
 RBSO_OMPL_MATRIX(kpiece1, false);
+// RRT* tree rows by time only (the like-for-like comparison uses the defaults above).
+BENCHMARK_CAPTURE(BM_OmplCostMatrix, rrtstar_time_only, "rrtstar", false, {{"iterations", "0", {}}})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OmplCostMatrix, rrtstar_500_iterations, "rrtstar", false, {{"iterations", "500", {}}})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

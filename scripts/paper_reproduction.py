@@ -74,6 +74,9 @@ def main():
     print(f"targets found: mean {statistics.mean(r['targets_found'] for _, r, _ in results):.2f}")
     print(f"real-time factor (simulated s / process wall s): median {statistics.median(rtf):.0f}x, "
           f"min {min(rtf):.0f}x")
+    print(f"total path length (units driven by all robots): median {statistics.median(r['path_length_total'] for _, r, _ in results):.0f}")
+    walls = [w for _, _, w in results]
+    print(f"wall time per run (s): median {statistics.median(walls):.2f}, max {max(walls):.2f}")
     print(f"collisions (engine counters): {collisions}")
     missed = [s for s, r, _ in results if r["steps_to_all"] is None]
     if missed:

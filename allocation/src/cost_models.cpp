@@ -40,12 +40,18 @@ CostTable PathLengthCostModel::costs(const std::vector<Vec2>& starts, const std:
   CostTable table;
   table.costs = CostMatrix(rows, cols);
   table.plans.resize(static_cast<std::size_t>(rows) * cols);
-  const StopCondition noLimit;
+  // One call for the matrix: roadmap and graph planners answer each row with one search, tree and
+  // pairs planners compute rows in parallel (Planner::planRows).
+  const auto begin = std::chrono::steady_clock::now();
+  std::vector<std::vector<PlanResult>> answers =
+      planner_->planRows(starts, goals, robotRadius, StopCondition{});
+  table.planningTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  if (static_cast<int>(answers.size()) != rows) {
+    throw Error("path_length cost model: the planner answered " + std::to_string(answers.size()) + " of " +
+                std::to_string(rows) + " starts");
+  }
   for (int r = 0; r < rows; ++r) {
-    // One row per call: roadmap and graph planners answer it with one search (Planner::planMany).
-    const auto begin = std::chrono::steady_clock::now();
-    std::vector<PlanResult> row = planner_->planMany({starts[r], starts[r], robotRadius}, goals, noLimit);
-    table.planningTime += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    std::vector<PlanResult>& row = answers[static_cast<std::size_t>(r)];
     if (static_cast<int>(row.size()) != cols) {
       throw Error("path_length cost model: the planner answered " + std::to_string(row.size()) + " of " +
                   std::to_string(cols) + " goals");

@@ -196,6 +196,9 @@ PlannerSpec sparsLike(const char* name, const char* summary) {
 std::vector<PlannerSpec> buildCatalog() {
   constexpr RowKind kTree = RowKind::Tree;
   constexpr RowKind kPairs = RowKind::Pairs;
+  // 500 RRT* iterations on the paper map take ~12 ms and reach every goal of a 20-goal row at ~1.016 x
+  // the geodesic optimum (bench/ompl_bench.cpp: rrtstar against rrtstar_time_only).
+  constexpr int kAnytimeIterations = 500;
   std::vector<PlannerSpec> c;
   // ---- multi-query roadmaps ----
   c.push_back(prmLike<og::PRM>(
@@ -215,22 +218,29 @@ std::vector<PlannerSpec> buildCatalog() {
   // ---- asymptotically (near-)optimal trees: one tree per row ----
   c.push_back(single("rrtstar", kTree, true, true, "RRT* (Karaman & Frazzoli 2011); one tree per row",
                      plain<og::RRTstar>()));
+  c.back().defaultIterations = kAnytimeIterations;
   c.push_back(single("informedrrtstar", kTree, true, true,
                      "Informed RRT* (Gammell, Srinivasa & Barfoot 2014); one tree per row",
                      plain<og::InformedRRTstar>()));
+  c.back().defaultIterations = kAnytimeIterations;
   c.push_back(single("sorrtstar", kTree, true, true,
                      "Sorted Informed RRT* (Gammell et al. 2018); one tree per row", plain<og::SORRTstar>()));
+  c.back().defaultIterations = kAnytimeIterations;
   c.push_back(single("rrtsharp", kTree, true, true, "RRT# (Arslan & Tsiotras 2013); one tree per row",
                      plain<og::RRTsharp>()));
+  c.back().defaultIterations = kAnytimeIterations;
   c.push_back(single("rrtxstatic", kTree, true, true,
                      "RRTX, static version (Otte & Frazzoli 2015); one tree per row",
                      plain<og::RRTXstatic>()));
+  c.back().defaultIterations = kAnytimeIterations;
   c.push_back(single("lbtrrt", kTree, true, true,
                      "LBT-RRT, near-optimal (Salzman & Halperin 2014); one tree per row",
                      plain<og::LBTRRT>()));
+  c.back().defaultIterations = kAnytimeIterations;
   c.push_back(single("sst", kTree, true, true,
                      "SST, near-optimal sparse tree (Li, Littlefield & Bekris 2016); one tree per row",
                      plain<og::SST>()));
+  c.back().defaultIterations = kAnytimeIterations;
   c.push_back(
       single("fmt", kTree, true, true, "FMT* (Janson et al. 2015); one tree per row", plain<og::FMT>()));
   // ---- feasibility trees: pairs by default, one tree per row on request ----

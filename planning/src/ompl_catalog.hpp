@@ -26,6 +26,10 @@ struct PlannerSpec {
   bool optimizing = false;        ///< asymptotically (near-)optimal
   bool multiThreaded = false;     ///< runs threads of its own (never deterministic)
   bool lazyEdges = false;         ///< leaves the edges of its graph unchecked (LazyPRM, LazyRRT)
+  /// Default `iterations`: anytime tree planners get a budget so that a run ends the same way on
+  /// any machine (0: the run ends by itself, at its first solution or its sample set's end, or by
+  /// time_limit).
+  int defaultIterations = 0;
   /// Builds the planner. Called under the adapter's seeding lock, so any ompl::RNG it creates is
   /// seeded from the run's seed.
   MakeFn make;

@@ -237,6 +237,44 @@ struct Run {
   ob::PlannerPtr planner;
 };
 
+void checkRadius(double r, const std::string& name) {
+  if (!std::isfinite(r) || !(r > 0.0)) {
+    throw GeometryError("ompl planner " + name + ": robot radius " + std::to_string(r) + " is not > 0");
+  }
+}
+
+PlanResult refused(PlanStatus status, const Vec2& start) {
+  PlanResult r;
+  r.status = status;
+  r.path = {start};
+  return r;
+}
+
+// Runs job(i) for every i < n on up to `threads` threads (the caller's included), each taking the
+// next index; rethrows the first exception once all have stopped.
+template <class Job>
+void parallelFor(std::size_t n, std::size_t threads, const Job& job) {
+  threads = std::max<std::size_t>(1, std::min(threads, n));
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failureMutex;
+  auto work = [&] {
+    for (std::size_t i = next++; i < n; i = next++) {
+      try {
+        job(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failureMutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
 ob::PlannerTerminationCondition makePtc(Clock::time_point deadline, int iterations) {
   auto count = std::make_shared<std::atomic<long long>>(0);
   return ob::PlannerTerminationCondition([deadline, iterations, count] {
@@ -646,31 +684,55 @@ struct OmplPlanner::Impl {
     return fromRoutes(routes, run.si, start, goals, r, seedBase, t0);
   }
 
+  // Worker threads for pairs and rows: `threads`, or one per hardware thread; multi-threaded OMPL
+  // planners run alone.
+  std::size_t workers() const {
+    if (spec->multiThreaded) return 1;
+    return params.threads > 0 ? static_cast<std::size_t>(params.threads)
+                              : std::max(1u, std::thread::hardware_concurrency());
+  }
+
   std::vector<PlanResult> pairsRow(const Vec2& start, const std::vector<Vec2>& goals, double r,
-                                   const StopCondition& stop) const {
+                                   const StopCondition& stop, std::size_t threads) const {
     std::vector<PlanResult> results(goals.size());
-    std::size_t workers = params.threads > 0 ? static_cast<std::size_t>(params.threads)
-                                             : std::max(1u, std::thread::hardware_concurrency());
-    if (spec->multiThreaded) workers = 1;
-    workers = std::min(workers, goals.size());
-    std::atomic<std::size_t> next{0};
-    std::exception_ptr failure;
-    std::mutex failureMutex;
-    auto work = [&] {
-      for (std::size_t i = next++; i < goals.size(); i = next++) {
-        try {
-          results[i] = solvePair(start, goals[i], r, stop);
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(failureMutex);
-          if (!failure) failure = std::current_exception();
-        }
+    parallelFor(goals.size(), threads,
+                [&](std::size_t i) { results[i] = solvePair(start, goals[i], r, stop); });
+    return results;
+  }
+
+  // One row: invalid goals refused, the valid ones answered by the row strategy. Roadmap rows grow
+  // the shared roadmap, so only tree and pairs rows may run concurrently.
+  std::vector<PlanResult> row(const Vec2& start, const std::vector<Vec2>& goals, double r,
+                              const StopCondition& stop, std::size_t pairThreads) {
+    std::vector<PlanResult> results(goals.size());
+    if (!start.allFinite() || !checker->discFree(start, r)) {
+      for (PlanResult& res : results) res = refused(PlanStatus::InvalidStart, start);
+      return results;
+    }
+    std::vector<Vec2> valid;
+    std::vector<std::size_t> index;
+    for (std::size_t g = 0; g < goals.size(); ++g) {
+      if (goals[g].allFinite() && checker->discFree(goals[g], r)) {
+        valid.push_back(goals[g]);
+        index.push_back(g);
+      } else {
+        results[g] = refused(PlanStatus::InvalidGoal, start);
       }
-    };
-    std::vector<std::thread> threads;
-    for (std::size_t t = 1; t < workers; ++t) threads.emplace_back(work);
-    work();
-    for (std::thread& t : threads) t.join();
-    if (failure) std::rethrow_exception(failure);
+    }
+    if (valid.empty()) return results;
+    std::vector<PlanResult> solved;
+    switch (rowKind) {
+      case RowKind::Roadmap:
+        solved = roadmapRow(start, valid, r, stop);
+        break;
+      case RowKind::Tree:
+        solved = treeRow(start, valid, r, stop);
+        break;
+      case RowKind::Pairs:
+        solved = pairsRow(start, valid, r, stop, pairThreads);
+        break;
+    }
+    for (std::size_t i = 0; i < index.size(); ++i) results[index[i]] = std::move(solved[i]);
     return results;
   }
 };
@@ -688,6 +750,7 @@ OmplPlanner::OmplPlanner(const PlannerContext& context, const std::string& name)
   const PlannerSpec& spec = *m.spec;
   const bool roadmap = spec.kind == RowKind::Roadmap;
   m.params.rowStrategy = spec.kind == RowKind::Tree ? "tree" : "pairs";
+  m.params.iterations = spec.defaultIterations;
   ParamSet& ps = m.paramSet;
   ps.add("time_limit", m.params.timeLimit, Interval::positive(),
          roadmap ? "s per query; unused by roadmap planners (graph searches take milliseconds)"
@@ -703,7 +766,8 @@ OmplPlanner::OmplPlanner(const PlannerContext& context, const std::string& name)
     ps.add("iterations", m.params.iterations, Interval::closed(0, 2e9),
            "stop a run after this many termination checks (~iterations), 0: time_limit only; deterministic")
         .add("threads", m.params.threads, Interval::closed(0, 1024),
-             "worker threads of a pairs row, 0: one per hardware thread; results do not depend on it");
+             "worker threads for pairs and matrix rows, 0: one per hardware thread; results do not depend on "
+             "it");
   }
   if (roadmap || spec.treeCapable) {
     ps.add("connect_neighbors", m.params.connectNeighbors, Interval::closed(1, 1e6),
@@ -784,23 +848,6 @@ std::vector<ParamInfo> OmplPlanner::params() const {
   return out;
 }
 
-namespace {
-
-void checkRadius(double r, const std::string& name) {
-  if (!std::isfinite(r) || !(r > 0.0)) {
-    throw GeometryError("ompl planner " + name + ": robot radius " + std::to_string(r) + " is not > 0");
-  }
-}
-
-PlanResult refused(PlanStatus status, const Vec2& start) {
-  PlanResult r;
-  r.status = status;
-  r.path = {start};
-  return r;
-}
-
-}  // namespace
-
 PlanResult OmplPlanner::plan(const PlanRequest& request, const StopCondition& stop) {
   Impl& m = *impl_;
   checkRadius(request.robotRadius, name());
@@ -819,37 +866,23 @@ std::vector<PlanResult> OmplPlanner::planMany(const PlanRequest& request, const 
                                               const StopCondition& stop) {
   Impl& m = *impl_;
   checkRadius(request.robotRadius, name());
-  const double r = request.robotRadius;
-  std::vector<PlanResult> results(goals.size());
-  if (!request.start.allFinite() || !m.checker->discFree(request.start, r)) {
-    for (PlanResult& res : results) res = refused(PlanStatus::InvalidStart, request.start);
-    return results;
+  return m.row(request.start, goals, request.robotRadius, stop, m.workers());
+}
+
+std::vector<std::vector<PlanResult>> OmplPlanner::planRows(const std::vector<Vec2>& starts,
+                                                           const std::vector<Vec2>& goals, double robotRadius,
+                                                           const StopCondition& stop) {
+  Impl& m = *impl_;
+  checkRadius(robotRadius, name());
+  std::vector<std::vector<PlanResult>> rows(starts.size());
+  if (m.rowKind == RowKind::Roadmap) {
+    for (std::size_t i = 0; i < starts.size(); ++i) rows[i] = m.row(starts[i], goals, robotRadius, stop, 1);
+    return rows;
   }
-  std::vector<Vec2> valid;
-  std::vector<std::size_t> index;
-  for (std::size_t g = 0; g < goals.size(); ++g) {
-    if (goals[g].allFinite() && m.checker->discFree(goals[g], r)) {
-      valid.push_back(goals[g]);
-      index.push_back(g);
-    } else {
-      results[g] = refused(PlanStatus::InvalidGoal, request.start);
-    }
-  }
-  if (valid.empty()) return results;
-  std::vector<PlanResult> solved;
-  switch (m.rowKind) {
-    case RowKind::Roadmap:
-      solved = m.roadmapRow(request.start, valid, r, stop);
-      break;
-    case RowKind::Tree:
-      solved = m.treeRow(request.start, valid, r, stop);
-      break;
-    case RowKind::Pairs:
-      solved = m.pairsRow(request.start, valid, r, stop);
-      break;
-  }
-  for (std::size_t i = 0; i < index.size(); ++i) results[index[i]] = std::move(solved[i]);
-  return results;
+  // Tree rows and pairs rows are independent and seeded by their query: one row per worker.
+  parallelFor(starts.size(), m.workers(),
+              [&](std::size_t i) { rows[i] = m.row(starts[i], goals, robotRadius, stop, 1); });
+  return rows;
 }
 
 }  // namespace rbso

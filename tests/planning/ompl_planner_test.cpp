@@ -198,7 +198,11 @@ TEST(OmplPlanner, CapsAndRowStrategies) {
   EXPECT_EQ(rrtstar.rowStrategy(), "tree");
   EXPECT_TRUE(rrtstar.caps().optimizing);
   EXPECT_FALSE(rrtstar.caps().multiQuery);
-  EXPECT_FALSE(rrtstar.caps().deterministic);  // time-limited
+  EXPECT_TRUE(rrtstar.caps().deterministic);  // default: 500 iterations per tree
+  EXPECT_EQ(rrtstar.settings().iterations, 500);
+  context.params = {{"iterations", "0", {}}};
+  EXPECT_FALSE(OmplPlanner(context, "rrtstar").caps().deterministic);  // time-limited
+  context.params = {};
   const OmplPlanner rrtconnect(context, "rrtconnect");
   EXPECT_EQ(rrtconnect.rowStrategy(), "pairs");
   EXPECT_FALSE(rrtconnect.caps().optimizing);
@@ -289,6 +293,28 @@ TEST(OmplPlanner, PairsDoNotDependOnTheThreadCount) {
     EXPECT_EQ(rowOne[g].path, rowTwo[g].path) << "goal " << g;
     const PlanResult single = one->plan({start, goals[g], kRadius}, StopCondition{});
     EXPECT_EQ(single.path, rowOne[g].path) << "goal " << g;
+  }
+}
+
+TEST(OmplPlanner, MatrixRowsEqualRowByRowAnswersWhateverTheThreadCount) {
+  const World world = easyWorld();
+  const CollisionWorld collision(world);
+  const std::vector<Vec2> starts{{20.0, 20.0}, {180.0, 20.0}, {30.0, 170.0}};
+  const std::vector<Vec2> goals{{180.0, 180.0}, {20.0, 180.0}, {185.0, 30.0}, {100.0, 20.0}};
+  for (const char* name : {"rrtstar", "rrtconnect", "prm"}) {
+    const bool roadmap = std::string(name) == "prm";
+    auto one = makePlanner(name, collision, roadmap ? ParamEntries{} : ParamEntries{{"threads", "1", {}}}, 4);
+    auto two = makePlanner(name, collision, roadmap ? ParamEntries{} : ParamEntries{{"threads", "2", {}}}, 4);
+    const auto matrix = two->planRows(starts, goals, kRadius, StopCondition{});
+    ASSERT_EQ(matrix.size(), starts.size()) << name;
+    for (std::size_t r = 0; r < starts.size(); ++r) {
+      const auto row = one->planMany({starts[r], starts[r], kRadius}, goals, StopCondition{});
+      ASSERT_EQ(matrix[r].size(), goals.size()) << name;
+      for (std::size_t g = 0; g < goals.size(); ++g) {
+        EXPECT_TRUE(matrix[r][g].solved()) << name << " row " << r << " goal " << g;
+        EXPECT_EQ(matrix[r][g].path, row[g].path) << name << " row " << r << " goal " << g;
+      }
+    }
   }
 }
 

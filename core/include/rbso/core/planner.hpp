@@ -93,6 +93,17 @@ class Planner {
     for (const Vec2& goal : goals) results.push_back(plan({request.start, goal, request.robotRadius}, stop));
     return results;
   }
+  /// Plans from every start to every goal (a whole cost matrix): row i is planMany() from starts[i].
+  /// The default asks planMany() once per start; planners whose rows are independent override it to
+  /// compute rows in parallel. Results must equal the row-by-row answers (thread count included).
+  virtual std::vector<std::vector<PlanResult>> planRows(const std::vector<Vec2>& starts,
+                                                        const std::vector<Vec2>& goals, double robotRadius,
+                                                        const StopCondition& stop) {
+    std::vector<std::vector<PlanResult>> rows;
+    rows.reserve(starts.size());
+    for (const Vec2& start : starts) rows.push_back(planMany({start, start, robotRadius}, goals, stop));
+    return rows;
+  }
   virtual PlannerCaps caps() const = 0;
   /// The planner's parameters with their current values (for listings and results).
   virtual std::vector<ParamInfo> params() const = 0;

@@ -26,7 +26,9 @@
 /// - tree (default for the asymptotically (near-)optimal tree planners rrtstar, informedrrtstar,
 ///   sorrtstar, rrtsharp, rrtxstatic, lbtrrt, sst, fmt; optional for rrt, lazyrrt, trrt, est,
 ///   projest, kpiece1, stride, pdst, rlrt, prrt): plan() is the ordinary OMPL solve with the real
-///   goal; planMany() grows ONE tree from the robot's start for `time_limit`, towards a goal that is
+///   goal; planMany() grows ONE tree from the robot's start for `iterations` (default 500 for these
+///   planners but fmt, which ends on its own, so missions repeat exactly) or `time_limit`, whichever
+///   ends first, towards a goal that is
 ///   never satisfied but samples the row's goals (so goal-biased planners grow towards them), then
 ///   searches that tree like a roadmap (one Dijkstra, each goal joined to its nearest tree vertices).
 /// - pairs (all other planners; optional for the tree-capable ones above): plan() is the ordinary OMPL
@@ -34,6 +36,8 @@
 ///   `threads` threads. Planners that stop at their first solution (rrtconnect, ...) answer a pair in
 ///   milliseconds; anytime planners (bitstar, abitstar, aitstar, cforest, aps) use their whole
 ///   `time_limit` per pair.
+/// planRows() (a whole matrix, what the path_length cost model calls) computes tree and pairs rows one
+/// per worker thread (`threads`); roadmap rows run one after the other on the shared roadmap.
 /// With `simplify` every path gets one round of OMPL's PathSimplifier::simplify (shortcuts, B-spline
 /// smoothing, vertex reduction; a fixed amount of work, so deterministic for a seed); the cost
 /// reported is the length of the simplified path, which is the path returned, i.e. the one the
@@ -92,7 +96,9 @@ struct OmplParams {
   std::string objective = "path_length";
   /// Checks of OMPL's termination condition after which a run stops (about one per planner
   /// iteration), >= 0; 0: off. With a limit reached before `time_limit`, results repeat exactly for
-  /// a seed. Not a key of roadmap planners (their roadmap stops at roadmapVertices).
+  /// a seed. Not a key of roadmap planners (their roadmap stops at roadmapVertices). Default 500 for
+  /// the anytime tree planners (rrtstar, informedrrtstar, sorrtstar, rrtsharp, rrtxstatic, lbtrrt,
+  /// sst), 0 for the others (they stop at their first solution or, fmt, their sample set's end).
   int iterations = 0;
   /// Roadmap planners: milestones to grow the roadmap to, >= 1 (deterministic). More: shorter paths,
   /// longer construction (PRM* with 2000 milestones: ~0.1 s on the 1000 x 1000 paper map).
@@ -104,7 +110,8 @@ struct OmplParams {
   /// Roadmap and tree rows: nearest graph vertices a start or goal is joined to, >= 1 (when none of
   /// them can be joined, up to 8 times as many are tried). More: slightly shorter paths, more checks.
   int connectNeighbors = 10;
-  /// Pairs rows: worker threads, >= 0; 0: one per hardware thread. Results do not depend on it.
+  /// Worker threads for the pairs of a row and the rows of a matrix, >= 0; 0: one per hardware
+  /// thread. Results do not depend on it.
   /// Multi-threaded OMPL planners (prrt, psbl, cforest, aps) solve their pairs one at a time.
   int threads = 0;
   /// Tree-capable planners: how planMany answers a row, tree | pairs (see the file comment). The
@@ -146,6 +153,12 @@ class OmplPlanner : public Planner {
                                    const StopCondition& stop) override;
   /// multiQuery for roadmaps; optimizing for asymptotically (near-)optimal planners; deterministic as
   /// explained in the file comment.
+  /// A whole matrix: roadmap rows one after the other (they share the roadmap), tree and pairs rows
+  /// one per worker thread (`threads`). The same answers as planMany() row by row.
+  /// @throws as plan().
+  std::vector<std::vector<PlanResult>> planRows(const std::vector<Vec2>& starts,
+                                                const std::vector<Vec2>& goals, double robotRadius,
+                                                const StopCondition& stop) override;
   PlannerCaps caps() const override;
   /// The adapter's parameters, then the OMPL planner's (current values; OMPL's suggested ranges, whose
   /// lower end is enforced).
