@@ -47,17 +47,20 @@ add_subdirectory(strategy)
 
 # Umbrella target: everything a user of the library needs, with <rbso/rbso.hpp>.
 # The facade (scenario -> components by registry) lives here, above every module.
-add_library(rbso_rbso src/mission_setup.cpp)
+add_library(rbso_rbso src/mission_setup.cpp src/experiment/bench_runner.cpp src/experiment/bench_report.cpp
+                      src/experiment/ompl_log.cpp src/experiment/bench_plots.cpp)
 add_library(rbso::rbso ALIAS rbso_rbso)
 set_target_properties(rbso_rbso PROPERTIES EXPORT_NAME rbso OUTPUT_NAME rbso)
 target_compile_features(rbso_rbso PUBLIC cxx_std_17)
 target_include_directories(rbso_rbso PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(rbso_rbso PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rbso_rbso PUBLIC rbso_core rbso_collision rbso_planning rbso_allocation rbso_strategy
-                      PRIVATE $<BUILD_INTERFACE:rbso_warnings>)
+                      PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:rbso_warnings>)
+target_compile_definitions(rbso_rbso PRIVATE RBSO_VERSION="${PROJECT_VERSION}")
 install(TARGETS rbso_rbso EXPORT rbsoTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES include/rbso/rbso.hpp include/rbso/mission_setup.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rbso)
+install(FILES include/rbso/rbso.hpp include/rbso/mission_setup.hpp include/rbso/bench.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rbso)
 
 add_subdirectory(apps)
 

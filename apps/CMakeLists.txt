@@ -1,5 +1,5 @@
 find_package(CLI11 REQUIRED)
-add_executable(rbso rbso/main.cpp map_commands.cpp run_command.cpp plan_command.cpp)
+add_executable(rbso rbso/main.cpp map_commands.cpp run_command.cpp plan_command.cpp bench_command.cpp)
 target_include_directories(rbso PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rbso PRIVATE rbso::rbso CLI11::CLI11 nlohmann_json::nlohmann_json rbso_warnings)
 target_compile_definitions(rbso PRIVATE RBSO_VERSION="${PROJECT_VERSION}")

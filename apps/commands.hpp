@@ -14,6 +14,9 @@ void addMapCommands(CLI::App& app);
 /// Registers `rbso plan` and `rbso planners`.
 void addPlanCommands(CLI::App& app);
 
+/// Registers `rbso bench` and `rbso bench merge`.
+void addBenchCommand(CLI::App& app);
+
 /// Registers `rbso run`.
 void addRunCommand(CLI::App& app);
 

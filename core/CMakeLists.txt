@@ -14,6 +14,7 @@ rbso_add_library(core
     src/ros_map.cpp
     src/movingai_map.cpp
     src/scenario.cpp
+    src/experiment.cpp
     src/placement.cpp
     src/components.cpp
     src/mission.cpp

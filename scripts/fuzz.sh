@@ -4,7 +4,9 @@
 # tests/data/bad-maps and a few tiny maps. Exits non-zero when any target finds a crash, a leak,
 # undefined behaviour, an uncaught exception, a broken invariant or an allocation above the limit;
 # the reproducer is left in build-fuzz/findings/<target>/.
-#   scripts/fuzz.sh [SECONDS]        env: RBSO_FUZZ_BUILD (build folder), RBSO_FUZZ_JOBS (make -j, 2)
+#   scripts/fuzz.sh [SECONDS]        env: RBSO_FUZZ_BUILD (build folder), RBSO_FUZZ_JOBS (make -j, 2),
+#                                         RBSO_FUZZ_PARALLEL (targets at a time, one per core)
+# scripts/test.sh runs it after the unit and integration tests (RBSO_FUZZ_SECONDS, default 60).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -72,19 +74,33 @@ fi
 printf '\001P2 3 2 15 0 15 7 3 15 0\n' >"$build/corpus/fuzz_ros_pgm/plain"
 printf '\002P5 2 1 65535 \377\377\000\000' >"$build/corpus/fuzz_ros_pgm/wide"
 
-status=0
-for target in fuzz_movingai_map fuzz_movingai_scen fuzz_ros_yaml fuzz_ros_pgm fuzz_ompl_ppm; do
+# The targets run side by side, RBSO_FUZZ_PARALLEL at a time (default: one per core).
+run_target() {  # run_target TARGET
+  local target=$1 log=$build/findings/$1.log
   mkdir -p "$build/findings/$target"
-  log=$build/findings/$target.log
-  echo "== $target: ${seconds}s"
   if "$build/$target" "$build/corpus/$target" -max_total_time="$seconds" -max_len=1048576 \
       -rss_limit_mb=4096 -malloc_limit_mb=512 -timeout=10 -print_final_stats=1 \
       -artifact_prefix="$build/findings/$target/" >"$log" 2>&1; then
-    grep -E '^stat::number_of_executed_units|^#[0-9]+.*DONE' "$log" | tail -2 || true
+    echo "== $target (${seconds}s): $(grep -E '^stat::number_of_executed_units' "$log" | awk '{print $2}') executions, no finding"
   else
-    status=1
     echo "!! $target found a problem (log: $log):"
     grep -E 'ERROR|SUMMARY|invariant|uncaught|Test unit written' "$log" | head -10 || tail -20 "$log"
+    return 1
   fi
+}
+parallel=${RBSO_FUZZ_PARALLEL:-$(nproc 2>/dev/null || echo 2)}
+status=0
+running=0
+for target in fuzz_movingai_map fuzz_movingai_scen fuzz_ros_yaml fuzz_ros_pgm fuzz_ompl_ppm; do
+  if [[ $running -ge $parallel ]]; then
+    wait -n || status=1
+    running=$((running - 1))
+  fi
+  run_target "$target" &
+  running=$((running + 1))
+done
+while [[ $running -gt 0 ]]; do
+  wait -n || status=1
+  running=$((running - 1))
 done
 exit $status

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Installs the dependencies, builds everything (warnings are errors when CI is set) and runs the
-# whole test suite. .ci/run calls exactly this.
+# Installs the dependencies, builds everything (warnings are errors when CI is set), runs the whole
+# test suite, then every libFuzzer target of the map readers for RBSO_FUZZ_SECONDS (default 60; 0
+# skips them) and fails on any finding. .ci/run calls exactly this.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
-cd build
-ctest --output-on-failure -j"$(nproc 2>/dev/null || echo 2)"
+(cd build && ctest --output-on-failure -j"$(nproc 2>/dev/null || echo 2)")
+fuzz_seconds=${RBSO_FUZZ_SECONDS:-60}
+if [[ $fuzz_seconds != 0 ]]; then bash scripts/fuzz.sh "$fuzz_seconds"; fi

@@ -19,8 +19,14 @@ add_executable(rbso_unit_tests
   core/real_grid_maps_test.cpp
   core/bad_grid_maps_test.cpp
   apps/real_maps_test.cpp
-  collision/collision_world_test.cpp)
-target_link_libraries(rbso_unit_tests PRIVATE rbso::rbso GTest::gtest_main GTest::gmock rbso_warnings)
+  collision/collision_world_test.cpp
+  experiment/experiment_test.cpp
+  experiment/ompl_log_test.cpp
+  experiment/bench_plots_test.cpp)
+# The bench writers are internal to the library (src/experiment, in the static rbso::rbso).
+target_include_directories(rbso_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(rbso_unit_tests PRIVATE rbso::rbso GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json
+                      rbso_warnings)
 target_compile_definitions(rbso_unit_tests PRIVATE ${RBSO_TEST_DEFINITIONS})
 foreach(module planning allocation strategy)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${module}/tests.cmake)
@@ -29,7 +35,7 @@ gtest_discover_tests(rbso_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60
 
 # Integration tests: the CLI as a user runs it.
 add_executable(rbso_integration_tests apps/cli_test.cpp apps/plan_cli_test.cpp apps/trace_test.cpp
-  apps/grid_maps_cli_test.cpp)
+  apps/grid_maps_cli_test.cpp apps/bench_cli_test.cpp)
 target_link_libraries(rbso_integration_tests PRIVATE rbso::core GTest::gtest_main nlohmann_json::nlohmann_json rbso_warnings)
 target_compile_definitions(rbso_integration_tests PRIVATE ${RBSO_TEST_DEFINITIONS} RBSO_BINARY="$<TARGET_FILE:rbso>")
 add_dependencies(rbso_integration_tests rbso)

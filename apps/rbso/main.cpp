@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   rbso::cli::addRunCommand(app);
   rbso::cli::addPlanCommands(app);
+  rbso::cli::addBenchCommand(app);
   rbso::cli::addMapCommands(app);
   try {
     try {

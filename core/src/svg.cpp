@@ -19,34 +19,6 @@ namespace {
 
 constexpr double kMarginFraction = 0.025;  // margin on every side, as a fraction of the width
 
-std::string escape(const std::string& text, bool attribute) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        if (attribute) {
-          out += "&quot;";
-          break;
-        }
-        out += c;
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 /// Decimals that resolve a thousandth of a pixel.
 int decimalsFor(double unitsPerPixel) {
   const double d = std::ceil(-std::log10(unitsPerPixel / 1000.0));
@@ -77,10 +49,37 @@ double roundLength(double atMost) {
 }
 
 std::string styleAttr(const std::string& style) {
-  return style.empty() ? std::string() : " style=\"" + escape(style, true) + "\"";
+  return style.empty() ? std::string() : " style=\"" + xmlEscape(style) + "\"";
 }
 
 }  // namespace
+
+std::string xmlEscape(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
 
 SvgCanvas::SvgCanvas(const Rect& view, double widthPx) : view_(view), widthPx_(widthPx) {
   validate(view);
@@ -139,7 +138,7 @@ void SvgCanvas::text(const Vec2& at, const std::string& content, double sizePx, 
   const int d = decimalsFor(scale_inv_);
   body_ << "<text x=\"" << fmt(x(at.x()), d) << "\" y=\"" << fmt(y(at.y()), d) << "\" font-size=\""
         << fmt(sizePx * scale_inv_, d) << "\" font-family=\"sans-serif\"" << styleAttr(style) << ">"
-        << escape(content, false) << "</text>\n";
+        << xmlEscape(content) << "</text>\n";
 }
 
 void SvgCanvas::shape(const Shape& s, const std::string& style) {

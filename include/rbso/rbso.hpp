@@ -6,6 +6,7 @@
 #include "rbso/core/collision_checker.hpp"
 #include "rbso/core/cost_model.hpp"
 #include "rbso/core/error.hpp"
+#include "rbso/core/experiment.hpp"
 #include "rbso/core/file_io.hpp"
 #include "rbso/core/geometry.hpp"
 #include "rbso/core/grid_formats.hpp"
@@ -41,4 +42,5 @@
 #include "rbso/strategy/grouping.hpp"
 #include "rbso/strategy/random_walk_strategy.hpp"
 #include "rbso/strategy/rbso_strategy.hpp"
+#include "rbso/bench.hpp"
 #include "rbso/mission_setup.hpp"

@@ -1,5 +1,7 @@
 // Runs the rbso executable as a user would and checks exit codes and messages.
 
+#include "cli_helpers.hpp"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -17,42 +19,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rbso::test::lineCount;
+using rbso::test::runRbso;
+using rbso::test::slurp;
+using Outcome = rbso::test::CliOutcome;
 
 fs::path scratch() {
   const fs::path dir = fs::temp_directory_path() / ("rbso_cli_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
-}
-
-Outcome runRbso(const std::string& args) {
-  const fs::path dir = scratch();
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string("'") + RBSO_BINARY + "' " + args + " >'" + out.string() + "' 2>'" +
-                          err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  Outcome o;
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  o.out = slurp(out);
-  o.err = slurp(err);
-  return o;
-}
-
-int lineCount(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
 }
 
 const fs::path kSource = RBSO_SOURCE_DIR;

@@ -3,6 +3,8 @@
 
 #include "rbso/core/grid_formats.hpp"
 
+#include "cli_helpers.hpp"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -18,17 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rbso::test::slurp;
+using Outcome = rbso::test::CliOutcome;
 
 fs::path scratch() {
   const fs::path dir = fs::temp_directory_path() / ("rbso_grid_cli_" + std::to_string(::getpid()));
@@ -36,13 +29,7 @@ fs::path scratch() {
   return dir;
 }
 
-Outcome rbsoCli(const std::string& args) {
-  const fs::path out = scratch() / "out.txt", err = scratch() / "err.txt";
-  const std::string cmd = std::string("'") + RBSO_BINARY + "' " + args + " >'" + out.string() + "' 2>'" +
-                          err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), slurp(out), slurp(err)};
-}
+Outcome rbsoCli(const std::string& args) { return rbso::test::runRbso(args); }
 
 int lineCount(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 

@@ -88,7 +88,7 @@ TEST(SvgCanvas, EscapesTextAndStyle) {
   SvgCanvas canvas(Rect{{0.0, 0.0}, {10.0, 10.0}});
   canvas.text(Vec2(1.0, 1.0), "a < b && c > \"d\"", 12.0, "fill:\"x\"");
   const std::string svg = canvas.str();
-  EXPECT_NE(svg.find("a &lt; b &amp;&amp; c &gt; \"d\""), std::string::npos) << svg;
+  EXPECT_NE(svg.find("a &lt; b &amp;&amp; c &gt; &quot;d&quot;"), std::string::npos) << svg;
   EXPECT_NE(svg.find("style=\"fill:&quot;x&quot;\""), std::string::npos) << svg;
   EXPECT_EQ(svg.find("a < b"), std::string::npos);
 }

@@ -42,6 +42,9 @@ class SvgCanvas {
   std::ostringstream body_;
 };
 
+/// `text` with & < > " ' as XML entities (safe in element text and in attribute values).
+std::string xmlEscape(const std::string& text);
+
 /// What to draw on top of a world's obstacles.
 struct WorldPictureOptions {
   double robotRadius = 5.0;   ///< radius of the robot-start circles, units

@@ -1,0 +1,4 @@
+# expect: : yaml: not valid YAML
+name: a
+scenarios: [../../../maps/paper.yaml
+seeds: [1]

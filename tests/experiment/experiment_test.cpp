@@ -1,0 +1,144 @@
+// The experiment file of rbso bench, and the summary rows derived from run records.
+#include "experiment/bench_report.hpp"
+#include "rbso/core/error.hpp"
+#include "rbso/core/experiment.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace rbso {
+namespace {
+
+Experiment parse(const std::string& text) { return parseExperiment(text, "exp/dir/test.yaml"); }
+
+// The "<file>:<line>: <key>: " start of the error `text` raises.
+std::string errorOf(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// `text` is refused with a message starting with `prefix`.
+void expectError(const std::string& text, const std::string& prefix) {
+  const std::string message = errorOf(text);
+  EXPECT_EQ(message.rfind(prefix, 0), 0u) << "expected: " << prefix << "\n   got: " << message;
+}
+
+TEST(Experiment, ReadsScenariosSeedsAndConfigs) {
+  const Experiment ex = parse(
+      "name: paper-planners\n"
+      "scenarios: [../maps/paper.yaml, /abs/office.yaml]\n"
+      "seeds: {from: 3, to: 6}\n"
+      "configs:\n"
+      "  - {name: bug, planner: {name: bug}}\n"
+      "  - name: rrtstar\n"
+      "    planner: {name: rrtstar, time_limit: 0.05}\n"
+      "    allocation: {cost: path_length}\n"
+      "    targets: [[1, 2], [3, 4]]\n");
+  EXPECT_EQ(ex.name, "paper-planners");
+  ASSERT_EQ(ex.scenarios.size(), 2u);
+  EXPECT_EQ(ex.scenarios[0].label, "paper");
+  EXPECT_EQ(ex.scenarios[0].path, "exp/maps/paper.yaml");  // relative to the experiment's folder
+  EXPECT_EQ(ex.scenarios[1].path, "/abs/office.yaml");
+  EXPECT_EQ(ex.seeds, (std::vector<std::int64_t>{3, 4, 5, 6}));
+  ASSERT_EQ(ex.configs.size(), 2u);
+  EXPECT_EQ(ex.configs[0].name, "bug");
+  ASSERT_EQ(ex.configs[0].overrides.size(), 1u);
+  EXPECT_EQ(ex.configs[0].overrides[0].key, "planner.name");
+  EXPECT_EQ(ex.configs[0].overrides[0].value, "bug");
+  EXPECT_EQ(ex.configs[0].overrides[0].where.line, 5);
+  const ParamEntries& r = ex.configs[1].overrides;
+  ASSERT_EQ(r.size(), 4u);
+  EXPECT_EQ(r[0].key, "planner.name");
+  EXPECT_EQ(r[1].key, "planner.time_limit");
+  EXPECT_EQ(r[1].value, "0.05");
+  EXPECT_EQ(r[1].where.line, 7);
+  EXPECT_EQ(r[2].key, "allocation.cost");
+  EXPECT_EQ(r[3].key, "targets.listed");
+  EXPECT_EQ(r[3].value, "[[1, 2], [3, 4]]");
+}
+
+TEST(Experiment, SeedListsAreSortedAndChecked) {
+  const Experiment ex = parse("name: a\nscenarios: [s.yaml]\nseeds: [7, 2, 30]\nconfigs: [{name: c}]\n");
+  EXPECT_EQ(ex.seeds, (std::vector<std::int64_t>{2, 7, 30}));
+  expectError("name: a\nscenarios: [s.yaml]\nseeds: [7, 2, 7]\nconfigs: [{name: c}]\n",
+              "exp/dir/test.yaml:3: seeds[2]: seed 7 is listed twice");
+  expectError("name: a\nscenarios: [s.yaml]\nseeds: [-1]\nconfigs: [{name: c}]\n",
+              "exp/dir/test.yaml:3: seeds[0]: expected a non-negative integer");
+  expectError("name: a\nscenarios: [s.yaml]\nseeds: {from: 5, to: 4}\nconfigs: [{name: c}]\n",
+              "exp/dir/test.yaml:3: seeds.to: is smaller than seeds.from");
+  expectError("name: a\nscenarios: [s.yaml]\nseeds: {from: 1, upto: 4}\nconfigs: [{name: c}]\n",
+              "exp/dir/test.yaml:3: seeds.upto: unknown key");
+}
+
+TEST(Experiment, BadNamesAndShapesAreLocated) {
+  const std::string tail = "scenarios: [s.yaml]\nseeds: [1]\nconfigs: [{name: c}]\n";
+  expectError("name: two words\n" + tail, "exp/dir/test.yaml:1: name: 'two words' is not a plain name");
+  expectError("name: a\nextra: 1\n" + tail, "exp/dir/test.yaml:2: extra: unknown key");
+  expectError("scenarios: [s.yaml]\nseeds: [1]\nconfigs: [{name: c}]\n",
+              "exp/dir/test.yaml:1: name: missing");
+  expectError("name: a\nscenarios: [s.yaml]\nseeds: [1]\nconfigs: [{name: c}, {name: c}]\n",
+              "exp/dir/test.yaml:4: configs[1].name: config 'c' is defined twice");
+  expectError("name: a\nscenarios: [s.yaml]\nseeds: [1]\nconfigs:\n  - {name: c, plannr: {name: bug}}\n",
+              "exp/dir/test.yaml:5: configs[0].plannr: unknown key");
+  expectError("name: a\nscenarios: [s.yaml]\nseeds: [1]\nconfigs:\n  - {planner: {name: bug}}\n",
+              "exp/dir/test.yaml:5: configs[0].name: missing");
+  expectError("name: a\nscenarios: [x/s.yaml, y/s.map]\nseeds: [1]\nconfigs: [{name: c}]\n",
+              "exp/dir/test.yaml:2: scenarios[1]: two scenarios are called 's'");
+  expectError("name: a\nscenarios: []\nseeds: [1]\nconfigs: [{name: c}]\n",
+              "exp/dir/test.yaml:2: scenarios: expected a non-empty list");
+}
+
+experiment::RunRecord record(const std::string& config, std::int64_t seed, const nlohmann::json& stepsToAll,
+                             int found, double length, int collisions) {
+  experiment::RunRecord r;
+  r.scenario = "paper";
+  r.config = config;
+  r.seed = seed;
+  r.results = {{"steps_to_all", stepsToAll},
+               {"targets_found", found},
+               {"path_length_total", length},
+               {"planning", {{"time_s", 0.5}}},
+               {"wall_time_s", 2.0},
+               {"collisions", {{"robot_robot", collisions}, {"robot_obstacle", 0}}},
+               {"config", {{"mission", {{"max_steps", 20000}, {"dt", 0.1}}}}}};
+  return r;
+}
+
+TEST(BenchSummary, RowsPerScenarioAndConfigWithMissedRunsCountedAsMaxSteps) {
+  const nlohmann::json manifest = {{"scenarios", {{{"label", "paper"}, {"path", "maps/paper.yaml"}}}},
+                                   {"configs",
+                                    {{{"name", "bug"}, {"overrides", nlohmann::json::object()}},
+                                     {{"name", "prm"}, {"overrides", nlohmann::json::object()}}}}};
+  const std::vector<experiment::RunRecord> runs = {record("bug", 1, 8000, 10, 100.0, 0),
+                                                   record("bug", 2, nullptr, 9, 200.0, 1),
+                                                   record("bug", 3, 4000, 10, 300.0, 2)};
+  const auto rows = experiment::summarise(runs, manifest);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].config, "bug");
+  EXPECT_EQ(rows[0].runs, 3);
+  EXPECT_NEAR(rows[0].foundAllRate, 2.0 / 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(rows[0].stepsMedian, 8000.0);  // {4000, 8000, 20000}
+  EXPECT_DOUBLE_EQ(rows[0].stepsQ1, 6000.0);
+  EXPECT_DOUBLE_EQ(rows[0].stepsQ3, 14000.0);
+  EXPECT_NEAR(rows[0].targetsFoundMean, 29.0 / 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(rows[0].pathLengthMean, 200.0);
+  EXPECT_EQ(rows[0].collisions, 3);
+  EXPECT_EQ(rows[1].config, "prm");
+  EXPECT_EQ(rows[1].runs, 0);
+  const std::string csv = experiment::summaryCsv(rows);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "scenario,config,runs,found_all_rate,steps_to_all_median,steps_to_all_q1,steps_to_all_q3,"
+            "targets_found_mean,path_length_mean,path_length_median,planning_time_mean_s,wall_time_mean_s,"
+            "collisions");
+  EXPECT_NE(csv.find("\npaper,bug,3,0.6666666666666666,8000,6000,14000,9.666666666666666,200,200,0.5,2,3\n"),
+            std::string::npos)
+      << csv;
+}
+
+}  // namespace
+}  // namespace rbso
