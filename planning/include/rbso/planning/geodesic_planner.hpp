@@ -58,6 +58,9 @@
 /// cached, so a goal is linked once for a whole matrix), one Dijkstra O((V + G) log V) from the
 /// start, then O(links) per goal. Measured on maps/paper-map.yaml, r = 5, n = 128 (2 cores, Release):
 /// build 14 ms (V = 2560, G = 2843; FreeSpace 2 ms of it); a 20 x 20 matrix of new points 7.5 ms.
+/// Large grid maps are another matter: the MovingAI lak503d map (922 rectangles, r = 0.3) takes 1.9 s,
+/// and the 2000 x 2000 ROS map 100by100_10 (5715 rectangles, r = 0.1) does not finish within 60 s
+/// (the V^2 visibility checks dominate); prm answers there in 0.2 s.
 
 #include "rbso/core/params.hpp"
 #include "rbso/core/planner.hpp"
