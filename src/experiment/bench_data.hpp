@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -28,6 +29,13 @@ struct ConfigInfo {
   std::string name;
   std::vector<std::pair<std::string, std::string>> settings;
 };
+
+/// The shortest text that reads back as the same double ("0.1", "8000"), locale-free; inf / nan as such.
+inline std::string roundTripText(double v) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return std::string(buffer, result.ptr);
+}
 
 /// Linear-interpolation quantile (q in [0, 1]) of unsorted values; 0 for none.
 inline double quantile(std::vector<double> values, double q) {

@@ -5,7 +5,6 @@
 #include "rbso/core/error.hpp"
 #include "rbso/core/file_io.hpp"
 
-#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -21,13 +20,6 @@ namespace fs = std::filesystem;
 
 double mean(const std::vector<double>& v) {
   return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-}
-
-// Shortest text that reads back as the same double ("0.1", "8000", "1.0038"), locale-free.
-std::string number(double v) {
-  char buf[64];
-  const auto result = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, result.ptr);
 }
 
 // The resolved configuration of a run (results.config) as dotted key = value, seed left out: what
@@ -160,10 +152,11 @@ std::string summaryCsv(const std::vector<SummaryRow>& rows) {
        "targets_found_mean,path_length_mean,path_length_median,planning_time_mean_s,wall_time_mean_s,"
        "collisions\n";
   for (const SummaryRow& r : rows) {
-    o << r.scenario << ',' << r.config << ',' << r.runs << ',' << number(r.foundAllRate) << ','
-      << number(r.stepsMedian) << ',' << number(r.stepsQ1) << ',' << number(r.stepsQ3) << ','
-      << number(r.targetsFoundMean) << ',' << number(r.pathLengthMean) << ',' << number(r.pathLengthMedian)
-      << ',' << number(r.planningTimeMean) << ',' << number(r.wallTimeMean) << ',' << r.collisions << '\n';
+    o << r.scenario << ',' << r.config << ',' << r.runs << ',' << roundTripText(r.foundAllRate) << ','
+      << roundTripText(r.stepsMedian) << ',' << roundTripText(r.stepsQ1) << ',' << roundTripText(r.stepsQ3)
+      << ',' << roundTripText(r.targetsFoundMean) << ',' << roundTripText(r.pathLengthMean) << ','
+      << roundTripText(r.pathLengthMedian) << ',' << roundTripText(r.planningTimeMean) << ','
+      << roundTripText(r.wallTimeMean) << ',' << r.collisions << '\n';
   }
   return o.str();
 }

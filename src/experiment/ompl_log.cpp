@@ -22,16 +22,9 @@ constexpr int kFoundAll = 0;
 constexpr int kFoundSome = 1;
 constexpr int kFoundNone = 2;
 
-// Shortest round-trip form, locale-independent; non-finite values print as inf / nan.
-std::string number(double v) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
-
 // A run or progress value: the parser reads "nan" and "inf" as NULL but not "-inf", so any
 // non-finite value is written empty (missing).
-std::string finite(double v) { return std::isfinite(v) ? number(v) : std::string(); }
+std::string finite(double v) { return std::isfinite(v) ? roundTripText(v) : std::string(); }
 
 // The parser keeps the last whitespace-separated word of these lines.
 std::string oneWord(std::string s) {
@@ -213,10 +206,10 @@ std::string omplBenchmarkLog(const OmplLogContext& context, const std::vector<Co
   out += block(context.setupText);
   out += block(context.cpuInfo);
   out += std::to_string(context.randomSeed) + " is the random seed\n";
-  out += number(context.maxSecondsPerRun) + " seconds per run\n";
-  out += number(context.maxMemoryMb) + " MB per run\n";
+  out += roundTripText(context.maxSecondsPerRun) + " seconds per run\n";
+  out += roundTripText(context.maxMemoryMb) + " MB per run\n";
   out += std::to_string(runsPerPlanner) + " runs per planner\n";
-  out += number(context.secondsSpent) + " seconds spent to collect the data\n";
+  out += roundTripText(context.secondsSpent) + " seconds spent to collect the data\n";
   out += "1 enum types\n";
   out += std::string(kStatusEnum) + '\n';
   out += std::to_string(configs.size()) + " planners\n";

@@ -8,6 +8,7 @@
 #include <signal.h>
 
 #include <chrono>
+#include <iostream>
 #include <map>
 #include <set>
 #include <thread>
@@ -123,6 +124,23 @@ TEST(BenchCli, RunsEveryRunOnceLikeRbsoRunAndWritesTheReports) {
   EXPECT_NE(log.find("\n2 planners\n"), std::string::npos);
   EXPECT_NE(log.find("\nrbso_bug\n"), std::string::npos);
   EXPECT_NE(log.find("\nrbso_geodesic_euclid\n"), std::string::npos);
+  // The OMPL log is what Planner Arena's importer reads: 12 runs of 2 planner configs.
+  if (std::system("command -v ompl_benchmark_statistics >/dev/null && command -v sqlite3 >/dev/null") == 0) {
+    const fs::path db = out / "paper.db";
+    const std::string import = "ompl_benchmark_statistics '" + (out / "paper.log").string() + "' -d '" +
+                               db.string() + "' >/dev/null 2>&1";
+    ASSERT_EQ(std::system(import.c_str()), 0);
+    const fs::path counts = out / "counts.txt";
+    const std::string query = "sqlite3 '" + db.string() +
+                              "' 'select count(*) from runs; select count(*) from plannerConfigs; "
+                              "select count(distinct runid) from progress;' >'" +
+                              counts.string() + "'";
+    ASSERT_EQ(std::system(query.c_str()), 0);
+    EXPECT_EQ(slurp(counts), "12\n2\n12\n");
+  } else {
+    std::cout
+        << "[  SKIPPED ] ompl_benchmark_statistics or sqlite3 not installed: OMPL log import not checked\n";
+  }
   const std::string report = slurp(out / "report.md");
   EXPECT_EQ(report.rfind("# small-test\n", 0), 0u);
   EXPECT_NE(report.find("| paper | bug | 6 |"), std::string::npos) << report;
