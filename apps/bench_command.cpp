@@ -101,7 +101,6 @@ int bench(const BenchArgs& args) {
   options.outDir = args.out.empty() ? "out/bench/" + ex.name : args.out;
   options.jobs = args.jobs;
   parseShard(args.shard, options.shardIndex, options.shardCount);
-  if (args.jobs < 0) throw ConfigError({"-j", 0}, "-j", "expected N >= 0 (0: one per core)");
   ProgressPrinter printer;
   options.onProgress = [&](const BenchProgress& p) { printer(p); };
   const BenchOutcome o = runExperiment(ex, options);
@@ -138,7 +137,14 @@ void addBenchCommand(CLI::App& app) {
   CLI::App* m = cmd->add_subcommand("merge", "Combine the output folders of shards into one");
   m->add_option("FOLDERS", margs->folders, "bench output folders")->required();
   m->add_option("--out", margs->out, "merged output folder")->required();
-  m->callback([margs] { select([margs] { return merge(*margs); }); });
+  m->callback([args, cmd, margs] {
+    // `rbso bench EXP merge ...` would silently drop EXP, -j or --shard.
+    if (!args->experiment.empty() || cmd->count("--jobs") || cmd->count("--shard") || cmd->count("--out")) {
+      throw CLI::ValidationError("bench merge",
+                                 "takes only FOLDERS and --out (an experiment file named merge: ./merge)");
+    }
+    select([margs] { return merge(*margs); });
+  });
   cmd->callback([args, cmd] {
     if (cmd->got_subcommand("merge")) return;
     if (args->experiment.empty()) throw CLI::RequiredError("EXPERIMENT");

@@ -13,7 +13,7 @@ namespace {
 using E = ConfigError;
 
 bool plainName(const std::string& s) {
-  if (s.empty()) return false;
+  if (s.empty() || s.find_first_not_of('.') == std::string::npos) return false;  // not "", ".", ".."
   for (char c : s) {
     const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
                     c == '-' || c == '.';
@@ -56,7 +56,10 @@ std::vector<std::int64_t> parseSeeds(const YAML::Node& n, const std::string& fil
     const std::int64_t to = seedValue(n["to"], file, "seeds.to");
     if (to < from) detail::raise<E>(file, n["to"], "seeds.to", "is smaller than seeds.from");
     if (to - from >= 10'000'000) detail::raise<E>(file, n["to"], "seeds.to", "more than 10,000,000 seeds");
-    for (std::int64_t s = from; s <= to; ++s) seeds.push_back(s);
+    for (std::int64_t s = from;; ++s) {  // not `s <= to`: ++s would overflow at INT64_MAX
+      seeds.push_back(s);
+      if (s == to) break;
+    }
   } else if (n.IsSequence()) {
     std::set<std::int64_t> seen;
     for (std::size_t i = 0; i < n.size(); ++i) {
@@ -100,7 +103,7 @@ Experiment parseExperiment(const std::string& yamlText, const std::string& file)
     if (!s.IsScalar() || s.Scalar().empty()) detail::raise<E>(file, s, key, "expected a file name");
     std::filesystem::path p(s.Scalar());
     if (p.is_relative()) p = folder / p;
-    ExperimentScenario sc{p.stem().string(), p.lexically_normal().string(), {file, detail::lineOf(s)}};
+    ExperimentScenario sc{p.stem().string(), p.lexically_normal().string(), key, {file, detail::lineOf(s)}};
     if (!plainName(sc.label))
       detail::raise<E>(file, s, key, "the file name '" + sc.label + "' is not a plain name");
     if (!labels.insert(sc.label).second) {

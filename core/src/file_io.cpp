@@ -62,6 +62,14 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
     ::unlink(tmp.c_str());
     throw Error(path + ": cannot write: " + reason);
   }
+  syncDirectory(target.parent_path().empty() ? std::string(".") : target.parent_path().string());
+}
+
+void syncDirectory(const std::string& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;  // best effort: the data itself is already on disk
+  ::fsync(fd);
+  ::close(fd);
 }
 
 }  // namespace rbso

@@ -9,10 +9,12 @@
 #include "rbso/mission_setup.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <cstdio>
 #include <chrono>
 #include <cstring>
 #include <exception>
@@ -22,6 +24,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <system_error>
 #include <thread>
 #include <tuple>
 
@@ -32,6 +35,7 @@ namespace fs = std::filesystem;
 using BenchRecord = experiment::RunRecord;  // not rbso::RunRecord, a mission's record
 using Clock = std::chrono::steady_clock;
 using Key = std::tuple<std::string, std::string, std::int64_t>;  // scenario label, config, seed
+constexpr int kMaxJobs = 1024;
 
 struct PlannedRun {
   std::size_t scenario = 0;
@@ -39,10 +43,21 @@ struct PlannedRun {
   std::int64_t seed = 0;
 };
 
+// FNV-1a, 64 bit: a hash that is the same in every build and on every machine (std::hash is not
+// promised to be), to recognise a scenario's content in experiment.json.
+std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 14695981039346656037ull) {
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
 std::string shardText(int index, int count) { return std::to_string(index) + "/" + std::to_string(count); }
 
-nlohmann::json manifestOf(const Experiment& ex, int shardIndex, int shardCount) {
+// `fingerprints`: per "scenario/config", a hash of the resolved scenario (map included) and
+// component settings, so a folder is not resumed after a scenario file or its map changed.
+nlohmann::json manifestOf(const Experiment& ex, int shardIndex, int shardCount,
+                          const std::map<std::string, std::string>& fingerprints) {
   nlohmann::json m;
+  m["fingerprints"] = fingerprints;
   m["name"] = ex.name;
   m["scenarios"] = nlohmann::json::array();
   for (const ExperimentScenario& s : ex.scenarios)
@@ -71,11 +86,53 @@ nlohmann::json readManifest(const fs::path& dir) {
   const fs::path file = dir / "experiment.json";
   std::ifstream in(file);
   if (!in) throw ConfigError({file.string(), 0}, "experiment", "not a bench folder (no experiment.json)");
+  nlohmann::json m;
   try {
-    return nlohmann::json::parse(in);
+    m = nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
     throw ConfigError({file.string(), 0}, "experiment", std::string("not valid JSON: ") + e.what());
   }
+  const bool shaped = m.is_object() && m.contains("name") && m.contains("seeds") && m.contains("shard") &&
+                      m.contains("fingerprints") && m["scenarios"].is_array() && m["configs"].is_array();
+  if (!shaped) throw ConfigError({file.string(), 0}, "experiment", "not an rbso bench experiment.json");
+  return m;
+}
+
+// What a record lacks of what the reports read ("" when complete).
+std::string missingIn(const nlohmann::json& j) {
+  if (!j.is_object()) return "a JSON object";
+  if (!j.contains("scenario") || !j["scenario"].is_string()) return "scenario";
+  if (!j.contains("config") || !j["config"].is_string()) return "config";
+  if (!j.contains("seed") || !j["seed"].is_number_integer()) return "seed";
+  if (!j.contains("results") || !j["results"].is_object()) return "results";
+  const nlohmann::json& r = j["results"];
+  const std::vector<std::vector<const char*>> numbers = {{"targets_found"},
+                                                         {"targets_total"},
+                                                         {"path_length_total"},
+                                                         {"wall_time_s"},
+                                                         {"simulated_time_s"},
+                                                         {"planning", "time_s"},
+                                                         {"collisions", "robot_robot"},
+                                                         {"collisions", "robot_obstacle"},
+                                                         {"config", "mission", "max_steps"},
+                                                         {"config", "mission", "dt"}};
+  for (const auto& path : numbers) {
+    const nlohmann::json* node = &r;
+    std::string name = "results";
+    for (const char* key : path) {
+      name += std::string(".") + key;
+      if (!node->is_object() || !node->contains(key)) return name;
+      node = &(*node)[key];
+    }
+    if (!node->is_number()) return name + " (a number)";
+  }
+  if (!r.contains("steps_to_all") || !(r["steps_to_all"].is_null() || r["steps_to_all"].is_number()))
+    return "results.steps_to_all";
+  if (!r.contains("captures") || !r["captures"].is_array()) return "results.captures";
+  for (const auto& c : r["captures"]) {
+    if (!c.is_object() || !c.contains("step") || !c["step"].is_number()) return "results.captures[].step";
+  }
+  return "";
 }
 
 BenchRecord recordFromJson(const nlohmann::json& j) {
@@ -87,8 +144,9 @@ BenchRecord recordFromJson(const nlohmann::json& j) {
   return r;
 }
 
-// Reads DIR/runs.jsonl. A last line without its newline or not parsing is a run killed while it was
-// written: with `repair` the file is cut back to the last whole line. Any other bad line is an error.
+// Reads DIR/runs.jsonl. Only a last line without its newline can be a run killed while it was
+// written: with `repair` the file is cut back to the last whole line. Any whole line that is not a
+// complete record is damage, reported with its line number; a repeated run keeps its first record.
 std::vector<BenchRecord> readRuns(const fs::path& dir, bool repair) {
   const fs::path file = dir / "runs.jsonl";
   std::vector<BenchRecord> runs;
@@ -97,32 +155,31 @@ std::vector<BenchRecord> readRuns(const fs::path& dir, bool repair) {
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
-  std::size_t pos = 0, good = 0;
+  std::set<Key> seen;
+  std::size_t pos = 0;
   int line = 0;
   while (pos < text.size()) {
     ++line;
     const std::size_t end = text.find('\n', pos);
-    const bool whole = end != std::string::npos;
-    const std::string content = text.substr(pos, whole ? end - pos : std::string::npos);
-    BenchRecord record;
-    bool parsed = false;
+    if (end == std::string::npos) break;  // torn tail
+    nlohmann::json j;
     try {
-      record = recordFromJson(nlohmann::json::parse(content));
-      parsed = true;
-    } catch (const std::exception&) {
+      j = nlohmann::json::parse(text.substr(pos, end - pos));
+    } catch (const nlohmann::json::exception& e) {
+      throw ConfigError({file.string(), line}, "runs",
+                        std::string("not JSON (the file is damaged): ") + e.what());
     }
-    const bool last = !whole || end + 1 == text.size();
-    if (!parsed || !whole) {
-      if (!last) throw ConfigError({file.string(), line}, "runs", "not a run record (the file is damaged)");
-      break;  // torn tail: dropped
+    const std::string missing = missingIn(j);
+    if (!missing.empty()) {
+      throw ConfigError({file.string(), line}, "runs", "not a complete run record (no " + missing + ")");
     }
-    runs.push_back(std::move(record));
+    BenchRecord record = recordFromJson(j);
+    if (seen.insert({record.scenario, record.config, record.seed}).second) runs.push_back(std::move(record));
     pos = end + 1;
-    good = pos;
   }
-  if (repair && good < text.size()) {
+  if (repair && pos < text.size()) {
     std::error_code ec;
-    fs::resize_file(file, good, ec);
+    fs::resize_file(file, pos, ec);
     if (ec) throw Error("cannot repair " + file.string() + ": " + ec.message());
   }
   return runs;
@@ -141,19 +198,52 @@ class RunsAppender {
   RunsAppender(const RunsAppender&) = delete;
   RunsAppender& operator=(const RunsAppender&) = delete;
 
+  /// Writes the line and flushes it; on failure cuts the file back to its size before, so that no
+  /// torn line stays in the middle of the file, and refuses every later append.
   void append(const std::string& line) {
+    if (broken_) throw Error("cannot write " + path_ + ": an earlier write failed");
+    const off_t before = ::lseek(fd_, 0, SEEK_END);
     std::size_t written = 0;
     while (written < line.size()) {
       const ssize_t n = ::write(fd_, line.data() + written, line.size() - written);
       if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) throw Error("cannot write " + path_ + ": " + std::strerror(errno));
+      if (n <= 0) fail("cannot write", before);
       written += static_cast<std::size_t>(n);
     }
-    if (::fdatasync(fd_) != 0) throw Error("cannot flush " + path_ + ": " + std::strerror(errno));
+    if (::fdatasync(fd_) != 0) fail("cannot flush", before);
   }
 
  private:
+  [[noreturn]] void fail(const char* what, off_t before) {
+    const std::string reason = std::strerror(errno);
+    broken_ = true;
+    if (before >= 0 && ::ftruncate(fd_, before) == 0) ::fdatasync(fd_);
+    throw Error(std::string(what) + " " + path_ + ": " + reason);
+  }
+
   std::string path_;
+  int fd_ = -1;
+  bool broken_ = false;
+};
+
+// An exclusive lock on DIR/.lock for the invocation's lifetime: two rbso bench processes writing one
+// folder would run every run twice.
+class FolderLock {
+ public:
+  explicit FolderLock(const fs::path& dir) {
+    const std::string path = (dir / ".lock").string();
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw Error("cannot open " + path + ": " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw ConfigError({dir.string(), 0}, "--out", "another rbso bench is writing to this folder");
+    }
+  }
+  ~FolderLock() { ::close(fd_); }  // closing releases the lock
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
   int fd_ = -1;
 };
 
@@ -200,11 +290,24 @@ BenchOutcome runExperiment(const Experiment& ex, const BenchOptions& options) {
         {"--shard", 0}, "--shard",
         "expected K/N with 1 <= K <= N, got " + shardText(options.shardIndex, options.shardCount));
   }
+  if (options.jobs < 0 || options.jobs > kMaxJobs) {
+    throw ConfigError({"-j", 0}, "-j",
+                      "expected 0 <= N <= " + std::to_string(kMaxJobs) + " (0: one per core)");
+  }
   registerBuiltins();
   // Every (scenario, config) is built once before anything runs: bad keys, names and values fail now.
+  std::map<std::string, std::string> fingerprints;
   for (const ExperimentScenario& sc : ex.scenarios) {
+    std::error_code missing;
+    if (!fs::is_regular_file(sc.path, missing))
+      throw ConfigError(sc.where, sc.key, "no such file: " + sc.path);
     for (const ExperimentConfig& c : ex.configs) {
       MissionSetup check(loadScenarioOrMap(sc.path, overridesFor(c, ex.seeds.front())));
+      std::uint64_t h = fnv1a(scenarioToYaml(check.scenario()));
+      for (const auto& [key, value] : check.resolvedConfig()) h = fnv1a(key + "=" + value + "\n", h);
+      char hex[17];
+      std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+      fingerprints[sc.label + "/" + c.name] = hex;
     }
   }
 
@@ -212,11 +315,12 @@ BenchOutcome runExperiment(const Experiment& ex, const BenchOptions& options) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw ConfigError({options.outDir, 0}, "--out", "cannot create the output folder: " + ec.message());
-  const nlohmann::json manifest = manifestOf(ex, options.shardIndex, options.shardCount);
+  const FolderLock lock(dir);
+  const nlohmann::json manifest = manifestOf(ex, options.shardIndex, options.shardCount, fingerprints);
   if (fs::exists(dir / "experiment.json")) {
     if (identity(readManifest(dir), true) != identity(manifest, true)) {
       throw ConfigError({(dir / "experiment.json").string(), 0}, "--out",
-                        "the folder holds another experiment (or shard); use a new --out");
+                        "the folder holds another experiment, shard or scenario content; use a new --out");
     }
   } else {
     writeFileAtomically((dir / "experiment.json").string(), manifest.dump(2) + "\n");
@@ -252,6 +356,7 @@ BenchOutcome runExperiment(const Experiment& ex, const BenchOptions& options) {
   if (options.onProgress) options.onProgress(progress);
   if (!pending.empty()) {
     RunsAppender appender(dir / "runs.jsonl");
+    syncDirectory(dir.string());  // the new file's entry, before any run is counted
     std::atomic<std::size_t> next{0};
     std::atomic<bool> stop{false};
     std::exception_ptr failure;
@@ -272,13 +377,14 @@ BenchOutcome runExperiment(const Experiment& ex, const BenchOptions& options) {
           const std::string line = runLine(
               sc.label, config.name, run.seed,
               resultsJson(setup.scenario(), record, RunInfo{RBSO_VERSION, wall, setup.resolvedConfig()}));
-          std::lock_guard<std::mutex> lock(mutex);
+          std::lock_guard<std::mutex> guard(mutex);
+          if (stop) return;  // another run failed: write nothing more
           appender.append(line);
           ++progress.done;
           progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
           if (options.onProgress) options.onProgress(progress);
         } catch (...) {
-          std::lock_guard<std::mutex> lock(mutex);
+          std::lock_guard<std::mutex> guard(mutex);
           if (!failure) failure = std::current_exception();
           stop = true;
         }
@@ -287,7 +393,11 @@ BenchOutcome runExperiment(const Experiment& ex, const BenchOptions& options) {
     const std::size_t jobs = options.jobs > 0 ? static_cast<std::size_t>(options.jobs)
                                               : std::max(1u, std::thread::hardware_concurrency());
     std::vector<std::thread> threads;
-    for (std::size_t t = 1; t < std::min(jobs, pending.size()); ++t) threads.emplace_back(work);
+    try {
+      for (std::size_t t = 1; t < std::min(jobs, pending.size()); ++t) threads.emplace_back(work);
+    } catch (const std::system_error&) {
+      // No more threads to be had: the ones started (and this one) do the work.
+    }
     work();
     for (std::thread& t : threads) t.join();
     if (failure) std::rethrow_exception(failure);
@@ -327,6 +437,7 @@ std::size_t mergeBenchFolders(const std::vector<std::string>& folders, const std
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw ConfigError({outDir, 0}, "--out", "cannot create the output folder: " + ec.message());
+  const FolderLock lock(dir);
   std::string lines;
   for (const BenchRecord& r : runs) {
     nlohmann::json j{

@@ -80,7 +80,8 @@ TEST(BenchCli, BadExperimentsExit2WithOneLocatedLineAndRunNothing) {
     const std::string expected = first.substr(tag.size());
     EXPECT_EQ(o.code, 2) << path << "\n" << o.err;
     EXPECT_EQ(lineCount(o.err), 1) << path << "\n" << o.err;
-    EXPECT_NE(o.err.find(expected), std::string::npos) << "expected: " << expected << "\n   got: " << o.err;
+    EXPECT_EQ(o.err.rfind(path + ":" + expected, 0), 0u)
+        << "expected: " << path << ":" << expected << "\n   got: " << o.err;
     EXPECT_FALSE(fs::exists(out / "runs.jsonl")) << path;
     ++checked;
   }
@@ -90,6 +91,49 @@ TEST(BenchCli, BadExperimentsExit2WithOneLocatedLineAndRunNothing) {
   EXPECT_EQ(runRbso("bench '" + kSmall + "' --shard x").code, 2);
   EXPECT_EQ(runRbso("bench").code, 2);
   EXPECT_EQ(runRbso("bench merge /no/such/folder --out /tmp/x").code, 2);
+  const CliOutcome both = runRbso("bench '" + kSmall + "' merge /tmp --out /tmp/x");
+  EXPECT_EQ(both.code, 2);
+  EXPECT_NE(both.err.find("takes only FOLDERS and --out"), std::string::npos) << both.err;
+  EXPECT_EQ(runRbso("bench '" + kSmall + "' -j -1").code, 2);
+}
+
+TEST(BenchCli, DamagedRecordsAndABusyFolderAreRefused) {
+  const fs::path out = scratchDir("bench-damaged");
+  ASSERT_EQ(runRbso("bench '" + kSmall + "' --out '" + out.string() + "'").code, 0);
+  const std::string runs = slurp(out / "runs.jsonl");
+  // A whole line that is valid JSON but no complete record: damage, not a torn write.
+  std::ofstream(out / "runs.jsonl", std::ios::trunc)
+      << runs.substr(0, runs.find('\n') + 1) << "{\"scenario\": \"paper\", \"config\": \"bug\", \"seed\": 2, "
+      << "\"results\": null}\n"
+      << runs.substr(runs.find('\n') + 1);
+  const CliOutcome damaged = runRbso("bench '" + kSmall + "' --out '" + out.string() + "'");
+  EXPECT_EQ(damaged.code, 2);
+  EXPECT_EQ(damaged.err.rfind((out / "runs.jsonl").string() + ":2: runs: not a complete run record", 0), 0u)
+      << damaged.err;
+  EXPECT_EQ(lineCount(damaged.err), 1);
+
+  // Two invocations on one folder: the second is refused while the first holds it.
+  const fs::path busy = scratchDir("bench-busy");
+  const fs::path pidFile = busy / "pid";
+  const std::string start = std::string("'") + RBSO_BINARY + "' bench '" + kSmall + "' -j 1 --out '" +
+                            busy.string() + "' >/dev/null 2>&1 </dev/null & echo $! >'" + pidFile.string() +
+                            "'";
+  ASSERT_EQ(std::system(start.c_str()), 0);
+  for (int i = 0; i < 6000 && lineCount(slurp(busy / "runs.jsonl")) < 1; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  const CliOutcome second = runRbso("bench '" + kSmall + "' --out '" + busy.string() + "'");
+  pid_t pid = 0;
+  std::ifstream(pidFile) >> pid;
+  const bool firstStillRunning = pid > 0 && ::kill(pid, 0) == 0;
+  if (pid > 0) ::kill(pid, SIGKILL);
+  if (firstStillRunning) {
+    EXPECT_EQ(second.code, 2) << second.err;
+    EXPECT_NE(second.err.find("another rbso bench is writing to this folder"), std::string::npos)
+        << second.err;
+  } else {
+    std::cout << "[  SKIPPED ] the first bench finished before the second started: lock not checked\n";
+  }
 }
 
 TEST(BenchCli, RunsEveryRunOnceLikeRbsoRunAndWritesTheReports) {
@@ -166,6 +210,27 @@ TEST(BenchCli, RunsEveryRunOnceLikeRbsoRunAndWritesTheReports) {
   const CliOutcome refused = runRbso("bench '" + other.string() + "' --out '" + out.string() + "'");
   EXPECT_EQ(refused.code, 2);
   EXPECT_NE(refused.err.find("the folder holds another experiment"), std::string::npos) << refused.err;
+}
+
+TEST(BenchCli, AFolderIsNotResumedAfterItsScenarioChanged) {
+  // The same experiment (names, configs, seeds) over a copy of the paper scenario, then edited.
+  const fs::path dir = scratchDir("bench-edited");
+  fs::copy_file(kSource / "maps/paper-map.yaml", dir / "paper-map.yaml");
+  const std::string scenario = slurp(kSource / "maps/paper.yaml");
+  std::ofstream(dir / "paper.yaml") << scenario;
+  std::ofstream(dir / "exp.yaml") << "name: edited\nscenarios: [paper.yaml]\nseeds: [1]\n"
+                                  << "configs: [{name: bug, mission: {max_steps: 500}}]\n";
+  const std::string bench =
+      "bench '" + (dir / "exp.yaml").string() + "' --out '" + (dir / "out").string() + "'";
+  ASSERT_EQ(runRbso(bench).code, 0);
+  EXPECT_EQ(runRbso(bench).code, 0);  // unchanged: resumes (nothing to do)
+  std::string edited7 = scenario;
+  ASSERT_NE(edited7.find("robots: 20"), std::string::npos);
+  edited7.replace(edited7.find("robots: 20"), 10, "robots: 7");
+  std::ofstream(dir / "paper.yaml") << edited7;
+  const CliOutcome edited = runRbso(bench);
+  EXPECT_EQ(edited.code, 2) << edited.err;
+  EXPECT_NE(edited.err.find("scenario content"), std::string::npos) << edited.err;
 }
 
 TEST(BenchCli, ResultsDoNotDependOnTheJobCount) {

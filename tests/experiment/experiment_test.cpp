@@ -75,9 +75,20 @@ TEST(Experiment, SeedListsAreSortedAndChecked) {
               "exp/dir/test.yaml:3: seeds.upto: unknown key");
 }
 
+TEST(Experiment, SeedRangeEndingAtTheLargestSeedStops) {
+  const Experiment ex = parse(
+      "name: a\nscenarios: [s.yaml]\nseeds: {from: 9223372036854775806, to: 9223372036854775807}\n"
+      "configs: [{name: c}]\n");
+  EXPECT_EQ(ex.seeds, (std::vector<std::int64_t>{9223372036854775806, 9223372036854775807}));
+  expectError(
+      "name: a\nscenarios: [s.yaml]\nseeds: {from: 1, to: 9223372036854775808}\nconfigs: [{name: c}]\n",
+      "exp/dir/test.yaml:3: seeds.to: expected a non-negative integer");
+}
+
 TEST(Experiment, BadNamesAndShapesAreLocated) {
   const std::string tail = "scenarios: [s.yaml]\nseeds: [1]\nconfigs: [{name: c}]\n";
   expectError("name: two words\n" + tail, "exp/dir/test.yaml:1: name: 'two words' is not a plain name");
+  expectError("name: ..\n" + tail, "exp/dir/test.yaml:1: name: '..' is not a plain name");
   expectError("name: a\nextra: 1\n" + tail, "exp/dir/test.yaml:2: extra: unknown key");
   expectError("scenarios: [s.yaml]\nseeds: [1]\nconfigs: [{name: c}]\n",
               "exp/dir/test.yaml:1: name: missing");

@@ -1,4 +1,4 @@
-# expect: no-such-scenario.yaml:0:
+# expect: 3: scenarios[0]: no such file
 name: a
 scenarios: [no-such-scenario.yaml]
 seeds: [1]

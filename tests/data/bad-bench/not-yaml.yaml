@@ -1,4 +1,4 @@
-# expect: : yaml: not valid YAML
+# expect: 4: yaml: not valid YAML
 name: a
 scenarios: [../../../maps/paper.yaml
 seeds: [1]

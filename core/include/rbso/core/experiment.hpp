@@ -25,6 +25,7 @@ namespace rbso {
 struct ExperimentScenario {
   std::string label;  ///< the file name without its extension; unique in the experiment
   std::string path;   ///< resolved against the experiment file's folder
+  std::string key;    ///< "scenarios[i]", for messages
   SourceLocation where;
 };
 

@@ -16,4 +16,7 @@ std::string readTextFile(const std::string& path, const std::string& key, bool a
 /// @throws Error when the file cannot be written.
 void writeFileAtomically(const std::string& path, const std::string& content);
 
+/// Flushes a folder's entries (new or renamed files) to disk; best effort, never throws.
+void syncDirectory(const std::string& dir);
+
 }  // namespace rbso
