@@ -51,8 +51,6 @@
 #include <ompl/geometric/planners/sbl/pSBL.h>
 #include <ompl/geometric/planners/sst/SST.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
-#include <ompl/geometric/planners/xxl/XXL.h>
-#include <ompl/geometric/planners/xxl/XXLPositionDecomposition.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
@@ -109,39 +107,6 @@ class PlaneTaskSpace : public og::TaskSpaceConfig {
 
  private:
   ob::RealVectorBounds bounds_;
-  mutable ompl::RNG rng_;  // created under the seeding lock
-};
-
-// XXL's decomposition for a point robot: one layer, a grid over the plane.
-class PlaneDecomposition : public og::XXLPositionDecomposition {
- public:
-  PlaneDecomposition(const ob::SpaceInformationPtr& si, const std::vector<int>& slices)
-      : XXLPositionDecomposition(boundsOf(si), slices, false), si_(si.get()) {}
-  int numLayers() const override { return 1; }
-  bool sampleFromRegion(int r, ob::State* s, const ob::State* seed = nullptr) const override {
-    return sampleFromRegion(r, s, seed, 0);
-  }
-  bool sampleFromRegion(int r, ob::State* s, const ob::State* /*seed*/, int /*layer*/) const override {
-    std::vector<int> cell;
-    ridToGridCell(r, cell);
-    for (int attempt = 0; attempt < 10; ++attempt) {
-      for (int i = 0; i < 2; ++i) {
-        const double lo = bounds_.low[i] + cell[i] * cellSizes_[i];
-        coords(s)[i] = rng_.uniformReal(lo, std::min(lo + cellSizes_[i], bounds_.high[i]));
-      }
-      if (si_->isValid(s)) return true;
-    }
-    return false;
-  }
-  void project(const ob::State* s, std::vector<double>& coord, int /*layer*/ = 0) const override {
-    coord.assign(coords(s), coords(s) + 2);
-  }
-  void project(const ob::State* s, std::vector<int>& layers) const override {
-    layers.assign(1, coordToRegion(coords(s)));
-  }
-
- private:
-  const ob::SpaceInformation* si_;
   mutable ompl::RNG rng_;  // created under the seeding lock
 };
 

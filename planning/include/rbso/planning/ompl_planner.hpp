@@ -71,8 +71,8 @@
 /// ThunderRetrieveRepair and LightningRetrieveRepair (parts of the experience frameworks, they repair
 /// paths from an experience database) and LazyLBTRRT (aborts the process: an assertion in
 /// LPAstarOnGraph::removeEdge fails when an edge at the start is invalid; Debian's libompl keeps
-/// assertions). XXL runs on a 3 x 3 grid decomposition of the plane (finer grids made it time out on
-/// easy maps) and TSRRT with the plane as its task space.
+/// assertions) and XXL (OMPL 1.5.2's decomposition throws "Region out of bounds" during paper
+/// missions). TSRRT runs with the plane as its task space.
 
 #include "rbso/core/params.hpp"
 #include "rbso/core/planner.hpp"
