@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -91,6 +92,22 @@ class ProgressPrinter {
   double lastPrint_ = 0.0;
 };
 
+// The summary as a table on the terminal (summary.csv has every column).
+void printSummary(const std::vector<BenchSummaryRow>& rows) {
+  std::size_t width = 6;
+  for (const BenchSummaryRow& r : rows) width = std::max(width, r.scenario.size() + 1 + r.config.size());
+  std::printf("  %-*s %6s %9s %22s %12s %8s\n", static_cast<int>(width), "config", "runs", "found all",
+              "steps to all [q1, q3]", "path length", "wall s");
+  for (const BenchSummaryRow& r : rows) {
+    const std::string name = r.scenario + "/" + r.config;
+    char steps[64];
+    std::snprintf(steps, sizeof steps, "%.0f [%.0f, %.0f]", r.stepsMedian, r.stepsQ1, r.stepsQ3);
+    std::printf("  %-*s %6d %8.0f%% %22s %12.0f %8.2f\n", static_cast<int>(width), name.c_str(), r.runs,
+                100.0 * r.foundAllRate, steps, r.pathLengthMean, r.wallTimeMean);
+  }
+  std::fflush(stdout);
+}
+
 void printOutputs(const std::string& out) {
   std::cout << "  wrote          " << out << "/{runs.jsonl,summary.csv,report.md,*.log,plots/}\n";
 }
@@ -110,7 +127,9 @@ int bench(const BenchArgs& args) {
             << " scenarios x " << ex.configs.size() << " configs x " << ex.seeds.size()
             << " seeds = " << o.total << " runs; shard " << args.shard << ": " << o.inShard << ")\n";
   std::cout << "  ran            " << o.ran << " runs in " << o.seconds << " s ("
-            << (o.seconds > 0 ? o.ran / o.seconds : 0.0) << " runs/s), " << o.skipped << " already done\n";
+            << (o.seconds > 0 ? o.ran / o.seconds : 0.0) << " runs/s), " << o.skipped << " already done\n"
+            << std::flush;
+  printSummary(o.summary);
   printOutputs(options.outDir);
   return 0;
 }

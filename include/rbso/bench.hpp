@@ -41,12 +41,25 @@ struct BenchOptions {
   std::function<void(const BenchProgress&)> onProgress;  ///< called from one thread at a time
 };
 
+/// One (scenario, config) of summary.csv.
+struct BenchSummaryRow {
+  std::string scenario, config;
+  int runs = 0;
+  double foundAllRate = 0.0;                         ///< share of runs that found every target
+  double stepsQ1 = 0, stepsMedian = 0, stepsQ3 = 0;  ///< steps to all; a run that missed counts as max_steps
+  double targetsFoundMean = 0.0;
+  double pathLengthMean = 0.0, pathLengthMedian = 0.0;
+  double planningTimeMean = 0.0, wallTimeMean = 0.0;  ///< s per run
+  long long collisions = 0;                           ///< robot-robot + robot-obstacle, over all runs
+};
+
 struct BenchOutcome {
-  std::size_t total = 0;    ///< runs of the experiment (all shards)
-  std::size_t inShard = 0;  ///< runs of this shard
-  std::size_t ran = 0;      ///< runs finished by this invocation
-  std::size_t skipped = 0;  ///< runs already in runs.jsonl
-  double seconds = 0.0;     ///< wall time of the runs
+  std::size_t total = 0;                 ///< runs of the experiment (all shards)
+  std::size_t inShard = 0;               ///< runs of this shard
+  std::size_t ran = 0;                   ///< runs finished by this invocation
+  std::size_t skipped = 0;               ///< runs already in runs.jsonl
+  double seconds = 0.0;                  ///< wall time of the runs
+  std::vector<BenchSummaryRow> summary;  ///< over every run in the folder, as in summary.csv
 };
 
 /// Checks every (scenario, config) once (a bad key, name or value is a ConfigError before anything

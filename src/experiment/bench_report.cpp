@@ -161,7 +161,8 @@ std::string summaryCsv(const std::vector<SummaryRow>& rows) {
   return o.str();
 }
 
-void writeReports(const fs::path& dir, const std::vector<RunRecord>& runs, const ReportContext& context) {
+std::vector<SummaryRow> writeReports(const fs::path& dir, const std::vector<RunRecord>& runs,
+                                     const ReportContext& context) {
   const std::vector<SummaryRow> rows = summarise(runs, context.manifest);
   writeFileAtomically((dir / "summary.csv").string(), summaryCsv(rows));
   std::error_code ec;
@@ -189,6 +190,7 @@ void writeReports(const fs::path& dir, const std::vector<RunRecord>& runs, const
     }
   }
   writeFileAtomically((dir / "report.md").string(), reportMarkdown(rows, plotNames, context));
+  return rows;
 }
 
 }  // namespace rbso::experiment

@@ -3,6 +3,7 @@
 // plots/*.svg and report.md. Internal to the rbso library.
 
 #include "experiment/bench_data.hpp"
+#include "rbso/bench.hpp"
 
 #include <filesystem>
 #include <string>
@@ -19,25 +20,17 @@ struct ReportContext {
   std::string version;  ///< rbso version
 };
 
-/// One row of summary.csv.
-struct SummaryRow {
-  std::string scenario, config;
-  int runs = 0;
-  double foundAllRate = 0.0;                         ///< share of runs that found every target
-  double stepsQ1 = 0, stepsMedian = 0, stepsQ3 = 0;  ///< steps to all; a run that missed counts as max_steps
-  double targetsFoundMean = 0.0;
-  double pathLengthMean = 0.0, pathLengthMedian = 0.0;
-  double planningTimeMean = 0.0, wallTimeMean = 0.0;  ///< s per run
-  long long collisions = 0;                           ///< robot-robot + robot-obstacle, over all runs
-};
+/// One row of summary.csv (public as rbso::BenchSummaryRow).
+using SummaryRow = BenchSummaryRow;
 
 /// Rows in manifest order (scenarios, then configs), including (scenario, config) pairs without runs.
 std::vector<SummaryRow> summarise(const std::vector<RunRecord>& runs, const nlohmann::json& manifest);
 /// summary.csv text: a header line and one line per row.
 std::string summaryCsv(const std::vector<SummaryRow>& rows);
 
-/// Writes summary.csv, <scenario>.log, plots/*.svg and report.md into `dir`, each atomically.
-void writeReports(const std::filesystem::path& dir, const std::vector<RunRecord>& runs,
-                  const ReportContext& context);
+/// Writes summary.csv, <scenario>.log, plots/*.svg and report.md into `dir`, each atomically;
+/// returns the summary rows.
+std::vector<SummaryRow> writeReports(const std::filesystem::path& dir, const std::vector<RunRecord>& runs,
+                                     const ReportContext& context);
 
 }  // namespace rbso::experiment

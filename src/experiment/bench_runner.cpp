@@ -411,7 +411,7 @@ BenchOutcome runExperiment(const Experiment& ex, const BenchOptions& options) {
   report.host = hostName();
   report.cpuInfo = cpuInfo();
   report.version = RBSO_VERSION;
-  experiment::writeReports(dir, readRuns(dir, false), report);
+  outcome.summary = experiment::writeReports(dir, readRuns(dir, false), report);
   return outcome;
 }
 

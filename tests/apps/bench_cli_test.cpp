@@ -141,6 +141,8 @@ TEST(BenchCli, RunsEveryRunOnceLikeRbsoRunAndWritesTheReports) {
   const CliOutcome o = runRbso("bench '" + kSmall + "' -j 2 --out '" + out.string() + "'");
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_NE(o.out.find("ran            12 runs"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("\n  paper/bug "), std::string::npos) << o.out;  // the summary table
+  EXPECT_NE(o.out.find("\n  paper/geodesic_euclid "), std::string::npos) << o.out;
   const auto runs = byKey(runLines(out));
   ASSERT_EQ(runs.size(), 12u);
   for (const char* config : {"bug", "geodesic_euclid"}) {
