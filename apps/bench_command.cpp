@@ -75,7 +75,8 @@ class ProgressPrinter {
       constexpr int kWidth = 30;
       const int filled = p.pending > 0 ? static_cast<int>(kWidth * p.done / p.pending) : kWidth;
       std::cerr << "\r[" << std::string(filled, '#') << std::string(kWidth - filled, '-') << "] "
-                << line.str() << "   " << (p.done == p.pending ? "\n" : "") << std::flush;
+                << line.str() << "\033[K" << (p.done == p.pending ? "\n" : "")
+                << std::flush;  // clear the rest of the line
       return;
     }
     const bool tenth = p.pending > 0 && (10 * p.done / p.pending) != (10 * lastDone_ / p.pending);
