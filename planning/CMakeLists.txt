@@ -3,6 +3,7 @@ rbso_add_library(planning
     src/free_space.cpp
     src/bug_planner.cpp
     src/geodesic_planner.cpp
+    src/obstacle_raster.cpp
     src/builtin_planners.cpp
     src/ompl_catalog.cpp
     src/ompl_graph.cpp

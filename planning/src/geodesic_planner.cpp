@@ -1,5 +1,7 @@
 #include "rbso/planning/geodesic_planner.hpp"
 
+#include "obstacle_raster.hpp"
+
 #include "rbso/core/error.hpp"
 
 #include <boost/graph/compressed_sparse_row_graph.hpp>
@@ -16,6 +18,7 @@
 #include <numeric>
 #include <string>
 #include <utility>
+#include <variant>
 
 namespace rbso {
 namespace {
@@ -49,6 +52,19 @@ void checkRadius(double r) {
   if (!std::isfinite(r) || !(r > 0.0)) {
     throw GeometryError("geodesic planner: robot radius must be finite and > 0, got " + std::to_string(r));
   }
+}
+
+// Raster cells per axis for the early "blocked" test: half the smallest rectangle or circle across,
+// so that every such obstacle marks cells (64 to 2048 per axis; a grid map gets about its own cells).
+int rasterCells(const World& world) {
+  double smallest = kInf;
+  for (const Shape& shape : world.obstacles) {
+    if (const Rect* r = std::get_if<Rect>(&shape)) smallest = std::min({smallest, r->width(), r->height()});
+    if (const Circle* c = std::get_if<Circle>(&shape)) smallest = std::min(smallest, 2.0 * c->radius);
+  }
+  const double side = std::max(world.bounds.width(), world.bounds.height());
+  const double cells = std::isfinite(smallest) && smallest > 0.0 ? 2.0 * side / smallest : 64.0;
+  return static_cast<int>(std::clamp(cells, 64.0, 2048.0));
 }
 
 // A convex vertex of a free-space ring with its ring neighbours. The lines tangent at it are those
@@ -114,6 +130,7 @@ bool mayPair(const GraphVertex& u, const VertexGroup& g) {
 struct GeodesicPlanner::Graph {
   double radius = 0.0;
   std::unique_ptr<FreeSpace> space;
+  std::unique_ptr<ObstacleRaster> raster;  // an early "blocked" for long candidate segments
   std::vector<GraphVertex> vertices;
   CsrGraph csr;
   VisibilityGraphStats stats;
@@ -133,6 +150,7 @@ bool GeodesicPlanner::Graph::build(const CollisionChecker& checker, double r, in
   const auto t0 = std::chrono::steady_clock::now();
   radius = r;
   space = std::make_unique<FreeSpace>(checker.world(), r, circleSegments);
+  raster = std::make_unique<ObstacleRaster>(checker.world(), rasterCells(checker.world()));
   const auto& rings = space->rings();
   std::vector<VertexGroup> groups;
   for (std::size_t k = 0; k < rings.size(); ++k) {
@@ -192,7 +210,10 @@ bool GeodesicPlanner::Graph::build(const CollisionChecker& checker, double r, in
         const Vec2 d = w.point - u.point;
         if (!tangentAt(u, d, tol) || !tangentAt(w, d, tol)) continue;
         ++stats.candidatePairs;
-        if (space->firstEntry(u.point, w.point) || !checker.sweptDiscFree(u.point, w.point, r)) continue;
+        if (raster->blocks(u.point, w.point) || space->firstEntry(u.point, w.point) ||
+            !checker.sweptDiscFree(u.point, w.point, r)) {
+          continue;
+        }
         const double length = d.norm();
         arcs.emplace_back(i, j);
         arcs.emplace_back(j, i);
@@ -221,7 +242,9 @@ const std::vector<Link>& GeodesicPlanner::Graph::linksOf(const CollisionChecker&
     if (component >= 0) {
       // A free point: the tangent links of the polygonal domain, confirmed by the checker.
       if (v.component != component || !tangentAt(v, p - v.point, tol)) continue;
-      if (space->firstEntry(p, v.point)) continue;
+      if (raster->blocks(p, v.point) || space->firstEntry(p, v.point)) continue;
+    } else if (raster->blocks(p, v.point)) {
+      continue;
     }
     // A point in the band FreeSpace blocks (free for the disc): the checker alone decides.
     if (!checker.sweptDiscFree(p, v.point, radius)) continue;

@@ -58,9 +58,12 @@
 /// cached, so a goal is linked once for a whole matrix), one Dijkstra O((V + G) log V) from the
 /// start, then O(links) per goal. Measured on maps/paper-map.yaml, r = 5, n = 128 (2 cores, Release):
 /// build 14 ms (V = 2560, G = 2843; FreeSpace 2 ms of it); a 20 x 20 matrix of new points 7.5 ms.
-/// Large grid maps are another matter: the MovingAI lak503d map (922 rectangles, r = 0.3) takes 1.9 s,
-/// and the 2000 x 2000 ROS map 100by100_10 (5715 rectangles, r = 0.1) does not finish within 60 s
-/// (the V^2 visibility checks dominate); prm answers there in 0.2 s.
+/// Candidate segments through a cell that lies inside a rectangle or circle of the world are refused
+/// early by a raster of such cells (obstacle_raster.hpp; it never changes a result). Large grid maps
+/// stay expensive, as the graph is all-pairs: the MovingAI lak503d map (922 rectangles, r = 0.3) takes
+/// 1.0 s (1.8 s without the raster); the 2000 x 2000 ROS map 100by100_10 (5715 rectangles, r = 0.1)
+/// 6.7 s with circle_segments 8 (8.6 s without), 37 s with 32, and not within 60 s with the default
+/// 128 (confirming the visible edges with FCL dominates); prm answers there in 0.2 s.
 
 #include "rbso/core/params.hpp"
 #include "rbso/core/planner.hpp"
