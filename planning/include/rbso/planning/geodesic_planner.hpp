@@ -62,8 +62,8 @@
 /// early by a raster of such cells (obstacle_raster.hpp; it never changes a result). Large grid maps
 /// stay expensive, as the graph is all-pairs: the MovingAI lak503d map (922 rectangles, r = 0.3) takes
 /// 1.0 s (1.8 s without the raster); the 2000 x 2000 ROS map 100by100_10 (5715 rectangles, r = 0.1)
-/// 6.7 s with circle_segments 8 (8.6 s without), 37 s with 32, and not within 60 s with the default
-/// 128 (confirming the visible edges with FCL dominates); prm answers there in 0.2 s.
+/// 6.7 s with circle_segments 8 (8.6 s without), 34 s with the default 128 (not within 60 s without;
+/// confirming the visible edges with FCL dominates); prm answers there in 0.2 s.
 
 #include "rbso/core/params.hpp"
 #include "rbso/core/planner.hpp"
