@@ -5,6 +5,7 @@
 #include "rbso/core/error.hpp"
 #include "rbso/core/file_io.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -116,9 +117,15 @@ std::vector<SummaryRow> summarise(const std::vector<RunRecord>& runs, const nloh
       row.config = c.at("name").get<std::string>();
       std::vector<double> steps, targets, length, planning, wall;
       int foundAll = 0;
+      // In seed order, so that sums (means) do not depend on the order runs.jsonl was written in.
+      std::vector<const RunRecord*> mine;
       for (const RunRecord& r : runs) {
-        if (r.scenario != row.scenario || r.config != row.config) continue;
-        const nlohmann::json& res = r.results;
+        if (r.scenario == row.scenario && r.config == row.config) mine.push_back(&r);
+      }
+      std::sort(mine.begin(), mine.end(),
+                [](const RunRecord* a, const RunRecord* b) { return a->seed < b->seed; });
+      for (const RunRecord* r : mine) {
+        const nlohmann::json& res = r->results;
         ++row.runs;
         const bool all = !res.at("steps_to_all").is_null();
         foundAll += all ? 1 : 0;

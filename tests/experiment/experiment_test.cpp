@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 namespace rbso {
@@ -149,6 +150,18 @@ TEST(BenchSummary, RowsPerScenarioAndConfigWithMissedRunsCountedAsMaxSteps) {
   EXPECT_NE(csv.find("\npaper,bug,3,0.6666666666666666,8000,6000,14000,9.666666666666666,200,200,0.5,2,3\n"),
             std::string::npos)
       << csv;
+}
+
+TEST(BenchSummary, DoesNotDependOnTheOrderOfTheRecords) {
+  const nlohmann::json manifest = {{"scenarios", {{{"label", "paper"}, {"path", "p.yaml"}}}},
+                                   {"configs", {{{"name", "bug"}, {"overrides", nlohmann::json::object()}}}}};
+  // Floating-point sums depend on their order: (1e16 + 1) + 1 == 1e16, but (1 + 1) + 1e16 == 1e16 + 2.
+  std::vector<experiment::RunRecord> runs = {record("bug", 1, 8000, 10, 1e16, 0),
+                                             record("bug", 2, 8000, 10, 1.0, 0),
+                                             record("bug", 3, 8000, 10, 1.0, 0)};
+  const std::string forward = experiment::summaryCsv(experiment::summarise(runs, manifest));
+  std::reverse(runs.begin(), runs.end());
+  EXPECT_EQ(experiment::summaryCsv(experiment::summarise(runs, manifest)), forward);
 }
 
 }  // namespace
