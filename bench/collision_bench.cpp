@@ -1,7 +1,7 @@
 // Disc and swept-disc queries per second: the FCL collision world against the exact linear scans
 // of core geometry, on a paper-style map (1000 x 1000, ~20 rectangles) with robot radius 5.
+#include "paper_world.hpp"
 #include "rbso/collision/collision_world.hpp"
-#include "rbso/core/map_io.hpp"
 #include "rbso/core/rng.hpp"
 #include "rbso/core/world.hpp"
 
@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -20,23 +19,7 @@ using rbso::Vec2;
 constexpr double kRadius = 5.0;
 constexpr std::size_t kQueries = 4096;  // a power of two: the index wraps with a mask
 
-// maps/paper-map.yaml when it ships, else the same kind of map drawn here (fixed seed).
-const rbso::World& paperWorld() {
-  static const rbso::World world = [] {
-    const std::string path = std::string(RBSO_SOURCE_DIR) + "/maps/paper-map.yaml";
-    if (std::filesystem::exists(path)) return rbso::loadMap(path);
-    rbso::World w;
-    w.name = "paper-style (generated, seed 1)";
-    rbso::Rng rng(1);
-    for (int i = 0; i < 20; ++i) {
-      const Vec2 size(rng.uniform(40.0, 160.0), rng.uniform(40.0, 160.0));
-      const Vec2 lo(rng.uniform(0.0, 1000.0 - size.x()), rng.uniform(0.0, 1000.0 - size.y()));
-      w.obstacles.push_back(rbso::Rect{lo, lo + size});
-    }
-    return w;
-  }();
-  return world;
-}
+using rbso::bench::paperWorld;
 
 const rbso::CollisionWorld& paperCollisionWorld() {
   static const rbso::CollisionWorld cw(paperWorld());

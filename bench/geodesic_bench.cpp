@@ -7,9 +7,9 @@
 //   (the mission keeps one planner); every iteration takes new robot and goal positions, so the
 //   points' links are computed as in a real iteration (ms_per_matrix). Its `warm` variant repeats
 //   the same positions (links cached).
+#include "paper_world.hpp"
 #include "rbso/collision/collision_world.hpp"
 #include "rbso/core/map_generator.hpp"
-#include "rbso/core/map_io.hpp"
 #include "rbso/core/planner.hpp"
 #include "rbso/core/rng.hpp"
 #include "rbso/core/world.hpp"
@@ -18,7 +18,6 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -29,16 +28,7 @@ using rbso::Vec2;
 constexpr double kRadius = 5.0;
 constexpr int kRobots = 20;
 
-// maps/paper-map.yaml, else a map of the same kind generated with a fixed seed.
-const rbso::World& paperWorld() {
-  static const rbso::World world = [] {
-    const std::string path = std::string(RBSO_SOURCE_DIR) + "/maps/paper-map.yaml";
-    if (std::filesystem::exists(path)) return rbso::loadMap(path);
-    rbso::Rng rng(2021);
-    return rbso::generateRectMap(rbso::RectMapSpec{}, rng);
-  }();
-  return world;
-}
+using rbso::bench::paperWorld;
 
 rbso::PlannerContext context(const rbso::CollisionChecker& collision, int circleSegments) {
   rbso::PlannerContext c;

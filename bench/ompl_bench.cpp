@@ -9,9 +9,9 @@
 // of length / optimum (optimum: the geodesic planner, exact up to its corner polygons), *_solved the
 // exact solutions of 400. The naive matrices take minutes (about 4 in all on 2 cores); select with
 // --benchmark_filter (e.g. 'lazyprm/|spars').
+#include "paper_world.hpp"
 #include "rbso/collision/collision_world.hpp"
 #include "rbso/core/map_generator.hpp"
-#include "rbso/core/map_io.hpp"
 #include "rbso/core/planner.hpp"
 #include "rbso/core/rng.hpp"
 #include "rbso/core/world.hpp"
@@ -20,7 +20,6 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,13 +44,7 @@ struct Scene {
 const Scene& scene() {
   static const Scene s = [] {
     Scene out;
-    const std::string path = std::string(RBSO_SOURCE_DIR) + "/maps/paper-map.yaml";
-    if (std::filesystem::exists(path)) {
-      out.world = rbso::loadMap(path);
-    } else {
-      rbso::Rng rng(2021);
-      out.world = rbso::generateRectMap(rbso::RectMapSpec{}, rng);
-    }
+    out.world = rbso::bench::paperWorld();
     out.collision = std::make_unique<rbso::CollisionWorld>(out.world);
     rbso::Rng rng(7);
     out.robots = rbso::sampleFreePoints(out.world, kRobots, kRadius, 0.0, rng);

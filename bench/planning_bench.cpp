@@ -2,9 +2,9 @@
 // (maps/paper-map.yaml: 1000 x 1000, 20 rectangles of side 40-160, gaps >= 30), robot radius 5,
 // FCL collision world. Reported: wall time per 400-query matrix (ms_per_matrix) with the planner's
 // free space already built (the mission keeps one planner), and separately the free-space build.
+#include "paper_world.hpp"
 #include "rbso/collision/collision_world.hpp"
 #include "rbso/core/map_generator.hpp"
-#include "rbso/core/map_io.hpp"
 #include "rbso/core/planner.hpp"
 #include "rbso/core/rng.hpp"
 #include "rbso/core/world.hpp"
@@ -14,7 +14,6 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -25,16 +24,7 @@ using rbso::Vec2;
 constexpr double kRadius = 5.0;
 constexpr int kRobots = 20;
 
-// maps/paper-map.yaml, else a map of the same kind generated with a fixed seed.
-const rbso::World& paperWorld() {
-  static const rbso::World world = [] {
-    const std::string path = std::string(RBSO_SOURCE_DIR) + "/maps/paper-map.yaml";
-    if (std::filesystem::exists(path)) return rbso::loadMap(path);
-    rbso::Rng rng(2021);
-    return rbso::generateRectMap(rbso::RectMapSpec{}, rng);
-  }();
-  return world;
-}
+using rbso::bench::paperWorld;
 
 void costMatrix(benchmark::State& state, const std::string& planner) {
   const rbso::World& world = paperWorld();

@@ -1,5 +1,6 @@
 #include "rbso/allocation/geodesic_cost_model.hpp"
 
+#include "cost_checks.hpp"
 #include "rbso/core/error.hpp"
 #include "rbso/core/params.hpp"
 
@@ -11,11 +12,7 @@ namespace rbso {
 namespace {
 
 void checkPoints(const std::vector<Vec2>& points, const char* what) {
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    if (!points[k].allFinite()) {
-      throw Error(std::string("geodesic cost model: ") + what + " " + std::to_string(k) + " is not finite");
-    }
-  }
+  allocation_detail::checkFinitePoints(points, "geodesic cost model", what);
 }
 
 }  // namespace

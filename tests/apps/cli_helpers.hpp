@@ -25,10 +25,17 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+/// The folder of this process under the system temp folder (created; kept as it is).
+inline std::filesystem::path processScratch() {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("rbso_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 /// A fresh folder under the system temp folder, private to this process and `name`.
 inline std::filesystem::path scratchDir(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("rbso_test_" + std::to_string(::getpid())) / name;
+  const std::filesystem::path dir = processScratch() / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -36,9 +43,7 @@ inline std::filesystem::path scratchDir(const std::string& name) {
 
 /// Runs `rbso ARGS` (ARGS as shell words) with stdin closed.
 inline CliOutcome runRbso(const std::string& args) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("rbso_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = processScratch();
   const std::filesystem::path out = dir / "stdout.txt", err = dir / "stderr.txt";
   const std::string cmd = std::string("'") + RBSO_BINARY + "' " + args + " >'" + out.string() + "' 2>'" +
                           err.string() + "' </dev/null";

@@ -24,11 +24,7 @@ using rbso::test::runRbso;
 using rbso::test::slurp;
 using Outcome = rbso::test::CliOutcome;
 
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("rbso_cli_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch() { return rbso::test::processScratch(); }
 
 const fs::path kSource = RBSO_SOURCE_DIR;
 

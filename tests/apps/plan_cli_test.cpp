@@ -24,11 +24,7 @@ using nlohmann::json;
 using rbso::test::slurp;
 using Outcome = rbso::test::CliOutcome;
 
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("rbso_plan_cli_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch() { return rbso::test::processScratch(); }
 
 Outcome rbsoCli(const std::string& args) { return rbso::test::runRbso(args); }
 
