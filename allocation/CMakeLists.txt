@@ -1,6 +1,8 @@
 rbso_add_library(allocation
   SOURCES
     src/hungarian.cpp
+    src/dynamic_hungarian.cpp
+    src/lazy_allocator.cpp
     src/greedy.cpp
     src/cost_models.cpp
     src/geodesic_cost_model.cpp

@@ -53,13 +53,22 @@ std::string traceLine(const IterationRecord& it) {
   j["centers"] = it.centers;
   j["goals"] = points(it.goals);
   nlohmann::json costs = nlohmann::json::array();
+  nlohmann::json exact = nlohmann::json::array();
   for (int r = 0; r < it.costs.rows; ++r) {
     nlohmann::json row = nlohmann::json::array();
-    for (int c = 0; c < it.costs.cols; ++c) row.push_back(it.costs(r, c));
+    nlohmann::json exactRow = nlohmann::json::array();
+    for (int c = 0; c < it.costs.cols; ++c) {
+      row.push_back(it.costs(r, c));
+      exactRow.push_back(it.exact[static_cast<std::size_t>(r) * it.costs.cols + c] != 0);
+    }
     costs.push_back(row);
+    exact.push_back(exactRow);
   }
   j["costs"] = costs;
+  j["exact"] = exact;
   j["assignment"] = it.assignment;
+  j["queries"] = it.queries;
+  j["allocation_rounds"] = it.rounds;
   j["stuck_robots"] = it.stuckRobots;
   return j.dump() + "\n";
 }

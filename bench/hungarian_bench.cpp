@@ -1,5 +1,6 @@
 // The Hungarian assigner (and the greedy baseline, for scale) on random uniform n x n cost
 // matrices, n = 20 (the paper's swarm), 100 and 1000; entries uniform in [0, 1000), fixed seed.
+#include "rbso/allocation/dynamic_hungarian.hpp"
 #include "rbso/allocation/greedy.hpp"
 #include "rbso/allocation/hungarian.hpp"
 #include "rbso/core/rng.hpp"
@@ -7,7 +8,10 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
+#include <cstdlib>
+#include <fstream>
 #include <map>
+#include <string>
 
 namespace {
 
@@ -30,6 +34,34 @@ void hungarianUniform(benchmark::State& state) {
   state.counters["total"] = rbso::assignmentCost(m, rbso::solveHungarian(m));
 }
 
+// The cold solve inside the lazy allocator (square, column-reduced start).
+void dynamicHungarianUniform(benchmark::State& state) {
+  const rbso::CostMatrix& m = uniformMatrix(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(rbso::DynamicHungarian(m).assignment());
+  state.counters["total"] = rbso::assignmentCost(m, rbso::DynamicHungarian(m).assignment());
+}
+
+// A matrix written by scripts/hungarian_vs_scipy.py (raw float64, row-major, n x n), so that scipy's
+// linear_sum_assignment and ours are timed on the same entries: RBSO_MATRIX_FILE=path RBSO_MATRIX_N=n.
+void hungarianFromFile(benchmark::State& state) {
+  const char* path = std::getenv("RBSO_MATRIX_FILE");
+  const char* size = std::getenv("RBSO_MATRIX_N");
+  if (path == nullptr || size == nullptr) {
+    state.SkipWithError("set RBSO_MATRIX_FILE and RBSO_MATRIX_N (scripts/hungarian_vs_scipy.py does)");
+    return;
+  }
+  const int n = std::stoi(size);
+  rbso::CostMatrix m(n, n);
+  std::ifstream in(path, std::ios::binary);
+  in.read(reinterpret_cast<char*>(m.values.data()), static_cast<std::streamsize>(m.values.size() * sizeof(double)));
+  if (!in) {
+    state.SkipWithError("cannot read the matrix file");
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(rbso::solveHungarian(m));
+  state.counters["total"] = rbso::assignmentCost(m, rbso::solveHungarian(m));
+}
+
 void greedyUniform(benchmark::State& state) {
   const rbso::CostMatrix& m = uniformMatrix(static_cast<int>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(rbso::solveGreedy(m));
@@ -39,4 +71,6 @@ void greedyUniform(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(hungarianUniform)->Arg(20)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(dynamicHungarianUniform)->Arg(20)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(hungarianFromFile)->Unit(benchmark::kMicrosecond);
 BENCHMARK(greedyUniform)->Arg(20)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);

@@ -17,6 +17,7 @@ rbso_add_library(core
     src/experiment.cpp
     src/placement.cpp
     src/components.cpp
+    src/allocator.cpp
     src/mission.cpp
     src/run_output.cpp
     src/run_render.cpp

@@ -4,6 +4,7 @@
 #include "rbso/core/error.hpp"
 #include "rbso/core/params.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -15,7 +16,28 @@ void checkPoints(const std::vector<Vec2>& points, const char* what) {
   allocation_detail::checkFinitePoints(points, "cost model", what);
 }
 
+void checkRadius(double robotRadius) {
+  if (!std::isfinite(robotRadius) || robotRadius <= 0.0) {
+    throw Error("path_length cost model: robot radius " + std::to_string(robotRadius) + " is not > 0");
+  }
+}
+
 }  // namespace
+
+double PathLengthCostModel::price(const PlanResult& result, const Vec2& start, const Vec2& goal,
+                                  int& failures) const {
+  if (result.solved()) {
+    if (!std::isfinite(result.length) || result.length < 0.0) {
+      throw Error("path_length cost model: the planner reported an exact solution of length " +
+                  std::to_string(result.length));
+    }
+    return result.length;
+  }
+  ++failures;
+  const Vec2 end = result.path.empty() ? start : result.path.back();
+  const double remaining = (goal - end).norm();
+  return penalty_ + (std::isfinite(remaining) ? remaining : 0.0);
+}
 
 PathLengthCostModel::PathLengthCostModel(const CostModelContext& context)
     : planner_(context.planner), penalty_(0.0) {
@@ -29,9 +51,7 @@ CostTable PathLengthCostModel::costs(const std::vector<Vec2>& starts, const std:
                                      double robotRadius) {
   checkPoints(starts, "start");
   checkPoints(goals, "goal");
-  if (!std::isfinite(robotRadius) || robotRadius <= 0.0) {
-    throw Error("path_length cost model: robot radius " + std::to_string(robotRadius) + " is not > 0");
-  }
+  checkRadius(robotRadius);
   const int rows = static_cast<int>(starts.size());
   const int cols = static_cast<int>(goals.size());
   CostTable table;
@@ -56,24 +76,72 @@ CostTable PathLengthCostModel::costs(const std::vector<Vec2>& starts, const std:
     for (int c = 0; c < cols; ++c) {
       PlanResult& result = row[static_cast<std::size_t>(c)];
       ++table.queries;
-      double cost = 0.0;
-      if (result.solved()) {
-        if (!std::isfinite(result.length) || result.length < 0.0) {
-          throw Error("path_length cost model: the planner reported an exact solution of length " +
-                      std::to_string(result.length));
-        }
-        cost = result.length;
-      } else {
-        ++table.failures;
-        const Vec2 end = result.path.empty() ? starts[r] : result.path.back();
-        const double remaining = (goals[c] - end).norm();
-        cost = penalty_ + (std::isfinite(remaining) ? remaining : 0.0);
-      }
-      table.costs(r, c) = cost;
+      table.costs(r, c) = price(result, starts[r], goals[c], table.failures);
       table.plans[static_cast<std::size_t>(r) * cols + c] = std::move(result);
     }
   }
   return table;
+}
+
+CostBatch PathLengthCostModel::evaluate(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                                        const std::vector<MatrixCell>& cells, double robotRadius) {
+  checkPoints(starts, "start");
+  checkPoints(goals, "goal");
+  checkRadius(robotRadius);
+  const int rows = static_cast<int>(starts.size());
+  const int cols = static_cast<int>(goals.size());
+  for (const MatrixCell& cell : cells) {
+    if (cell.row < 0 || cell.row >= rows || cell.col < 0 || cell.col >= cols) {
+      throw Error("path_length cost model: cell (" + std::to_string(cell.row) + ", " + std::to_string(cell.col) +
+                  ") is outside the " + std::to_string(rows) + " x " + std::to_string(cols) + " matrix");
+    }
+  }
+  CostBatch batch;
+  const auto begin = std::chrono::steady_clock::now();
+  if (planner_->caps().rowSearch) {
+    // A row costs one search: plan the whole rows of the robots asked (each once, ascending).
+    std::vector<int> rowIds;
+    for (const MatrixCell& cell : cells) rowIds.push_back(cell.row);
+    std::sort(rowIds.begin(), rowIds.end());
+    rowIds.erase(std::unique(rowIds.begin(), rowIds.end()), rowIds.end());
+    std::vector<Vec2> rowStarts;
+    for (int r : rowIds) rowStarts.push_back(starts[r]);
+    std::vector<std::vector<PlanResult>> answers = planner_->planRows(rowStarts, goals, robotRadius, StopCondition{});
+    if (answers.size() != rowIds.size()) {
+      throw Error("path_length cost model: the planner answered " + std::to_string(answers.size()) + " of " +
+                  std::to_string(rowIds.size()) + " starts");
+    }
+    for (std::size_t k = 0; k < rowIds.size(); ++k) {
+      const int r = rowIds[k];
+      if (static_cast<int>(answers[k].size()) != cols) {
+        throw Error("path_length cost model: the planner answered " + std::to_string(answers[k].size()) +
+                    " of " + std::to_string(cols) + " goals");
+      }
+      for (int c = 0; c < cols; ++c) {
+        PlanResult& result = answers[k][static_cast<std::size_t>(c)];
+        ++batch.queries;
+        const double cost = price(result, starts[r], goals[c], batch.failures);
+        batch.entries.push_back({r, c, cost, std::move(result)});
+      }
+    }
+  } else {
+    std::vector<PlanRequest> requests;
+    requests.reserve(cells.size());
+    for (const MatrixCell& cell : cells) requests.push_back({starts[cell.row], goals[cell.col], robotRadius});
+    std::vector<PlanResult> answers = planner_->planPairs(requests, StopCondition{});
+    if (answers.size() != cells.size()) {
+      throw Error("path_length cost model: the planner answered " + std::to_string(answers.size()) + " of " +
+                  std::to_string(cells.size()) + " pairs");
+    }
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      const MatrixCell& cell = cells[k];
+      ++batch.queries;
+      const double cost = price(answers[k], starts[cell.row], goals[cell.col], batch.failures);
+      batch.entries.push_back({cell.row, cell.col, cost, std::move(answers[k])});
+    }
+  }
+  batch.planningTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  return batch;
 }
 
 EuclideanCostModel::EuclideanCostModel(const CostModelContext& context) {

@@ -5,6 +5,7 @@
 
 #include "rbso/allocation/hungarian.hpp"
 
+#include "augmenting_path.hpp"
 #include "matrix_checks.hpp"
 
 #include "rbso/core/params.hpp"
@@ -17,7 +18,6 @@
 namespace rbso {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // Beyond this magnitude the matrix is scaled by a power of two (exact) so that reductions and
 // potential updates cannot overflow.
 constexpr double kScaleAbove = 0x1.0p300;
@@ -33,70 +33,12 @@ std::vector<int> solveWide(std::vector<double>& c, int rows, int cols) {
     const double lo = *std::min_element(row, row + cols);
     for (int j = 0; j < cols; ++j) row[j] -= lo;
   }
-
-  std::vector<double> u(rows, 0.0), v(cols, 0.0), shortest(cols);
-  std::vector<int> col4row(rows, -1), row4col(cols, -1), path(cols, -1), remaining(cols);
-  std::vector<char> rowSeen(rows), colSeen(cols);
-
-  for (int current = 0; current < rows; ++current) {
-    // Dijkstra from `current` over the reduced costs c - u - v (>= 0 up to rounding).
-    std::fill(rowSeen.begin(), rowSeen.end(), 0);
-    std::fill(colSeen.begin(), colSeen.end(), 0);
-    std::fill(shortest.begin(), shortest.end(), kInf);
-    for (int j = 0; j < cols; ++j) remaining[j] = j;
-    int numRemaining = cols;
-    double minVal = 0.0;
-    int i = current;
-    int sink = -1;
-    while (sink < 0) {
-      rowSeen[i] = 1;
-      const double* row = c.data() + i * stride;
-      const double ui = u[i];
-      int index = -1;
-      double lowest = kInf;
-      for (int it = 0; it < numRemaining; ++it) {
-        const int j = remaining[it];
-        const double reduced = minVal + row[j] - ui - v[j];
-        if (reduced < shortest[j]) {
-          path[j] = i;
-          shortest[j] = reduced;
-        }
-        // Prefer a free column among equals: it ends the search sooner.
-        if (shortest[j] < lowest || (shortest[j] == lowest && row4col[j] < 0)) {
-          lowest = shortest[j];
-          index = it;
-        }
-      }
-      if (index < 0) throw Error("hungarian: internal error (no finite augmenting path)");
-      minVal = lowest;
-      const int j = remaining[index];
-      colSeen[j] = 1;
-      remaining[index] = remaining[--numRemaining];
-      if (row4col[j] < 0) {
-        sink = j;
-      } else {
-        i = row4col[j];
-      }
-    }
-
-    // Dual update: keeps c - u - v >= 0 and tight on the matching and on the path.
-    u[current] += minVal;
-    for (int r = 0; r < rows; ++r) {
-      if (rowSeen[r] && r != current) u[r] += minVal - shortest[col4row[r]];
-    }
-    for (int j = 0; j < cols; ++j) {
-      if (colSeen[j]) v[j] -= minVal - shortest[j];
-    }
-
-    // Flip the augmenting path ending at `sink`.
-    for (int j = sink;;) {
-      const int r = path[j];
-      row4col[j] = r;
-      std::swap(col4row[r], j);
-      if (r == current) break;
-    }
-  }
-  return col4row;
+  // No column reduction here (DynamicHungarian has it, 1.2-1.5x faster cold): it would choose
+  // differently among exactly tied optima (duplicate goals), and missions with the full evaluation
+  // keep the assignments, hence the trajectories, they always had.
+  detail::AugmentingPathSolver solver(rows, cols);
+  for (int current = 0; current < rows; ++current) solver.augment(c.data(), current);
+  return solver.col4row;
 }
 
 }  // namespace

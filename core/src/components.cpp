@@ -5,6 +5,7 @@
 #include "rbso/core/planner.hpp"
 #include "rbso/core/strategy.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rbso {
@@ -49,6 +50,27 @@ double assignmentCost(const CostMatrix& costs, const std::vector<int>& assignmen
     if (assignment[r] >= 0) total += costs(r, assignment[r]);
   }
   return total;
+}
+
+CostBatch CostModel::evaluate(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                              const std::vector<MatrixCell>& cells, double robotRadius) {
+  std::vector<int> rows;
+  for (const MatrixCell& cell : cells) rows.push_back(cell.row);
+  std::sort(rows.begin(), rows.end());
+  rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+  CostBatch batch;
+  for (int r : rows) {
+    CostTable row = costs({starts.at(static_cast<std::size_t>(r))}, goals, robotRadius);
+    batch.queries += row.queries;
+    batch.failures += row.failures;
+    batch.planningTime += row.planningTime;
+    for (int c = 0; c < row.costs.cols; ++c) {
+      PricedEntry entry{r, c, row.costs(0, c), std::nullopt};
+      if (!row.plans.empty()) entry.plan = std::move(row.plans[static_cast<std::size_t>(c)]);
+      batch.entries.push_back(std::move(entry));
+    }
+  }
+  return batch;
 }
 
 double unreachablePenalty(const World& world) {

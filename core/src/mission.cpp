@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace rbso {
 namespace {
@@ -53,6 +54,126 @@ Advance advanceAlong(const Robot& robot, double distance) {
   return a;
 }
 
+// Robot centres in a uniform grid of cells of side >= 2r (at most ~4M cells), so that every robot
+// closer than 2r to a point lies in the 3 x 3 cells around it. Doubly linked lists per cell: a
+// move is O(1).
+class RobotGrid {
+ public:
+  RobotGrid(const Rect& bounds, double r, int robots)
+      : origin_(bounds.min),
+        cell_(std::max({2.0 * r, bounds.width() / 2000.0, bounds.height() / 2000.0})),
+        cellsX_(static_cast<long>(std::floor(bounds.width() / cell_)) + 1),
+        cellsY_(static_cast<long>(std::floor(bounds.height() / cell_)) + 1),
+        head_(static_cast<std::size_t>(cellsX_ * cellsY_), -1),
+        next_(static_cast<std::size_t>(robots), -1),
+        prev_(static_cast<std::size_t>(robots), -1),
+        cellOf_(static_cast<std::size_t>(robots), 0) {}
+
+  void insert(int i, const Vec2& p) {
+    const long c = cellIndex(p);
+    cellOf_[i] = c;
+    prev_[i] = -1;
+    next_[i] = head_[c];
+    if (head_[c] >= 0) prev_[head_[c]] = i;
+    head_[c] = i;
+  }
+  void move(int i, const Vec2& to) {
+    if (cellIndex(to) == cellOf_[i]) return;
+    if (prev_[i] >= 0) next_[prev_[i]] = next_[i];
+    else head_[cellOf_[i]] = next_[i];
+    if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
+    insert(i, to);
+  }
+  // Calls f(j) for the robots in the 3 x 3 cells around p until f returns true; returns whether it did.
+  template <class F>
+  bool anyNear(const Vec2& p, F&& f) const {
+    const long cx = axis(p.x() - origin_.x(), cellsX_), cy = axis(p.y() - origin_.y(), cellsY_);
+    for (long y = std::max(0L, cy - 1); y <= std::min(cellsY_ - 1, cy + 1); ++y) {
+      for (long x = std::max(0L, cx - 1); x <= std::min(cellsX_ - 1, cx + 1); ++x) {
+        for (int j = head_[static_cast<std::size_t>(y * cellsX_ + x)]; j >= 0; j = next_[j]) {
+          if (f(j)) return true;
+        }
+      }
+    }
+    return false;
+  }
+
+ private:
+  long axis(double offset, long cells) const {
+    return static_cast<long>(std::clamp(std::floor(offset / cell_), 0.0, static_cast<double>(cells - 1)));
+  }
+  long cellIndex(const Vec2& p) const {
+    return axis(p.y() - origin_.y(), cellsY_) * cellsX_ + axis(p.x() - origin_.x(), cellsX_);
+  }
+
+  Vec2 origin_;
+  double cell_;
+  long cellsX_, cellsY_;
+  std::vector<int> head_, next_, prev_;
+  std::vector<long> cellOf_;
+};
+
+// Per robot, a disc known to be free of obstacles and inside the bounds (centre and clearance from
+// one distance query). A move whose swept disc stays inside it needs no collision query: a
+// conservative shortcut (the exact test runs whenever the ball does not settle it), so outcomes are
+// those of the exact tests. The margin keeps the shortcut away from the last digits of FCL's
+// distance.
+class FreeBalls {
+ public:
+  FreeBalls(const CollisionChecker& checker, int robots, double r, double stepLength)
+      : checker_(checker), bounds_(checker.world().bounds), r_(r), step_(stepLength),
+        balls_(static_cast<std::size_t>(robots)) {}
+
+  bool discFree(int i, const Vec2& p) {
+    if (inside(i, p)) return true;
+    return checker_.discFree(p, r_);
+  }
+  // The robot's swept disc from `from` along `corners` to `to`.
+  bool sweptFree(int i, const Vec2& from, const std::vector<Vec2>& corners, const Vec2& to) {
+    if (inside(i, from) && inside(i, to) &&
+        std::all_of(corners.begin(), corners.end(), [&](const Vec2& v) { return inside(i, v); })) {
+      return true;
+    }
+    Vec2 at = from;
+    for (const Vec2& corner : corners) {
+      if (!checker_.sweptDiscFree(at, corner, r_)) return false;
+      at = corner;
+    }
+    return checker_.sweptDiscFree(at, to, r_);
+  }
+  // Re-centres robot i's ball at p when it has moved far enough for a new one to pay off.
+  void refresh(int i, const Vec2& p) {
+    Ball& b = balls_[static_cast<std::size_t>(i)];
+    const double slack = b.radius - r_;
+    const double moved = (p - b.center).norm();
+    // A useful ball is renewed when the robot is half-way to its rim; near obstacles, where balls
+    // are too small to carry a step, only every 8 steps of travel (bounded distance queries).
+    if (b.valid && moved < (slack > 4.0 * step_ ? 0.5 * slack : 8.0 * step_)) return;
+    const double toBounds = std::min({p.x() - bounds_.min.x(), bounds_.max.x() - p.x(), p.y() - bounds_.min.y(),
+                                      bounds_.max.y() - p.y()});
+    b.center = p;
+    b.radius = std::min(checker_.obstacleDistance(p), toBounds);
+    b.radius -= 1e-3 * r_ + 1e-6 * std::abs(b.radius);  // margin
+    b.valid = true;
+  }
+
+ private:
+  struct Ball {
+    Vec2 center{0.0, 0.0};
+    double radius = -1.0;
+    bool valid = false;
+  };
+  bool inside(int i, const Vec2& p) const {
+    const Ball& b = balls_[static_cast<std::size_t>(i)];
+    return b.valid && (p - b.center).norm() + r_ <= b.radius;
+  }
+
+  const CollisionChecker& checker_;
+  Rect bounds_;
+  double r_, step_;
+  std::vector<Ball> balls_;
+};
+
 }  // namespace
 
 std::optional<int> RunRecord::stepOfCapture(int k) const {
@@ -97,32 +218,35 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
       robot.pbestPos = robot.pos;
     }
     if (robot.handling >= 0) return;
+    // The first target in index order within epsilon (<= R, so among the field's candidates).
     const double eps = scenario.signal.captureDistance;
-    for (std::size_t t = 0; t < placement.targets.size(); ++t) {
-      if (captured[t] || !field.active(static_cast<int>(t))) continue;
-      if ((robot.pos - placement.targets[t]).norm() <= eps) {
-        captured[t] = true;
-        robot.handling = static_cast<int>(t);
-        record.captures.push_back({step, static_cast<int>(t), i, robot.pos});
-        return;
-      }
+    int hit = -1;
+    field.forEachCandidate(robot.pos, [&](int t) {
+      if (hit >= 0 || captured[static_cast<std::size_t>(t)] || !field.active(t)) return;
+      if ((robot.pos - placement.targets[static_cast<std::size_t>(t)]).norm() <= eps) hit = t;
+    });
+    if (hit >= 0) {
+      captured[static_cast<std::size_t>(hit)] = true;
+      robot.handling = hit;
+      record.captures.push_back({step, hit, i, robot.pos});
     }
   };
 
+  // Indexed execution: robot-robot checks through the robot grid, obstacle checks through each
+  // robot's free ball, sensing through the field's target grid. Each answers exactly what the
+  // all-pairs loops and per-move collision queries answer, so trajectories are unchanged.
+  RobotGrid grid(scenario.world.bounds, r, n);
+  for (int i = 0; i < n; ++i) grid.insert(i, robots[i].pos);
+  FreeBalls balls(*c.collision, n, r, stepLength);
   auto overlapsOtherRobot = [&](int i, const Vec2& p) {
-    for (int j = 0; j < n; ++j) {
-      if (j != i && (robots[j].pos - p).squaredNorm() < 4.0 * r * r) return true;
-    }
-    return false;
+    return grid.anyNear(p, [&](int j) { return j != i && (robots[j].pos - p).squaredNorm() < 4.0 * r * r; });
   };
-  auto obstacleFree = [&](const Vec2& from, const Advance& a) {
-    Vec2 at = from;
-    for (const Vec2& corner : a.corners) {
-      if (!c.collision->sweptDiscFree(at, corner, r)) return false;
-      at = corner;
-    }
-    return c.collision->sweptDiscFree(at, a.pos, r);
+  auto obstacleFree = [&](int i, const Vec2& from, const Advance& a) {
+    return balls.sweptFree(i, from, a.corners, a.pos);
   };
+  std::unique_ptr<FullAllocator> fullAllocator;
+  if (c.allocator == nullptr) fullAllocator = std::make_unique<FullAllocator>(*c.costModel, *c.assigner);
+  Allocator& allocator = c.allocator != nullptr ? *c.allocator : *fullAllocator;
 
   int step = 0;
   recordPositions();
@@ -142,11 +266,13 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
     StrategyDecision decision = c.strategy->decide(view, rng);
 
     // Allocate.
-    CostTable table = c.costModel->costs(view.positions, decision.goals, r);
-    const std::vector<int> assignment = c.assigner->assign(table.costs);
-    record.planningQueries += table.queries;
-    record.planningFailures += table.failures;
-    record.planningTime += table.planningTime;
+    Allocation allocation = allocator.allocate(view.positions, decision.goals, r);
+    const std::vector<int>& assignment = allocation.assignment;
+    record.planningQueries += allocation.queries;
+    record.planningFailures += allocation.failures;
+    record.planningTime += allocation.planningTime;
+    record.assignmentTime += allocation.assignmentTime;
+    AllocationStats stats{allocation.queries, allocation.rounds, allocation.assignmentTime};
 
     // The iteration's record is assembled only for a listener (the trace): no copies otherwise.
     IterationRecord it;
@@ -159,8 +285,10 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
       it.groups = decision.groups;
       it.centers = decision.centers;
       it.goals = decision.goals;
-      it.costs = table.costs;
+      it.costs = std::move(allocation.costs);
+      it.exact = std::move(allocation.exact);
       it.assignment = assignment;
+      it.rounds = allocation.rounds;
     }
 
     // Hand every robot the path behind its cost, planning only where the cost model did not.
@@ -176,11 +304,12 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
         continue;
       }
       PlanResult planned;
-      if (const PlanResult* p = table.plan(i, goal)) {
-        planned = *p;
+      if (allocation.plans[static_cast<std::size_t>(i)]) {
+        planned = std::move(*allocation.plans[static_cast<std::size_t>(i)]);
       } else {
         planned = c.planner->plan({robot.pos, decision.goals[goal], r}, StopCondition{});
         ++record.planningQueries;
+        ++stats.queries;
         record.planningFailures += planned.solved() ? 0 : 1;
         record.planningTime += planned.planningTime;
       }
@@ -199,7 +328,8 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
         if (robot.busy()) continue;
         Advance a = advanceAlong(robot, stepLength);
         bool moved = false;
-        if (!overlapsOtherRobot(i, a.pos) && obstacleFree(robot.pos, a)) {
+        balls.refresh(i, robot.pos);
+        if (!overlapsOtherRobot(i, a.pos) && obstacleFree(i, robot.pos, a)) {
           moved = true;
         } else {
           // Go as far as is safe along the path (bisection on the distance), else wait.
@@ -207,7 +337,7 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
           for (int k = 0; k < 12; ++k) {
             const double mid = 0.5 * (lo + hi);
             const Advance b = advanceAlong(robot, mid);
-            if (!overlapsOtherRobot(i, b.pos) && obstacleFree(robot.pos, b))
+            if (!overlapsOtherRobot(i, b.pos) && obstacleFree(i, robot.pos, b))
               lo = mid;
             else
               hi = mid;
@@ -219,6 +349,7 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
         }
         if (moved) {
           record.pathLengthTotal += a.travelled;
+          grid.move(i, a.pos);
           robot.pos = a.pos;
           robot.next = a.next;
           robot.idleSteps = 0;
@@ -231,10 +362,12 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
       }
       // Independent count of constraint violations (paper eq. 2); zero by construction.
       for (int i = 0; i < n; ++i) {
-        if (!c.collision->discFree(robots[i].pos, r)) ++record.robotObstacleCollisions;
-        for (int j = i + 1; j < n; ++j) {
-          if ((robots[i].pos - robots[j].pos).norm() < 2.0 * r - 1e-9) ++record.robotRobotCollisions;
-        }
+        balls.refresh(i, robots[i].pos);
+        if (!balls.discFree(i, robots[i].pos)) ++record.robotObstacleCollisions;
+        grid.anyNear(robots[i].pos, [&](int j) {
+          if (j > i && (robots[i].pos - robots[j].pos).norm() < 2.0 * r - 1e-9) ++record.robotRobotCollisions;
+          return false;
+        });
       }
       recordPositions();
       if (allFound()) break;
@@ -253,7 +386,9 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
       }
     }
     record.stuckEvents += stuckThisIteration;
+    record.allocations.push_back(stats);
     it.stuckRobots = stuckThisIteration;
+    it.queries = stats.queries;
     if (options.onIteration) options.onIteration(it);
     ++record.iterations;
   }

@@ -107,6 +107,14 @@ std::string resultsJson(const Scenario& scenario, const RunRecord& record, const
   j["planning"] = {{"queries", record.planningQueries},
                    {"failures", record.planningFailures},
                    {"time_s", record.planningTime}};
+  json queries = json::array(), rounds = json::array();
+  for (const AllocationStats& a : record.allocations) {
+    queries.push_back(a.queries);
+    rounds.push_back(a.rounds);
+  }
+  j["allocation"] = {{"assignment_time_s", record.assignmentTime},
+                     {"queries_per_iteration", queries},
+                     {"rounds_per_iteration", rounds}};
   j["stuck_events"] = record.stuckEvents;
   j["wall_time_s"] = info.wallTime;
   json captures = json::array();

@@ -16,6 +16,36 @@ SignalField::SignalField(SignalParams params, std::vector<Vec2> targets)
   if (!(params_.captureDistance > 0.0) || !(params_.captureDistance <= params_.influenceRadius)) {
     throw ConfigError(here, "signal.capture_distance", "must be > 0 and <= influence_radius");
   }
+  // The target grid over the targets' bounding box: cells of side R (larger when that would make
+  // more than ~1M cells). A point outside the box clamps to the edge cells, which still hold every
+  // target within R of it.
+  const double R = params_.influenceRadius;
+  double minX = 0.0, minY = 0.0, maxX = 0.0, maxY = 0.0;
+  for (std::size_t i = 0; i < targets_.size(); ++i) {
+    const Vec2& t = targets_[i];
+    if (!std::isfinite(t.x()) || !std::isfinite(t.y())) throw Error("signal: target " + std::to_string(i) + " is not finite");
+    minX = i == 0 ? t.x() : std::min(minX, t.x());
+    minY = i == 0 ? t.y() : std::min(minY, t.y());
+    maxX = i == 0 ? t.x() : std::max(maxX, t.x());
+    maxY = i == 0 ? t.y() : std::max(maxY, t.y());
+  }
+  cellSize_ = std::max({R, (maxX - minX) / 1000.0, (maxY - minY) / 1000.0});
+  originX_ = minX;
+  originY_ = minY;
+  cellsX_ = static_cast<long>(std::floor((maxX - minX) / cellSize_)) + 1;
+  cellsY_ = static_cast<long>(std::floor((maxY - minY) / cellSize_)) + 1;
+  std::vector<std::size_t> cellOfTarget(targets_.size());
+  cellStart_.assign(static_cast<std::size_t>(cellsX_ * cellsY_) + 1, 0);
+  for (std::size_t i = 0; i < targets_.size(); ++i) {
+    const long cx = std::min(cellsX_ - 1, cellOf(targets_[i].x(), originX_));
+    const long cy = std::min(cellsY_ - 1, cellOf(targets_[i].y(), originY_));
+    cellOfTarget[i] = static_cast<std::size_t>(cy * cellsX_ + cx);
+    ++cellStart_[cellOfTarget[i] + 1];
+  }
+  for (std::size_t c = 1; c < cellStart_.size(); ++c) cellStart_[c] += cellStart_[c - 1];
+  items_.resize(targets_.size());
+  std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
+  for (std::size_t i = 0; i < targets_.size(); ++i) items_[static_cast<std::size_t>(fill[cellOfTarget[i]]++)] = static_cast<int>(i);
 }
 
 double SignalField::strength(double d) const {
@@ -25,18 +55,20 @@ double SignalField::strength(double d) const {
 }
 
 SignalReading SignalField::read(const Vec2& p) const {
+  // Targets beyond R contribute exactly 0, so visiting the candidates in index order gives the
+  // same value (sums included, bit for bit) and the same source as a loop over every target.
   SignalReading reading;
   double strongest = 0.0;
-  for (std::size_t i = 0; i < targets_.size(); ++i) {
-    if (!active_[i]) continue;
-    const double s = strength((p - targets_[i]).norm());
-    if (s <= 0.0) continue;
+  forEachCandidate(p, [&](int i) {
+    if (!active_[static_cast<std::size_t>(i)]) return;
+    const double s = strength((p - targets_[static_cast<std::size_t>(i)]).norm());
+    if (s <= 0.0) return;
     reading.value = params_.combine == SignalCombine::Max ? std::max(reading.value, s) : reading.value + s;
     if (s > strongest) {
       strongest = s;
-      reading.source = static_cast<int>(i);
+      reading.source = i;
     }
-  }
+  });
   return reading;
 }
 

@@ -45,7 +45,9 @@ class MissionSetup {
   std::unique_ptr<CostModel> costModel_;
   std::unique_ptr<Assigner> assigner_;
   std::unique_ptr<Strategy> strategy_;
+  std::unique_ptr<Allocator> allocator_;
   std::string costName_;
+  std::string evaluation_;  ///< lazy | full
 };
 
 }  // namespace rbso

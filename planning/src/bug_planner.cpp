@@ -2,6 +2,8 @@
 
 #include "rbso/core/error.hpp"
 
+#include "parallel_for.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -712,7 +714,10 @@ void BugPlanner::bind(const PlannerContext& context, bool variantSettable) {
       .add("max_hits", params_.maxHits, Interval::closed(1, 1e9),
            "most obstacle encounters per query (then approximate_solution)")
       .add("max_path_points", params_.maxPathPoints, Interval::closed(2, 1e9),
-           "most points per path (then approximate_solution)");
+           "most points per path (then approximate_solution)")
+      .add("threads", params_.threads, Interval::closed(0, 1024),
+           "worker threads for batches of queries (lazy allocation), 0: one per hardware thread; "
+           "results do not depend on it");
   paramSet_.bind(context.params);
 }
 
@@ -734,6 +739,17 @@ const FreeSpace& BugPlanner::freeSpace(double robotRadius) {
              .first;
   }
   return *it->second;
+}
+
+std::vector<PlanResult> BugPlanner::planPairs(const std::vector<PlanRequest>& requests, const StopCondition& stop) {
+  // The free spaces first (the only state plan() changes); then the queries only read.
+  for (const PlanRequest& request : requests) {
+    if (std::isfinite(request.robotRadius) && request.robotRadius > 0.0) freeSpace(request.robotRadius);
+  }
+  std::vector<PlanResult> results(requests.size());
+  planning_detail::parallelFor(requests.size(), planning_detail::workerCount(params_.threads),
+                               [&](std::size_t i) { results[i] = plan(requests[i], stop); });
+  return results;
 }
 
 PlanResult BugPlanner::plan(const PlanRequest& request, const StopCondition& stop) {

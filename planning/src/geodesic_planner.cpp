@@ -361,6 +361,7 @@ PlannerCaps GeodesicPlanner::caps() const {
   caps.reactive = false;
   caps.optimizing = false;
   caps.deterministic = true;
+  caps.rowSearch = true;  // one Dijkstra on the kept graph answers a row
   return caps;
 }
 

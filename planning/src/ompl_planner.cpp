@@ -2,6 +2,7 @@
 
 #include "ompl_catalog.hpp"
 #include "ompl_graph.hpp"
+#include "parallel_for.hpp"
 #include "rbso/core/error.hpp"
 #include "rbso/core/rng.hpp"
 
@@ -37,6 +38,8 @@
 
 namespace rbso {
 namespace {
+
+using planning_detail::parallelFor;
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -248,31 +251,6 @@ PlanResult refused(PlanStatus status, const Vec2& start) {
   r.status = status;
   r.path = {start};
   return r;
-}
-
-// Runs job(i) for every i < n on up to `threads` threads (the caller's included), each taking the
-// next index; rethrows the first exception once all have stopped.
-template <class Job>
-void parallelFor(std::size_t n, std::size_t threads, const Job& job) {
-  threads = std::max<std::size_t>(1, std::min(threads, n));
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  std::mutex failureMutex;
-  auto work = [&] {
-    for (std::size_t i = next++; i < n; i = next++) {
-      try {
-        job(i);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(failureMutex);
-        if (!failure) failure = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
 }
 
 ob::PlannerTerminationCondition makePtc(Clock::time_point deadline, int iterations) {
@@ -839,6 +817,7 @@ PlannerCaps OmplPlanner::caps() const {
   caps.optimizing = impl_->spec->optimizing;
   caps.deterministic =
       !impl_->spec->multiThreaded && (impl_->rowKind == RowKind::Roadmap || impl_->params.iterations > 0);
+  caps.rowSearch = impl_->rowKind != RowKind::Pairs;
   return caps;
 }
 
@@ -867,6 +846,16 @@ std::vector<PlanResult> OmplPlanner::planMany(const PlanRequest& request, const 
   Impl& m = *impl_;
   checkRadius(request.robotRadius, name());
   return m.row(request.start, goals, request.robotRadius, stop, m.workers());
+}
+
+std::vector<PlanResult> OmplPlanner::planPairs(const std::vector<PlanRequest>& requests,
+                                               const StopCondition& stop) {
+  Impl& m = *impl_;
+  if (m.rowKind != RowKind::Pairs) return Planner::planPairs(requests, stop);
+  // Each pair is seeded by its query, so the answers equal plan()'s whatever the thread count.
+  std::vector<PlanResult> results(requests.size());
+  parallelFor(requests.size(), m.workers(), [&](std::size_t i) { results[i] = plan(requests[i], stop); });
+  return results;
 }
 
 std::vector<std::vector<PlanResult>> OmplPlanner::planRows(const std::vector<Vec2>& starts,

@@ -33,6 +33,7 @@ std::vector<nlohmann::json> runLines(const fs::path& dir) {
 nlohmann::json timeless(nlohmann::json results) {
   results.erase("wall_time_s");
   results["planning"].erase("time_s");
+  results["allocation"].erase("assignment_time_s");
   return results;
 }
 

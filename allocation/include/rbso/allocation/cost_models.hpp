@@ -49,10 +49,20 @@ class PathLengthCostModel final : public CostModel {
   CostTable costs(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
                   double robotRadius) override;
 
+  /// Plans only the asked pairs (Planner::planPairs, in parallel where the planner can), or, for a
+  /// planner that answers a row with one search (PlannerCaps::rowSearch: roadmaps, trees, graphs),
+  /// the whole rows of the robots asked (Planner::planRows). Costs as costs() gives them.
+  /// @throws as costs(), and Error for a cell outside the matrix.
+  CostBatch evaluate(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                     const std::vector<MatrixCell>& cells, double robotRadius) override;
+
   /// The penalty of an unreachable pair in this model's world (units).
   double penalty() const { return penalty_; }
 
  private:
+  // The cost of a planned pair (see the class comment); counts a failure.
+  double price(const PlanResult& result, const Vec2& start, const Vec2& goal, int& failures) const;
+
   Planner* planner_;
   double penalty_;
 };
@@ -76,6 +86,8 @@ class EuclideanCostModel final : public CostModel {
   /// @throws Error for a non-finite point.
   CostTable costs(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
                   double robotRadius) override;
+  /// The distance is the cost: lazy allocation prices nothing.
+  bool boundIsExact() const override { return true; }
 };
 
 }  // namespace rbso

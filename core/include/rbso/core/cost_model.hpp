@@ -25,12 +25,51 @@ struct CostTable {
   }
 };
 
-/// Computes an iteration's cost table for robots at `starts` and the goals.
+/// One entry of a cost matrix: robot `row`, goal `col`.
+struct MatrixCell {
+  int row = 0;
+  int col = 0;
+};
+
+/// An entry priced by CostModel::evaluate(), with the plan behind it where the model planned one.
+struct PricedEntry {
+  int row = 0;
+  int col = 0;
+  double cost = 0.0;  ///< finite, as CostTable::costs would hold it
+  std::optional<PlanResult> plan;
+};
+
+/// The answer to CostModel::evaluate().
+struct CostBatch {
+  std::vector<PricedEntry> entries;  ///< every asked cell, and possibly more (see evaluate())
+  int queries = 0;                   ///< planner queries made (entries answered by the planner)
+  int failures = 0;                  ///< queries without an exact solution
+  double planningTime = 0.0;         ///< s, wall clock
+};
+
+/// Computes an iteration's costs for robots at `starts` and the goals: the whole matrix (costs(),
+/// what `allocation.evaluation: full` uses), or lower bounds for every pair and exact costs only for
+/// the pairs asked (lowerBound() and evaluate(), what the lazy allocator uses).
 class CostModel {
  public:
   virtual ~CostModel() = default;
   virtual CostTable costs(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
                           double robotRadius) = 0;
+
+  /// An admissible lower bound of the cost of one pair: never above what costs() or evaluate()
+  /// would give it. The default, the straight-line distance, holds for every model whose cost is a
+  /// path length (no path is shorter than the segment) or the unreachable penalty (far above it).
+  virtual double lowerBound(const Vec2& start, const Vec2& goal, double /*robotRadius*/) const {
+    return (goal - start).norm();
+  }
+  /// True when lowerBound() is the cost itself, so nothing is ever evaluated (euclidean).
+  virtual bool boundIsExact() const { return false; }
+  /// Prices the asked cells of the starts x goals matrix. May price more than asked where that is
+  /// free (a planner that answers a whole row with one search returns the whole row). The default
+  /// calls costs() once per distinct row asked, so any model works lazily, if not cheaply.
+  /// @throws as costs().
+  virtual CostBatch evaluate(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                             const std::vector<MatrixCell>& cells, double robotRadius);
 };
 
 struct CostModelContext {

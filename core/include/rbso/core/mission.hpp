@@ -15,6 +15,7 @@
 /// robot ever overlaps another or an obstacle, by construction, and the engine still counts
 /// violations independently of that construction (they must stay 0).
 
+#include "rbso/core/allocator.hpp"
 #include "rbso/core/assigner.hpp"
 #include "rbso/core/collision_checker.hpp"
 #include "rbso/core/cost_model.hpp"
@@ -47,9 +48,21 @@ struct IterationRecord {
   std::vector<std::vector<int>> groups;
   std::vector<int> centers;
   std::vector<Vec2> goals;
-  CostMatrix costs;             ///< exactly what the assigner saw
+  CostMatrix costs;             ///< exactly what the assigner saw (last round)
+  /// rows * cols: 1 where `costs` is the planned cost, 0 where it is the cost model's lower bound
+  /// (lazy allocation); every assigned entry is 1.
+  std::vector<char> exact;
   std::vector<int> assignment;  ///< goal per robot
+  int queries = 0;              ///< planner queries of the iteration (allocation and engine)
+  int rounds = 0;               ///< assignment solves of the allocation
   int stuckRobots = 0;          ///< robots reported stuck during the iteration's execution
+};
+
+/// What one iteration's allocation cost.
+struct AllocationStats {
+  int queries = 0;              ///< planner queries (allocation and engine)
+  int rounds = 0;               ///< assignment solves
+  double assignmentTime = 0.0;  ///< s, in the assigner
 };
 
 /// The outcome of a mission.
@@ -66,6 +79,8 @@ struct RunRecord {
   int planningFailures = 0;
   double planningTime = 0.0;  ///< s
   int stuckEvents = 0;        ///< robot-iterations that ended stuck
+  std::vector<AllocationStats> allocations;  ///< per iteration
+  double assignmentTime = 0.0;               ///< s, in the assigner, all iterations
   /// Robot positions after every step from step 0, row-major [step][robot]; empty unless
   /// MissionOptions::recordTrajectory.
   std::vector<Vec2> trajectory;
@@ -90,6 +105,8 @@ struct MissionComponents {
   Assigner* assigner = nullptr;
   Planner* planner = nullptr;
   CollisionChecker* collision = nullptr;
+  /// How goals are allocated; nullptr: a FullAllocator over `costModel` and `assigner`.
+  Allocator* allocator = nullptr;
 };
 
 /// Runs one mission of `scenario` to the end (all targets found or T_g steps).

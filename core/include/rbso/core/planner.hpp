@@ -60,6 +60,10 @@ struct PlannerCaps {
   bool reactive = false;    ///< senses locally instead of using the whole map (Bug family)
   bool optimizing = false;  ///< improves the path with time (RRT*, PRM*, ...)
   bool deterministic = true;
+  /// Answers a whole row (one start, many goals) for about the price of one pair: one graph search
+  /// on a kept roadmap or graph, or one tree grown per start. Lazy allocation then asks for a
+  /// robot's whole row on its first need instead of single pairs.
+  bool rowSearch = false;
 };
 
 /// What a planner factory is given.
@@ -103,6 +107,16 @@ class Planner {
     rows.reserve(starts.size());
     for (const Vec2& start : starts) rows.push_back(planMany({start, start, robotRadius}, goals, stop));
     return rows;
+  }
+  /// Plans a batch of independent queries, answers in request order. The default asks plan() once
+  /// per request; planners whose queries are independent override it to plan them in parallel.
+  /// Results must equal plan()'s for each request, whatever the thread count.
+  virtual std::vector<PlanResult> planPairs(const std::vector<PlanRequest>& requests,
+                                            const StopCondition& stop) {
+    std::vector<PlanResult> results;
+    results.reserve(requests.size());
+    for (const PlanRequest& request : requests) results.push_back(plan(request, stop));
+    return results;
   }
   virtual PlannerCaps caps() const = 0;
   /// The planner's parameters with their current values (for listings and results).

@@ -86,6 +86,9 @@ struct BugParams {
   int maxHits = 1000;
   /// Most points in a path, >= 2; beyond it the query ends as approximate_solution.
   int maxPathPoints = 100000;
+  /// Worker threads for planPairs() batches, [0, 1024], 0: one per hardware thread. Queries are
+  /// independent, so results do not depend on it.
+  int threads = 0;
 };
 
 /// A Bug-family planner (see the file comment). One instance per thread: plan() caches the
@@ -108,6 +111,9 @@ class BugPlanner : public Planner {
   /// a new radius, then O(B log E) for B boundary edges walked.
   /// @throws GeometryError when request.robotRadius is not finite and > 0 (misuse).
   PlanResult plan(const PlanRequest& request, const StopCondition& stop) override;
+  /// The queries on `threads` worker threads (after building their free spaces); each answer is
+  /// plan()'s for that request.
+  std::vector<PlanResult> planPairs(const std::vector<PlanRequest>& requests, const StopCondition& stop) override;
   /// reactive, deterministic, single-query.
   PlannerCaps caps() const override;
   std::vector<ParamInfo> params() const override;

@@ -159,6 +159,9 @@ class OmplPlanner : public Planner {
   std::vector<std::vector<PlanResult>> planRows(const std::vector<Vec2>& starts,
                                                 const std::vector<Vec2>& goals, double robotRadius,
                                                 const StopCondition& stop) override;
+  /// Pairs planners: the pairs on `threads` worker threads, each as plan() answers it. Roadmap and
+  /// tree planners answer rows (caps().rowSearch): plan() per request.
+  std::vector<PlanResult> planPairs(const std::vector<PlanRequest>& requests, const StopCondition& stop) override;
   PlannerCaps caps() const override;
   /// The adapter's parameters, then the OMPL planner's (current values; OMPL's suggested ranges, whose
   /// lower end is enforced).

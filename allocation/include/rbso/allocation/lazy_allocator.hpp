@@ -1,0 +1,41 @@
+#pragma once
+/// @file
+/// Exact lazy allocation (`allocation.evaluation: lazy`, the default with the hungarian solver).
+///
+/// Every planned cost is at least the cost model's lower bound (the straight-line distance unless the
+/// model knows better). Solve the assignment on "exact cost where planned, lower bound elsewhere";
+/// if the optimum uses only planned entries it is optimal for the full planned matrix too (any other
+/// assignment costs at least its bound-or-exact total, which is at least this one's). Otherwise plan
+/// the assigned pairs that are still bounds, all in one batch (CostModel::evaluate, which plans them
+/// in parallel or, for planners that answer a row with one search, plans those robots' whole rows),
+/// raise them to their planned costs and re-solve warm (DynamicHungarian: costs only rise, so the
+/// previous duals stay feasible), until the assignment uses planned entries only. The optimal total
+/// equals the full evaluation's; the assignment itself too unless two assignments tie exactly.
+///
+/// Paths are kept only for the pairs planned during the allocation, and after it only for the
+/// assigned pairs (one per robot), never for all N^2.
+///
+/// An evaluated cost below its bound (rounding: a straight path's length can differ from the
+/// distance in the last bit) is raised to the bound: the matrix the assigner sees differs from the
+/// planned cost by at most that rounding.
+
+#include "rbso/core/allocator.hpp"
+#include "rbso/core/cost_model.hpp"
+
+#include <vector>
+
+namespace rbso {
+
+/// See the file comment. The model must outlive the allocator. Not thread-safe.
+class LazyAllocator final : public Allocator {
+ public:
+  explicit LazyAllocator(CostModel& model) : model_(model) {}
+  /// @throws Error when the cost model does, or leaves an asked cell unpriced (a broken model).
+  Allocation allocate(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                      double robotRadius) override;
+
+ private:
+  CostModel& model_;
+};
+
+}  // namespace rbso

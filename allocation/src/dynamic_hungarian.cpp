@@ -1,0 +1,107 @@
+#include "rbso/allocation/dynamic_hungarian.hpp"
+
+#include "augmenting_path.hpp"
+#include "matrix_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace rbso {
+namespace {
+
+constexpr double kLargest = 1e300;
+
+void checkMagnitude(double x, int r, int c) {
+  if (!std::isfinite(x) || std::abs(x) > kLargest) {
+    throw Error("dynamic hungarian: cost (" + std::to_string(r) + ", " + std::to_string(c) + ") = " +
+                std::to_string(x) + " is not finite or beyond 1e300");
+  }
+}
+
+}  // namespace
+
+struct DynamicHungarian::State {
+  int n = 0;
+  std::vector<double> c;  // n x n, padded with zeros
+  detail::AugmentingPathSolver solver;
+  explicit State(int size)
+      : n(size), c(static_cast<std::size_t>(size) * size, 0.0), solver(size, size) {}
+  double& at(int r, int col) { return c[static_cast<std::size_t>(r) * n + col]; }
+};
+
+DynamicHungarian::DynamicHungarian(const CostMatrix& costs) : costs_(costs) {
+  detail::checkCostMatrix(costs, "dynamic hungarian");
+  for (int r = 0; r < costs.rows; ++r) {
+    for (int c = 0; c < costs.cols; ++c) checkMagnitude(costs(r, c), r, c);
+  }
+  const int n = std::max(costs.rows, costs.cols);
+  state_ = std::make_unique<State>(n);
+  State& s = *state_;
+  for (int r = 0; r < costs.rows; ++r) {
+    for (int c = 0; c < costs.cols; ++c) s.at(r, c) = costs(r, c);
+  }
+  if (n == 0) return;
+  detail::AugmentingPathSolver& solver = s.solver;
+  // Feasible starting duals: row minima, then column minima of what is left (square, so columns
+  // carry no sign constraint); each column's minimum row takes it when still free (Jonker &
+  // Volgenant's column reduction). Rows left free are added by augmenting paths.
+  for (int r = 0; r < n; ++r) {
+    const double* row = s.c.data() + static_cast<std::size_t>(r) * n;
+    solver.u[r] = *std::min_element(row, row + n);
+  }
+  solver.reduceColumns(s.c.data());
+  for (int r = 0; r < n; ++r) {
+    if (solver.col4row[r] < 0) {
+      solver.augment(s.c.data(), r);
+      ++augmentations_;
+    }
+  }
+}
+
+DynamicHungarian::~DynamicHungarian() = default;
+
+std::vector<int> DynamicHungarian::assignment() const {
+  std::vector<int> out(static_cast<std::size_t>(costs_.rows), -1);
+  for (int r = 0; r < costs_.rows; ++r) {
+    const int c = state_->solver.col4row[r];
+    out[r] = c < costs_.cols ? c : -1;  // a padding column: not assigned
+  }
+  return out;
+}
+
+void DynamicHungarian::raise(const std::vector<CostRaise>& updates) {
+  for (const CostRaise& u : updates) {
+    if (u.row < 0 || u.row >= costs_.rows || u.col < 0 || u.col >= costs_.cols) {
+      throw Error("dynamic hungarian: entry (" + std::to_string(u.row) + ", " + std::to_string(u.col) +
+                  ") is outside the " + std::to_string(costs_.rows) + " x " + std::to_string(costs_.cols) +
+                  " matrix");
+    }
+    checkMagnitude(u.cost, u.row, u.col);
+    if (u.cost < costs_(u.row, u.col)) {
+      throw Error("dynamic hungarian: cost (" + std::to_string(u.row) + ", " + std::to_string(u.col) +
+                  ") would fall from " + std::to_string(costs_(u.row, u.col)) + " to " + std::to_string(u.cost) +
+                  " (costs may only rise)");
+    }
+  }
+  State& s = *state_;
+  detail::AugmentingPathSolver& solver = s.solver;
+  std::vector<int> freed;
+  for (const CostRaise& u : updates) {
+    if (u.cost == costs_(u.row, u.col)) continue;
+    costs_(u.row, u.col) = u.cost;
+    s.at(u.row, u.col) = u.cost;
+    // A matched pair that rose is no longer tight: unmatch it (its duals stay feasible).
+    if (solver.col4row[u.row] == u.col) {
+      solver.row4col[u.col] = -1;
+      solver.col4row[u.row] = -1;
+      freed.push_back(u.row);
+    }
+  }
+  for (int r : freed) {
+    solver.augment(s.c.data(), r);
+    ++augmentations_;
+  }
+}
+
+}  // namespace rbso

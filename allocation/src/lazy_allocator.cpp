@@ -1,0 +1,96 @@
+#include "rbso/allocation/lazy_allocator.hpp"
+
+#include "rbso/allocation/dynamic_hungarian.hpp"
+#include "rbso/core/error.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <unordered_map>
+
+namespace rbso {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+}  // namespace
+
+Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                                   double robotRadius) {
+  const int rows = static_cast<int>(starts.size());
+  const int cols = static_cast<int>(goals.size());
+  Allocation out;
+  CostMatrix bounds(rows, cols);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const double b = model_.lowerBound(starts[r], goals[c], robotRadius);
+      if (!std::isfinite(b)) {
+        throw Error("lazy allocation: the cost model's lower bound of (" + std::to_string(r) + ", " +
+                    std::to_string(c) + ") is not finite");
+      }
+      bounds(r, c) = b;
+    }
+  }
+  out.exact.assign(bounds.values.size(), model_.boundIsExact() ? 1 : 0);
+  auto begin = Clock::now();
+  DynamicHungarian solver(bounds);
+  out.assignmentTime += seconds(begin);
+  std::unordered_map<long long, PlanResult> plans;  // the pairs planned in this allocation
+  const auto key = [cols](int r, int c) { return static_cast<long long>(r) * cols + c; };
+
+  for (;;) {
+    ++out.rounds;
+    const std::vector<int> assignment = solver.assignment();
+    std::vector<MatrixCell> needed;
+    for (int r = 0; r < rows; ++r) {
+      if (assignment[r] >= 0 && !out.exact[static_cast<std::size_t>(key(r, assignment[r]))]) {
+        needed.push_back({r, assignment[r]});
+      }
+    }
+    if (needed.empty()) {
+      out.assignment = assignment;
+      break;
+    }
+    CostBatch batch = model_.evaluate(starts, goals, needed, robotRadius);
+    out.queries += batch.queries;
+    out.failures += batch.failures;
+    out.planningTime += batch.planningTime;
+    std::vector<CostRaise> raises;
+    raises.reserve(batch.entries.size());
+    for (PricedEntry& e : batch.entries) {
+      if (e.row < 0 || e.row >= rows || e.col < 0 || e.col >= cols) {
+        throw Error("lazy allocation: the cost model priced (" + std::to_string(e.row) + ", " +
+                    std::to_string(e.col) + "), outside the " + std::to_string(rows) + " x " +
+                    std::to_string(cols) + " matrix");
+      }
+      char& known = out.exact[static_cast<std::size_t>(key(e.row, e.col))];
+      if (known) continue;  // priced before (a row answered twice): the first answer stands
+      known = 1;
+      raises.push_back({e.row, e.col, std::max(e.cost, bounds(e.row, e.col))});
+      if (e.plan) plans.emplace(key(e.row, e.col), std::move(*e.plan));
+    }
+    for (const MatrixCell& cell : needed) {
+      if (!out.exact[static_cast<std::size_t>(key(cell.row, cell.col))]) {
+        throw Error("lazy allocation: the cost model did not price (" + std::to_string(cell.row) + ", " +
+                    std::to_string(cell.col) + ")");
+      }
+    }
+    begin = Clock::now();
+    solver.raise(raises);
+    out.assignmentTime += seconds(begin);
+  }
+
+  out.plans.resize(static_cast<std::size_t>(rows));
+  for (int r = 0; r < rows; ++r) {
+    if (out.assignment[r] < 0) continue;
+    auto it = plans.find(key(r, out.assignment[r]));
+    if (it != plans.end()) out.plans[r] = std::move(it->second);
+  }
+  out.costs = solver.costs();
+  return out;
+}
+
+}  // namespace rbso

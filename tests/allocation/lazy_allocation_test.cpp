@@ -1,0 +1,256 @@
+// DynamicHungarian (warm re-solves when costs rise) and LazyAllocator (exact allocation that plans
+// only what an optimal assignment on lower bounds keeps using), against independent computations:
+// brute force on small matrices, the cold solver on larger ones, and the full evaluation.
+
+#include "rbso/allocation/dynamic_hungarian.hpp"
+#include "rbso/allocation/hungarian.hpp"
+#include "rbso/allocation/lazy_allocator.hpp"
+
+#include "assignment_checks.hpp"
+
+#include "rbso/core/allocator.hpp"
+#include "rbso/core/error.hpp"
+#include "rbso/core/rng.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace rbso {
+namespace {
+
+using testutil::bruteForceOptimum;
+using testutil::isValidAssignment;
+
+double tolerance(double optimum) { return 1e-9 * std::max(1.0, std::abs(optimum)); }
+
+// Entries from one of four families: uniform, small integers (many ties), a few distinct values
+// (ties everywhere), path lengths with unreachable penalties (1000 x a 1000 x 1000 map's diagonal).
+double drawCost(int family, Rng& rng) {
+  const double penalty = 1000.0 * std::hypot(1000.0, 1000.0);
+  switch (family % 4) {
+    case 0:
+      return rng.uniform(0.0, 1000.0);
+    case 1:
+      return static_cast<double>(rng.index(5));
+    case 2:
+      return rng.uniform() < 0.5 ? 10.0 : 20.0;
+    default: {
+      const double d = rng.uniform(0.0, 1414.0);
+      return rng.uniform() < 0.2 ? penalty + d : d;
+    }
+  }
+}
+
+CostMatrix randomMatrix(int rows, int cols, int family, Rng& rng) {
+  CostMatrix m(rows, cols);
+  for (double& x : m.values) x = drawCost(family, rng);
+  return m;
+}
+
+int drawSide(Rng& rng, int most) { return 1 + static_cast<int>(rng.index(static_cast<std::uint64_t>(most))); }
+
+TEST(DynamicHungarian, ColdSolveMatchesBruteForceOnSmallMatrices) {
+  Rng rng(11001);
+  for (int trial = 0; trial < 1500; ++trial) {
+    const int rows = drawSide(rng, 7), cols = drawSide(rng, 7);
+    const CostMatrix m = randomMatrix(rows, cols, trial, rng);
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", " + std::to_string(rows) + " x " + std::to_string(cols));
+    const std::vector<int> assignment = DynamicHungarian(m).assignment();
+    ASSERT_TRUE(isValidAssignment(m, assignment));
+    const double optimum = bruteForceOptimum(m);
+    ASSERT_NEAR(assignmentCost(m, assignment), optimum, tolerance(optimum));
+  }
+}
+
+TEST(DynamicHungarian, StaysOptimalWhileEntriesRise) {
+  Rng rng(11002);
+  for (int trial = 0; trial < 400; ++trial) {
+    const bool small = trial % 2 == 0;
+    const int rows = drawSide(rng, small ? 7 : 40), cols = drawSide(rng, small ? 7 : 40);
+    CostMatrix m = randomMatrix(rows, cols, trial, rng);
+    DynamicHungarian solver(m);
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", " + std::to_string(rows) + " x " + std::to_string(cols));
+    for (int round = 0; round < 6; ++round) {
+      // Raise the assigned entries (what lazy allocation does) and a few others, sometimes by 0.
+      std::vector<CostRaise> raises;
+      const std::vector<int> assigned = solver.assignment();
+      for (int r = 0; r < rows; ++r) {
+        if (assigned[r] >= 0 && rng.uniform() < 0.6) {
+          const double by = rng.uniform() < 0.2 ? 0.0 : drawCost(trial, rng);
+          raises.push_back({r, assigned[r], m(r, assigned[r]) + by});
+        }
+        const int c = static_cast<int>(rng.index(static_cast<std::uint64_t>(cols)));
+        raises.push_back({r, c, m(r, c) + rng.uniform(0.0, 50.0)});
+      }
+      for (const CostRaise& u : raises) m(u.row, u.col) = std::max(m(u.row, u.col), u.cost);
+      // Two raises of one entry: the larger must be applied last (costs only rise).
+      std::vector<CostRaise> ordered;
+      for (const CostRaise& u : raises) ordered.push_back({u.row, u.col, m(u.row, u.col)});
+      solver.raise(ordered);
+      const std::vector<int> assignment = solver.assignment();
+      ASSERT_TRUE(isValidAssignment(m, assignment));
+      EXPECT_EQ(solver.costs().values, m.values);
+      const double optimum = small ? bruteForceOptimum(m) : assignmentCost(m, solveHungarian(m));
+      ASSERT_NEAR(assignmentCost(m, assignment), optimum, tolerance(optimum)) << "round " << round;
+    }
+  }
+}
+
+TEST(DynamicHungarian, RefusesFallingOutOfRangeAndNonFiniteUpdates) {
+  const CostMatrix m(3, 4, 5.0);
+  DynamicHungarian solver(m);
+  EXPECT_THROW(solver.raise({{0, 0, 4.0}}), Error);  // costs may only rise
+  EXPECT_THROW(solver.raise({{3, 0, 9.0}}), Error);
+  EXPECT_THROW(solver.raise({{0, 4, 9.0}}), Error);
+  EXPECT_THROW(solver.raise({{0, 0, std::nan("")}}), Error);
+  EXPECT_THROW(solver.raise({{0, 0, 1e301}}), Error);
+  EXPECT_EQ(solver.costs().values, m.values);  // nothing applied
+  CostMatrix bad(2, 2, 1.0);
+  bad(1, 1) = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(DynamicHungarian{bad}, Error);
+}
+
+// A cost model with a hidden true matrix and random admissible bounds; it prices asked cells
+// (and, when `wholeRows`, the whole rows asked, as a row-search planner does) and counts them.
+class HiddenCosts final : public CostModel {
+ public:
+  CostMatrix truth, bounds;
+  bool wholeRows = false;
+  std::set<std::pair<int, int>> priced;
+
+  CostTable costs(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals, double) override {
+    CostTable table;
+    table.costs = truth;
+    table.queries = static_cast<int>(starts.size() * goals.size());
+    return table;
+  }
+  double lowerBound(const Vec2& start, const Vec2& goal, double) const override {
+    return bounds(static_cast<int>(start.x()), static_cast<int>(goal.x()));
+  }
+  CostBatch evaluate(const std::vector<Vec2>&, const std::vector<Vec2>&, const std::vector<MatrixCell>& cells,
+                     double) override {
+    CostBatch batch;
+    for (const MatrixCell& cell : cells) {
+      if (wholeRows) {
+        for (int c = 0; c < truth.cols; ++c) add(batch, cell.row, c);
+      } else {
+        add(batch, cell.row, cell.col);
+      }
+    }
+    return batch;
+  }
+
+ private:
+  void add(CostBatch& batch, int r, int c) {
+    ++batch.queries;
+    priced.insert({r, c});
+    PlanResult plan;
+    plan.status = PlanStatus::ExactSolution;
+    plan.length = truth(r, c);
+    plan.path = {{static_cast<double>(r), 0.0}, {static_cast<double>(c), 1.0}};
+    batch.entries.push_back({r, c, truth(r, c), plan});
+  }
+};
+
+// The robots' and goals' "positions" only carry their indices to HiddenCosts::lowerBound.
+std::vector<Vec2> indices(int n) {
+  std::vector<Vec2> points;
+  for (int i = 0; i < n; ++i) points.emplace_back(static_cast<double>(i), 0.0);
+  return points;
+}
+
+TEST(LazyAllocator, EqualsTheFullEvaluationOn2000RandomMatrices) {
+  Rng rng(11003);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int rows = drawSide(rng, trial % 10 == 0 ? 60 : 25), cols = drawSide(rng, trial % 10 == 0 ? 60 : 25);
+    HiddenCosts model;
+    model.truth = randomMatrix(rows, cols, trial, rng);
+    model.wholeRows = trial % 3 == 0;
+    model.bounds = CostMatrix(rows, cols);
+    for (int k = 0; k < rows * cols; ++k) {
+      // Admissible bounds: the truth itself, a fraction of it (ties kept where the truth ties), or 0.
+      const double t = model.truth.values[k];
+      const double u = rng.uniform();
+      model.bounds.values[k] = u < 0.2 ? t : u < 0.9 ? t * (trial % 2 ? 0.5 : rng.uniform(0.0, 1.0)) : 0.0;
+    }
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", " + std::to_string(rows) + " x " + std::to_string(cols));
+    HungarianAssigner hungarian;
+    const Allocation full = FullAllocator(model, hungarian).allocate(indices(rows), indices(cols), 1.0);
+    const Allocation lazy = LazyAllocator(model).allocate(indices(rows), indices(cols), 1.0);
+    ASSERT_TRUE(isValidAssignment(model.truth, lazy.assignment));
+    const double optimum = assignmentCost(model.truth, full.assignment);
+    ASSERT_NEAR(assignmentCost(model.truth, lazy.assignment), optimum, tolerance(optimum));
+    // What the assigner saw: the truth where priced, the bound elsewhere; assigned entries priced.
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < cols; ++c) {
+        const bool exact = lazy.exact[static_cast<std::size_t>(r) * cols + c] != 0;
+        ASSERT_EQ(exact, model.priced.count({r, c}) == 1) << r << ", " << c;
+        ASSERT_EQ(lazy.costs(r, c), exact ? model.truth(r, c) : model.bounds(r, c)) << r << ", " << c;
+      }
+      if (lazy.assignment[r] >= 0) {
+        ASSERT_TRUE(lazy.exact[static_cast<std::size_t>(r) * cols + lazy.assignment[r]]);
+        ASSERT_TRUE(lazy.plans[r].has_value());  // the plan behind the assigned cost is handed over
+        EXPECT_EQ(lazy.plans[r]->path.back().x(), lazy.assignment[r]);
+      } else {
+        EXPECT_FALSE(lazy.plans[r].has_value());
+      }
+    }
+    EXPECT_GE(lazy.rounds, 1);
+    EXPECT_LE(lazy.queries, rows * cols);
+  }
+}
+
+TEST(LazyAllocator, PricesOnlyTheAssignedPairsWhenTheBoundsAreTight) {
+  Rng rng(11004);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int rows = drawSide(rng, 40), cols = drawSide(rng, 40);
+    HiddenCosts model;
+    model.truth = randomMatrix(rows, cols, 0, rng);
+    model.bounds = model.truth;  // tight, though the model does not claim them exact
+    const Allocation lazy = LazyAllocator(model).allocate(indices(rows), indices(cols), 1.0);
+    EXPECT_EQ(lazy.queries, std::min(rows, cols));
+    EXPECT_EQ(lazy.rounds, 2);  // solve, price the assignment, confirm it
+    EXPECT_NEAR(assignmentCost(model.truth, lazy.assignment),
+                assignmentCost(model.truth, solveHungarian(model.truth)), 1e-9 * rows * 1000);
+  }
+}
+
+TEST(LazyAllocator, PricesNothingWhenTheBoundsAreTheCosts) {
+  class Exact final : public CostModel {
+   public:
+    CostTable costs(const std::vector<Vec2>&, const std::vector<Vec2>&, double) override {
+      throw Error("costs() must not be called");
+    }
+    bool boundIsExact() const override { return true; }
+    CostBatch evaluate(const std::vector<Vec2>&, const std::vector<Vec2>&, const std::vector<MatrixCell>&,
+                       double) override {
+      throw Error("evaluate() must not be called");
+    }
+  } model;
+  const std::vector<Vec2> starts = {{0, 0}, {10, 0}, {20, 0}}, goals = {{21, 0}, {1, 0}, {11, 0}};
+  const Allocation a = LazyAllocator(model).allocate(starts, goals, 1.0);
+  EXPECT_EQ(a.assignment, (std::vector<int>{1, 2, 0}));
+  EXPECT_EQ(a.queries, 0);
+  EXPECT_EQ(a.rounds, 1);
+  EXPECT_TRUE(std::all_of(a.exact.begin(), a.exact.end(), [](char e) { return e != 0; }));
+}
+
+TEST(LazyAllocator, RefusesAModelThatLeavesAnAskedCellUnpriced) {
+  class Forgetful final : public CostModel {
+   public:
+    CostTable costs(const std::vector<Vec2>&, const std::vector<Vec2>&, double) override { return {}; }
+    CostBatch evaluate(const std::vector<Vec2>&, const std::vector<Vec2>&, const std::vector<MatrixCell>&,
+                       double) override {
+      return {};
+    }
+  } model;
+  EXPECT_THROW(LazyAllocator(model).allocate({{0, 0}, {5, 5}}, {{1, 1}, {4, 4}}, 1.0), Error);
+}
+
+}  // namespace
+}  // namespace rbso
