@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace rbso {
@@ -70,6 +71,11 @@ std::vector<int> DynamicHungarian::assignment() const {
   return out;
 }
 
+double DynamicHungarian::reducedCost(int row, int col) const {
+  const State& s = *state_;
+  return s.c[static_cast<std::size_t>(row) * s.n + col] - s.solver.u[row] - s.solver.v[col];
+}
+
 void DynamicHungarian::raise(const std::vector<CostRaise>& updates) {
   for (const CostRaise& u : updates) {
     if (u.row < 0 || u.row >= costs_.rows || u.col < 0 || u.col >= costs_.cols) {
@@ -86,17 +92,36 @@ void DynamicHungarian::raise(const std::vector<CostRaise>& updates) {
   }
   State& s = *state_;
   detail::AugmentingPathSolver& solver = s.solver;
-  std::vector<int> freed;
+  std::vector<int> risen;  // matched rows whose matched entry rose
   for (const CostRaise& u : updates) {
     if (u.cost == costs_(u.row, u.col)) continue;
     costs_(u.row, u.col) = u.cost;
     s.at(u.row, u.col) = u.cost;
-    // A matched pair that rose is no longer tight: unmatch it (its duals stay feasible).
-    if (solver.col4row[u.row] == u.col) {
-      solver.row4col[u.col] = -1;
-      solver.col4row[u.row] = -1;
-      freed.push_back(u.row);
+    if (solver.col4row[u.row] == u.col) risen.push_back(u.row);
+  }
+  std::sort(risen.begin(), risen.end());
+  risen.erase(std::unique(risen.begin(), risen.end()), risen.end());
+  std::vector<int> freed;
+  for (int r : risen) {
+    // The matched entry is no longer tight by `gap`. Raising u_r by gap makes it tight again and
+    // keeps the duals feasible if every other reduced cost of the row is at least gap: then the
+    // matching is still optimal and no search is needed. Otherwise raise u_r as far as feasible
+    // (a tighter start) and unmatch the row.
+    const int matched = solver.col4row[r];
+    const double* row = s.c.data() + static_cast<std::size_t>(r) * s.n;
+    const double gap = row[matched] - solver.u[r] - solver.v[matched];
+    double slack = std::numeric_limits<double>::infinity();
+    for (int c = 0; c < s.n; ++c) {
+      if (c != matched) slack = std::min(slack, row[c] - solver.u[r] - solver.v[c]);
     }
+    if (gap <= slack) {
+      solver.u[r] += gap;
+      continue;
+    }
+    solver.u[r] += std::max(0.0, slack);
+    solver.row4col[matched] = -1;
+    solver.col4row[r] = -1;
+    freed.push_back(r);
   }
   for (int r : freed) {
     solver.augment(s.c.data(), r);

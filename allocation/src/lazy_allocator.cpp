@@ -40,21 +40,42 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
   out.assignmentTime += seconds(begin);
   std::unordered_map<long long, PlanResult> plans;  // the pairs planned in this allocation
   const auto key = [cols](int r, int c) { return static_cast<long long>(r) * cols + c; };
+  // Cells asked per row and round: 1 at first, doubling each time the row is asked again (at
+  // most 64). A row whose assigned pair keeps turning out dearer than its bound then prices its
+  // next candidates (the least reduced costs under the current duals) in one batch: at most
+  // twice the queries it needs, and only log2 as many rounds and re-solves.
+  std::vector<int> batchSize(static_cast<std::size_t>(rows), 1);
+  std::vector<std::pair<double, int>> candidates;
 
   for (;;) {
     ++out.rounds;
     const std::vector<int> assignment = solver.assignment();
     std::vector<MatrixCell> needed;
+    std::vector<MatrixCell> asked;
     for (int r = 0; r < rows; ++r) {
-      if (assignment[r] >= 0 && !out.exact[static_cast<std::size_t>(key(r, assignment[r]))]) {
-        needed.push_back({r, assignment[r]});
+      if (assignment[r] < 0 || out.exact[static_cast<std::size_t>(key(r, assignment[r]))]) continue;
+      needed.push_back({r, assignment[r]});
+      asked.push_back({r, assignment[r]});
+      int& size = batchSize[static_cast<std::size_t>(r)];
+      if (size > 1) {
+        candidates.clear();
+        for (int c = 0; c < cols; ++c) {
+          if (c != assignment[r] && !out.exact[static_cast<std::size_t>(key(r, c))]) {
+            candidates.emplace_back(solver.reducedCost(r, c), c);
+          }
+        }
+        const std::size_t extra = std::min(candidates.size(), static_cast<std::size_t>(size - 1));
+        std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(extra),
+                          candidates.end());
+        for (std::size_t k = 0; k < extra; ++k) asked.push_back({r, candidates[k].second});
       }
+      size = std::min(2 * size, 64);
     }
     if (needed.empty()) {
       out.assignment = assignment;
       break;
     }
-    CostBatch batch = model_.evaluate(starts, goals, needed, robotRadius);
+    CostBatch batch = model_.evaluate(starts, goals, asked, robotRadius);
     out.queries += batch.queries;
     out.failures += batch.failures;
     out.planningTime += batch.planningTime;
