@@ -80,12 +80,12 @@ struct Checked {
   int total = 0;
 };
 
-Checked runAndCheck(int seed) {
-  const fs::path out = scratch("seed" + std::to_string(seed));
-  const std::string scenario = std::string(RBSO_SOURCE_DIR) + "/maps/paper.yaml";
-  const int code =
-      runRbso("run '" + scenario + "' --seed " + std::to_string(seed) + " --out '" + out.string() + "'",
-              out / "log.txt");
+Checked runAndCheck(int seed, const std::string& map = "paper.yaml", const std::string& extra = "") {
+  const fs::path out = scratch(map + "-seed" + std::to_string(seed));
+  const std::string scenario = std::string(RBSO_SOURCE_DIR) + "/maps/" + map;
+  const int code = runRbso("run '" + scenario + "' --seed " + std::to_string(seed) + " --out '" + out.string() +
+                               "' " + extra,
+                           out / "log.txt");
   EXPECT_EQ(code, 0) << std::ifstream(out / "log.txt").rdbuf();
   const json results = readJson(out / "results.json");
   const double r = results["robot_radius"];
@@ -94,6 +94,7 @@ Checked runAndCheck(int seed) {
   EXPECT_EQ(static_cast<int>(traj.size()), results["steps"].get<int>() + 1);
 
   const json& world = results["world"];
+  const bool large = robots > 50;  // robot pairs through a sort on x, not all pairs
   const double bx0 = world["bounds"]["min"][0], by0 = world["bounds"]["min"][1];
   const double bx1 = world["bounds"]["max"][0], by1 = world["bounds"]["max"][1];
   std::vector<json> rects;
@@ -108,8 +109,17 @@ Checked runAndCheck(int seed) {
       if (p.x - r < bx0 - 1e-9 || p.x + r > bx1 + 1e-9 || p.y - r < by0 - 1e-9 || p.y + r > by1 + 1e-9)
         ++outside;
       for (const json& rect : rects) robotObstacle += boxDistance(p, rect) < r - 1e-9;
+      if (large) continue;
       for (int j = i + 1; j < robots; ++j) {
         robotRobot += std::hypot(p.x - positions[j].x, p.y - positions[j].y) < 2 * r - 1e-9;
+      }
+    }
+    if (!large) continue;
+    std::vector<P> byX = positions;
+    std::sort(byX.begin(), byX.end(), [](const P& a, const P& b) { return a.x < b.x; });
+    for (std::size_t i = 0; i < byX.size(); ++i) {
+      for (std::size_t j = i + 1; j < byX.size() && byX[j].x - byX[i].x < 2 * r; ++j) {
+        robotRobot += std::hypot(byX[i].x - byX[j].x, byX[i].y - byX[j].y) < 2 * r - 1e-9;
       }
     }
   }
@@ -161,6 +171,68 @@ TEST(PaperRun, SameSeedGivesIdenticalCapturesAndSteps) {
       EXPECT_EQ(results["steps"], first["steps"]);
       EXPECT_EQ(results["path_length_total"], first["path_length_total"]);
     }
+  }
+}
+
+// 100 robots with lazy allocation and the indexed engine (robot grid, free balls, target grid):
+// the same independent checks from the trajectory (robot pairs through a sweep on x).
+TEST(LargeSwarm, NoOverlapsAndCapturesMatchTheTrajectoryWithAHundredRobots) {
+  const Checked c = runAndCheck(1, "swarm-100.yaml", "--set mission.max_steps=1500");
+  EXPECT_EQ(c.total, 50);
+  EXPECT_GT(c.found, 0);
+}
+
+std::string sha256(const fs::path& file) {
+  const std::string cmd = "sha256sum '" + file.string() + "'";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return "";
+  char buffer[65] = {};
+  const std::size_t got = std::fread(buffer, 1, 64, pipe);
+  ::pclose(pipe);
+  return std::string(buffer, got);
+}
+
+// The indexed engine answers every check exactly as the all-pairs engine of HEAD 7c8c7b4 did, so
+// with the full evaluation (the allocation that engine had) the trajectories are byte for byte
+// the same. The digests are of `rbso run maps/paper.yaml --seed S` trajectory.csv files written
+// by the 7c8c7b4 binary.
+TEST(FullEvaluation, IndexedEngineReproducesTheAllPairsEnginesTrajectories) {
+  const char* digests[] = {"24040687ed8df0713e07cb9bf37657cd90ff8f02ca206a17cd67591e8003358f",
+                           "3d89a8c403f8bf4c9c6f1666e3a07f7e72b67e094b9c3fc05332add4e8134c35",
+                           "834a92734e90d4091c4731619aa7974d6638005dbea38c0ab7653d2a45244e75",
+                           "5f4cbd3c6913dfda6a3d0c48edf5da3499517da51bae482b28b25ab3540ef487",
+                           "00964800f7b50df5165ceb06ef6b14350664ef36d3abba509f1b4723a3a46d59"};
+  const std::string scenario = std::string(RBSO_SOURCE_DIR) + "/maps/paper.yaml";
+  for (int seed = 1; seed <= 5; ++seed) {
+    const fs::path out = scratch("full-seed" + std::to_string(seed));
+    ASSERT_EQ(runRbso("run '" + scenario + "' --seed " + std::to_string(seed) +
+                          " --set allocation.evaluation=full --out '" + out.string() + "'",
+                      out / "log.txt"),
+              0);
+    EXPECT_EQ(sha256(out / "trajectory.csv"), digests[seed - 1]) << "seed " << seed;
+    fs::remove_all(out);
+  }
+}
+
+// Lazy batches are planned on worker threads; the run must not depend on how many.
+TEST(LazyEvaluation, TheThreadCountDoesNotChangeTheRun) {
+  const std::string scenario = std::string(RBSO_SOURCE_DIR) + "/maps/swarm-100.yaml";
+  json first;
+  for (int threads : {1, 2, 3}) {
+    const fs::path out = scratch("threads" + std::to_string(threads));
+    ASSERT_EQ(runRbso("run '" + scenario + "' --no-trajectory --set mission.max_steps=2000 --set planner.threads=" +
+                          std::to_string(threads) + " --out '" + out.string() + "'",
+                      out / "log.txt"),
+              0);
+    json results = readJson(out / "results.json");
+    if (threads == 1) {
+      first = results;
+      continue;
+    }
+    EXPECT_EQ(results["captures"], first["captures"]) << threads;
+    EXPECT_EQ(results["path_length_total"], first["path_length_total"]) << threads;
+    EXPECT_EQ(results["allocation"]["queries_per_iteration"], first["allocation"]["queries_per_iteration"]);
+    EXPECT_EQ(results["allocation"]["rounds_per_iteration"], first["allocation"]["rounds_per_iteration"]);
   }
 }
 

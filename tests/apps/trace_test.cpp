@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -115,6 +116,62 @@ TEST(Trace, IterationsLogPartitionsRobotsAndAssignsOptimally) {
       total += costs[i][assignment[i]].get<double>();
     }
     EXPECT_NEAR(total, bruteForceOptimum(costs), 1e-9 * std::max(1.0, total));
+  }
+}
+
+// Lazy allocation (the default): `costs` holds planned lengths where `exact` says so and the
+// straight-line distance (the lower bound) elsewhere; every assigned pair is planned; results.json
+// counts the same queries and rounds per iteration. With the full evaluation, everything is exact.
+TEST(Trace, LazyCostsArePlannedWhereMarkedExactAndBoundsElsewhere) {
+  const fs::path dir = scratch("lazy");
+  const std::string paper = std::string(RBSO_SOURCE_DIR) + "/maps/paper.yaml";
+  for (const std::string evaluation : {"lazy", "full"}) {
+    const fs::path out = dir / evaluation;
+    ASSERT_EQ(rbsoCli("run '" + paper + "' --seed 4 --set swarm.robots=12 --set mission.max_steps=4000 " +
+                      "--set allocation.evaluation=" + evaluation + " --trace --no-trajectory --out '" +
+                      out.string() + "'"),
+              0);
+    const std::vector<json> trace = readTrace(out / "iterations.jsonl");
+    std::ifstream resultsFile(out / "results.json");
+    const json results = json::parse(resultsFile);
+    ASSERT_EQ(results["allocation"]["queries_per_iteration"].size(), trace.size());
+    int inexact = 0;
+    for (std::size_t k = 0; k < trace.size(); ++k) {
+      const json& it = trace[k];
+      SCOPED_TRACE(evaluation + ", iteration " + std::to_string(k));
+      const json &costs = it["costs"], &exact = it["exact"], &goals = it["goals"], &positions = it["positions"];
+      ASSERT_EQ(exact.size(), costs.size());
+      int planned = 0;
+      for (std::size_t i = 0; i < costs.size(); ++i) {
+        ASSERT_EQ(exact[i].size(), costs[i].size());
+        for (std::size_t j = 0; j < costs[i].size(); ++j) {
+          const double d = std::hypot(goals[j][0].get<double>() - positions[i][0].get<double>(),
+                                      goals[j][1].get<double>() - positions[i][1].get<double>());
+          const double c = costs[i][j];
+          if (exact[i][j].get<bool>()) {
+            ++planned;
+            EXPECT_GE(c, d * (1 - 1e-12));
+          } else {
+            ++inexact;
+            EXPECT_NEAR(c, d, 1e-12 * d);
+          }
+        }
+        const int assigned = it["assignment"][i];
+        EXPECT_TRUE(exact[i][assigned].get<bool>()) << "robot " << i;
+      }
+      EXPECT_EQ(it["queries"].get<int>(), planned);  // path_length with Bug: one query per planned pair
+      EXPECT_EQ(results["allocation"]["queries_per_iteration"][k], it["queries"]);
+      EXPECT_EQ(results["allocation"]["rounds_per_iteration"][k], it["allocation_rounds"]);
+      EXPECT_GE(it["allocation_rounds"].get<int>(), evaluation == "lazy" ? 2 : 1);
+      if (evaluation == "full") {
+        EXPECT_EQ(it["allocation_rounds"].get<int>(), 1);
+      }
+    }
+    if (evaluation == "lazy") {
+      EXPECT_GT(inexact, 0);  // something was left unplanned
+    } else {
+      EXPECT_EQ(inexact, 0);
+    }
   }
 }
 

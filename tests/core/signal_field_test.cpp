@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace rbso {
 namespace {
@@ -52,6 +54,41 @@ TEST(SignalField, CombinesBroadcastingTargetsByMaxOrSum) {
 TEST(SignalField, DecreasesWithDistance) {
   const SignalField f(SignalParams{}, {{0, 0}});
   for (double d = 0.0; d < 100.0; d += 0.5) EXPECT_GT(f.strength(d), f.strength(d + 0.5));
+}
+
+// The target grid must answer exactly what a loop over every target answers (bit for bit, sums
+// included), for points inside, at the edge of and far outside the targets' box, with some
+// targets silenced.
+TEST(SignalField, GridReadingsEqualTheLoopOverEveryTarget) {
+  for (SignalCombine combine : {SignalCombine::Max, SignalCombine::Sum}) {
+    Rng rng(combine == SignalCombine::Max ? 71 : 72);
+    std::vector<Vec2> targets;
+    for (int i = 0; i < 400; ++i) targets.emplace_back(rng.uniform(0.0, 3000.0), rng.uniform(0.0, 2000.0));
+    for (int i = 0; i < 20; ++i) targets.push_back(targets[static_cast<std::size_t>(i)]);  // duplicates
+    SignalParams params;
+    params.influenceRadius = 150.0;
+    params.combine = combine;
+    SignalField field(params, targets);
+    for (int i = 0; i < 400; i += 7) field.setActive(i, false);
+    for (int k = 0; k < 20000; ++k) {
+      const Vec2 p(rng.uniform(-400.0, 3400.0), rng.uniform(-400.0, 2400.0));
+      SignalReading expected;
+      double strongest = 0.0;
+      for (std::size_t i = 0; i < targets.size(); ++i) {
+        if (!field.active(static_cast<int>(i))) continue;
+        const double s = field.strength((p - targets[i]).norm());
+        if (s <= 0.0) continue;
+        expected.value = combine == SignalCombine::Max ? std::max(expected.value, s) : expected.value + s;
+        if (s > strongest) {
+          strongest = s;
+          expected.source = static_cast<int>(i);
+        }
+      }
+      const SignalReading got = field.read(p);
+      ASSERT_EQ(got.value, expected.value) << p.transpose();
+      ASSERT_EQ(got.source, expected.source) << p.transpose();
+    }
+  }
 }
 
 TEST(SignalField, RefusesOutOfRangeParameters) {
