@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <unordered_map>
 
 namespace rbso {
 namespace {
@@ -77,6 +78,7 @@ double DynamicHungarian::reducedCost(int row, int col) const {
 }
 
 void DynamicHungarian::raise(const std::vector<CostRaise>& updates) {
+  std::unordered_map<long long, double> pending;  // entries updated earlier in this call
   for (const CostRaise& u : updates) {
     if (u.row < 0 || u.row >= costs_.rows || u.col < 0 || u.col >= costs_.cols) {
       throw Error("dynamic hungarian: entry (" + std::to_string(u.row) + ", " + std::to_string(u.col) +
@@ -84,11 +86,15 @@ void DynamicHungarian::raise(const std::vector<CostRaise>& updates) {
                   " matrix");
     }
     checkMagnitude(u.cost, u.row, u.col);
-    if (u.cost < costs_(u.row, u.col)) {
+    const long long key = static_cast<long long>(u.row) * costs_.cols + u.col;
+    auto it = pending.find(key);
+    const double before = it != pending.end() ? it->second : costs_(u.row, u.col);
+    if (u.cost < before) {
       throw Error("dynamic hungarian: cost (" + std::to_string(u.row) + ", " + std::to_string(u.col) +
-                  ") would fall from " + std::to_string(costs_(u.row, u.col)) + " to " + std::to_string(u.cost) +
+                  ") would fall from " + std::to_string(before) + " to " + std::to_string(u.cost) +
                   " (costs may only rise)");
     }
+    pending[key] = u.cost;
   }
   State& s = *state_;
   detail::AugmentingPathSolver& solver = s.solver;

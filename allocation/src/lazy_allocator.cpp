@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace rbso {
 namespace {
@@ -38,7 +39,11 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
   auto begin = Clock::now();
   DynamicHungarian solver(bounds);
   out.assignmentTime += seconds(begin);
-  std::unordered_map<long long, PlanResult> plans;  // the pairs planned in this allocation
+  // Paths of the pairs planned so far. Past a budget of 4 per robot, the paths of pairs not assigned
+  // now are dropped (memory stays O(N) paths); an assigned pair whose path was dropped is planned
+  // again at the end.
+  std::unordered_map<long long, PlanResult> plans;
+  std::unordered_set<long long> dropped;
   const auto key = [cols](int r, int c) { return static_cast<long long>(r) * cols + c; };
   // Cells asked per row and round: 1 at first, doubling each time the row is asked again (at
   // most 64). A row whose assigned pair keeps turning out dearer than its bound then prices its
@@ -50,6 +55,16 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
   for (;;) {
     ++out.rounds;
     const std::vector<int> assignment = solver.assignment();
+    const std::size_t budget = 4 * static_cast<std::size_t>(rows) + 64;
+    for (auto it = plans.begin(); plans.size() > budget && it != plans.end();) {
+      const int r = static_cast<int>(it->first / cols), c = static_cast<int>(it->first % cols);
+      if (assignment[r] == c) {
+        ++it;
+      } else {
+        dropped.insert(it->first);
+        it = plans.erase(it);
+      }
+    }
     std::vector<MatrixCell> needed;
     std::vector<MatrixCell> asked;
     for (int r = 0; r < rows; ++r) {
@@ -90,7 +105,13 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
       char& known = out.exact[static_cast<std::size_t>(key(e.row, e.col))];
       if (known) continue;  // priced before (a row answered twice): the first answer stands
       known = 1;
-      raises.push_back({e.row, e.col, std::max(e.cost, bounds(e.row, e.col))});
+      const double bound = bounds(e.row, e.col);
+      if (!(e.cost >= bound - 1e-9 * std::max(1.0, std::abs(bound)))) {
+        throw Error("lazy allocation: the cost model's lower bound " + std::to_string(bound) + " of (" +
+                    std::to_string(e.row) + ", " + std::to_string(e.col) + ") is above its cost " +
+                    std::to_string(e.cost) + " (not admissible)");
+      }
+      raises.push_back({e.row, e.col, std::max(e.cost, bound)});
       if (e.plan) plans.emplace(key(e.row, e.col), std::move(*e.plan));
     }
     for (const MatrixCell& cell : needed) {
@@ -104,6 +125,24 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
     out.assignmentTime += seconds(begin);
   }
 
+  // Assigned pairs whose path was dropped on the way: plan them again (deterministic planners give
+  // the same path and cost; a time-limited one may not, and its new path is the one driven).
+  std::vector<MatrixCell> replan;
+  for (int r = 0; r < rows; ++r) {
+    const int c = out.assignment[r];
+    if (c >= 0 && plans.count(key(r, c)) == 0 && dropped.count(key(r, c)) == 1) replan.push_back({r, c});
+  }
+  if (!replan.empty()) {
+    CostBatch batch = model_.evaluate(starts, goals, replan, robotRadius);
+    out.queries += batch.queries;
+    out.failures += batch.failures;
+    out.planningTime += batch.planningTime;
+    for (PricedEntry& e : batch.entries) {
+      if (e.row >= 0 && e.row < rows && e.plan && out.assignment[e.row] == e.col) {
+        plans[key(e.row, e.col)] = std::move(*e.plan);
+      }
+    }
+  }
   out.plans.resize(static_cast<std::size_t>(rows));
   for (int r = 0; r < rows; ++r) {
     if (out.assignment[r] < 0) continue;

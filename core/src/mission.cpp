@@ -1,11 +1,13 @@
 #include "rbso/core/mission.hpp"
 
+#include "rbso/core/error.hpp"
 #include "rbso/core/placement.hpp"
 #include "rbso/core/signal_field.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
 
 namespace rbso {
 namespace {
@@ -61,7 +63,9 @@ class RobotGrid {
  public:
   RobotGrid(const Rect& bounds, double r, int robots)
       : origin_(bounds.min),
-        cell_(std::max({2.0 * r, bounds.width() / 2000.0, bounds.height() / 2000.0})),
+        // A hair over 2r, so that rounding in the cell index can never put two discs closer than
+        // 2r two cells apart.
+        cell_(std::max({2.0 * r, bounds.width() / 2000.0, bounds.height() / 2000.0}) * (1.0 + 1e-9)),
         cellsX_(static_cast<long>(std::floor(bounds.width() / cell_)) + 1),
         cellsY_(static_cast<long>(std::floor(bounds.height() / cell_)) + 1),
         head_(static_cast<std::size_t>(cellsX_ * cellsY_), -1),
@@ -174,6 +178,19 @@ class FreeBalls {
   std::vector<Ball> balls_;
 };
 
+// An allocator's answer must fit the iteration (a plug-in allocator could get this wrong).
+void checkAllocation(const Allocation& a, int robots, int goals) {
+  const std::size_t cells = static_cast<std::size_t>(robots) * static_cast<std::size_t>(goals);
+  if (static_cast<int>(a.assignment.size()) != robots || static_cast<int>(a.plans.size()) != robots ||
+      a.exact.size() != cells || a.costs.rows != robots || a.costs.cols != goals || a.costs.values.size() != cells) {
+    throw Error("mission: the allocator's answer does not fit " + std::to_string(robots) + " robots and " +
+                std::to_string(goals) + " goals");
+  }
+  for (int goal : a.assignment) {
+    if (goal < -1 || goal >= goals) throw Error("mission: the allocator assigned goal " + std::to_string(goal));
+  }
+}
+
 }  // namespace
 
 std::optional<int> RunRecord::stepOfCapture(int k) const {
@@ -267,6 +284,7 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
 
     // Allocate.
     Allocation allocation = allocator.allocate(view.positions, decision.goals, r);
+    checkAllocation(allocation, n, static_cast<int>(decision.goals.size()));
     const std::vector<int>& assignment = allocation.assignment;
     record.planningQueries += allocation.queries;
     record.planningFailures += allocation.failures;

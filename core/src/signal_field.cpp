@@ -29,7 +29,9 @@ SignalField::SignalField(SignalParams params, std::vector<Vec2> targets)
     maxX = i == 0 ? t.x() : std::max(maxX, t.x());
     maxY = i == 0 ? t.y() : std::max(maxY, t.y());
   }
-  cellSize_ = std::max({R, (maxX - minX) / 1000.0, (maxY - minY) / 1000.0});
+  // A hair over R, so that rounding in the cell index can never put a target within R of a point
+  // two cells away from it.
+  cellSize_ = std::max({R, (maxX - minX) / 1000.0, (maxY - minY) / 1000.0}) * (1.0 + 1e-9);
   originX_ = minX;
   originY_ = minY;
   cellsX_ = static_cast<long>(std::floor((maxX - minX) / cellSize_)) + 1;

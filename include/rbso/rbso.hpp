@@ -2,6 +2,7 @@
 /// @file
 /// The umbrella header of rbso: everything the library offers to an embedding program.
 
+#include "rbso/core/allocator.hpp"
 #include "rbso/core/assigner.hpp"
 #include "rbso/core/collision_checker.hpp"
 #include "rbso/core/cost_model.hpp"
@@ -34,9 +35,11 @@
 #include "rbso/planning/ompl_planner.hpp"
 #include "rbso/allocation/builtin_allocation.hpp"
 #include "rbso/allocation/cost_models.hpp"
+#include "rbso/allocation/dynamic_hungarian.hpp"
 #include "rbso/allocation/geodesic_cost_model.hpp"
 #include "rbso/allocation/greedy.hpp"
 #include "rbso/allocation/hungarian.hpp"
+#include "rbso/allocation/lazy_allocator.hpp"
 #include "rbso/strategy/builtin_strategies.hpp"
 #include "rbso/strategy/generation.hpp"
 #include "rbso/strategy/grouping.hpp"

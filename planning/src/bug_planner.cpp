@@ -716,7 +716,7 @@ void BugPlanner::bind(const PlannerContext& context, bool variantSettable) {
       .add("max_path_points", params_.maxPathPoints, Interval::closed(2, 1e9),
            "most points per path (then approximate_solution)")
       .add("threads", params_.threads, Interval::closed(0, 1024),
-           "worker threads for batches of queries (lazy allocation), 0: one per hardware thread; "
+           "worker threads for batches and matrices of queries, 0: one per hardware thread; "
            "results do not depend on it");
   paramSet_.bind(context.params);
 }
@@ -750,6 +750,18 @@ std::vector<PlanResult> BugPlanner::planPairs(const std::vector<PlanRequest>& re
   planning_detail::parallelFor(requests.size(), planning_detail::workerCount(params_.threads),
                                [&](std::size_t i) { results[i] = plan(requests[i], stop); });
   return results;
+}
+
+std::vector<std::vector<PlanResult>> BugPlanner::planRows(const std::vector<Vec2>& starts,
+                                                          const std::vector<Vec2>& goals, double robotRadius,
+                                                          const StopCondition& stop) {
+  if (std::isfinite(robotRadius) && robotRadius > 0.0) freeSpace(robotRadius);
+  std::vector<std::vector<PlanResult>> rows(starts.size());
+  planning_detail::parallelFor(starts.size(), planning_detail::workerCount(params_.threads), [&](std::size_t i) {
+    rows[i].reserve(goals.size());
+    for (const Vec2& goal : goals) rows[i].push_back(plan({starts[i], goal, robotRadius}, stop));
+  });
+  return rows;
 }
 
 PlanResult BugPlanner::plan(const PlanRequest& request, const StopCondition& stop) {

@@ -201,7 +201,10 @@ TEST(LazyAllocator, EqualsTheFullEvaluationOn2000RandomMatrices) {
       }
     }
     EXPECT_GE(lazy.rounds, 1);
-    EXPECT_LE(lazy.queries, rows * cols);
+    // Every cell at most once, plus the re-plans of assigned pairs whose paths were dropped (a
+    // row each for a row-answering model).
+    EXPECT_LE(static_cast<int>(model.priced.size()), rows * cols);
+    EXPECT_LE(lazy.queries, rows * cols + (model.wholeRows ? rows * cols : rows));
   }
 }
 

@@ -159,7 +159,10 @@ TEST(Trace, LazyCostsArePlannedWhereMarkedExactAndBoundsElsewhere) {
         const int assigned = it["assignment"][i];
         EXPECT_TRUE(exact[i][assigned].get<bool>()) << "robot " << i;
       }
-      EXPECT_EQ(it["queries"].get<int>(), planned);  // path_length with Bug: one query per planned pair
+      // path_length with Bug: one query per planned pair, and at most one more per robot (an assigned
+      // pair planned again because its path was dropped to bound memory).
+      EXPECT_GE(it["queries"].get<int>(), planned);
+      EXPECT_LE(it["queries"].get<int>(), planned + static_cast<int>(costs.size()));
       EXPECT_EQ(results["allocation"]["queries_per_iteration"][k], it["queries"]);
       EXPECT_EQ(results["allocation"]["rounds_per_iteration"][k], it["allocation_rounds"]);
       EXPECT_GE(it["allocation_rounds"].get<int>(), evaluation == "lazy" ? 2 : 1);

@@ -12,12 +12,15 @@
 /// previous duals stay feasible), until the assignment uses planned entries only. The optimal total
 /// equals the full evaluation's; the assignment itself too unless two assignments tie exactly.
 ///
-/// Paths are kept only for the pairs planned during the allocation, and after it only for the
-/// assigned pairs (one per robot), never for all N^2.
+/// Paths are kept for at most 4 pairs per robot (plus a batch in flight): past that budget the paths
+/// of pairs not assigned in the current round are dropped, and an assigned pair whose path was
+/// dropped is planned once more at the end (deterministic planners return the same path and cost;
+/// those queries are counted). Never N^2 paths.
 ///
-/// An evaluated cost below its bound (rounding: a straight path's length can differ from the
-/// distance in the last bit) is raised to the bound: the matrix the assigner sees differs from the
-/// planned cost by at most that rounding.
+/// An evaluated cost below its bound by rounding (a straight path's length can differ from the
+/// distance in the last bits) is raised to the bound: the matrix the assigner sees differs from the
+/// planned cost by at most that rounding. A cost below its bound by more (relative 1e-9) means the
+/// model's bound is not admissible, and is an Error.
 
 #include "rbso/core/allocator.hpp"
 #include "rbso/core/cost_model.hpp"

@@ -14,6 +14,12 @@
 /// stuck for the rest of the iteration (deadlock detection) and replanned at the next one. So no
 /// robot ever overlaps another or an obstacle, by construction, and the engine still counts
 /// violations independently of that construction (they must stay 0).
+///
+/// Cost per step: expected O(N). Robot-robot checks go through a uniform grid of robot centres
+/// (cells >= 2r), sensing and capture through the signal field's target grid (cells >= R), and
+/// obstacle checks through a free disc kept per robot (one distance query; moves inside it need no
+/// collision query, the exact FCL tests run otherwise). Each answers exactly what the all-pairs loops
+/// and per-move queries answer, so trajectories do not depend on the indexing.
 
 #include "rbso/core/allocator.hpp"
 #include "rbso/core/assigner.hpp"

@@ -86,8 +86,8 @@ struct BugParams {
   int maxHits = 1000;
   /// Most points in a path, >= 2; beyond it the query ends as approximate_solution.
   int maxPathPoints = 100000;
-  /// Worker threads for planPairs() batches, [0, 1024], 0: one per hardware thread. Queries are
-  /// independent, so results do not depend on it.
+  /// Worker threads for planPairs() batches and planRows() matrices, [0, 1024], 0: one per hardware
+  /// thread. Queries are independent, so results do not depend on it.
   int threads = 0;
 };
 
@@ -114,6 +114,9 @@ class BugPlanner : public Planner {
   /// The queries on `threads` worker threads (after building their free spaces); each answer is
   /// plan()'s for that request.
   std::vector<PlanResult> planPairs(const std::vector<PlanRequest>& requests, const StopCondition& stop) override;
+  /// A whole matrix (the full evaluation), one row per worker thread; equal to plan() per pair.
+  std::vector<std::vector<PlanResult>> planRows(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                                                double robotRadius, const StopCondition& stop) override;
   /// reactive, deterministic, single-query.
   PlannerCaps caps() const override;
   std::vector<ParamInfo> params() const override;

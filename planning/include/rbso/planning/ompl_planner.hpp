@@ -38,6 +38,11 @@
 ///   `time_limit` per pair.
 /// planRows() (a whole matrix, what the path_length cost model calls) computes tree and pairs rows one
 /// per worker thread (`threads`); roadmap rows run one after the other on the shared roadmap.
+/// Lazy allocation (rbso::LazyAllocator): roadmap and tree planners report caps().rowSearch, so a
+/// robot's whole row is planned on its first need, exactly the row the full evaluation computes (a
+/// tree row is seeded by its start, radius and goals, a roadmap row searches the mission's roadmap):
+/// lazy and full see the same costs. Pairs planners plan only the asked pairs (planPairs(), on
+/// `threads` threads, each seeded by its query as plan() is).
 /// With `simplify` every path gets one round of OMPL's PathSimplifier::simplify (shortcuts, B-spline
 /// smoothing, vertex reduction; a fixed amount of work, so deterministic for a seed); the cost
 /// reported is the length of the simplified path, which is the path returned, i.e. the one the
