@@ -112,9 +112,9 @@ int run(const RunArgs& args) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
 
   RunInfo info{RBSO_VERSION, wall, setup.resolvedConfig()};
-  writeRunFiles(args.out, sc, record, info);
+  writeRunFiles(args.out, sc, record, info, !args.noTrajectory);
   std::vector<std::string> written{"results.json"};
-  if (!record.trajectory.empty()) written.push_back("trajectory.csv");
+  if (!args.noTrajectory && !record.trajectory.empty()) written.push_back("trajectory.csv");
   if (args.trace) written.push_back("iterations.jsonl");
   if (args.render) {
     std::vector<int> steps = args.renderSteps;

@@ -143,12 +143,12 @@ std::string trajectoryCsv(const RunRecord& record, int robots) {
 }
 
 void writeRunFiles(const std::string& dir, const Scenario& scenario, const RunRecord& record,
-                   const RunInfo& info) {
+                   const RunInfo& info, bool writeTrajectory) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw Error(dir + ": cannot create the output folder: " + ec.message());
   const std::filesystem::path base(dir);
-  if (!record.trajectory.empty()) {
+  if (writeTrajectory && !record.trajectory.empty()) {
     writeFileAtomically((base / "trajectory.csv").string(), trajectoryCsv(record, scenario.swarm.robots));
   }
   writeFileAtomically((base / "results.json").string(), resultsJson(scenario, record, info));

@@ -150,6 +150,20 @@ TEST(Cli, MapRenderWritesAnSvgWithEveryObstacle) {
   EXPECT_GE(shapes, obstacles);
 }
 
+// --render needs the trajectory in memory; --no-trajectory still means no trajectory.csv.
+TEST(Cli, RenderWithNoTrajectoryDrawsSnapshotsButWritesNoTrajectory) {
+  const fs::path out = scratch() / "render-no-trajectory";
+  fs::remove_all(out);
+  const Outcome o = runRbso("run '" + (kSource / "maps/paper.yaml").string() +
+                            "' --set mission.max_steps=500 --render --render-steps 400 --no-trajectory --out '" +
+                            out.string() + "'");
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_TRUE(fs::exists(out / "snapshot-400.svg"));
+  EXPECT_TRUE(fs::exists(out / "results.json"));
+  EXPECT_FALSE(fs::exists(out / "trajectory.csv"));
+  EXPECT_EQ(o.out.find("trajectory.csv"), std::string::npos) << o.out;
+}
+
 TEST(Cli, MapValidateAcceptsEveryShippedFile) {
   for (const auto& entry : fs::directory_iterator(kSource / "maps")) {
     if (entry.path().extension() != ".yaml") continue;

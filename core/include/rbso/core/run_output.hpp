@@ -30,8 +30,9 @@ std::string resultsJson(const Scenario& scenario, const RunRecord& record, const
 std::string trajectoryCsv(const RunRecord& record, int robots);
 
 /// Writes `resultsJson` to DIR/results.json and `trajectoryCsv` to DIR/trajectory.csv atomically
-/// (trajectory only when recorded). Creates DIR.
+/// (trajectory only when recorded and `writeTrajectory`: a trajectory recorded only to draw
+/// pictures is not written). Creates DIR.
 void writeRunFiles(const std::string& dir, const Scenario& scenario, const RunRecord& record,
-                   const RunInfo& info);
+                   const RunInfo& info, bool writeTrajectory = true);
 
 }  // namespace rbso
