@@ -490,37 +490,50 @@ std::optional<BoundaryHit> FreeSpace::firstEntry(const Vec2& a, const Vec2& b) c
     }
   }
   if (best) return best;
-  found.clear();
-  m.tree.query(bgi::intersects(BgSegment(toBg(a), toBg(b))), std::back_inserter(found));
-  for (const EdgeValue& value : found) {
-    const auto [ring, index] = m.edgeIds[static_cast<std::size_t>(value.second)];
-    const Vec2& p = m.vertex(ring, index);
-    const Vec2& q = m.vertex(ring, index + 1);
-    const Vec2 e = q - p;
-    const double elen = e.norm();
-    const double denom = cross(s, e);
-    if (std::abs(denom) <= kAngleTolerance * length * elen) {
-      // Parallel: only a collinear overlap matters, and only at its vertices.
-      if (std::abs(cross(s, p - a)) > m.tol * length) continue;
-      for (int k = 0; k < 2; ++k) {
-        const Vec2& v = k == 0 ? p : q;
-        const double t = s.dot(v - a) / (length * length);
-        if (t >= -tolT && t <= 1.0 + tolT) vertexEvent(t, ring, index + k);
+  // The edges along the segment, nearest part first: a prefix of the segment (1/16 of it, then
+  // 1/4, then all) is queried, and a hit well inside the prefix is the first hit of the whole
+  // segment, because every edge met before it lies within the prefix. The prefix's candidates are
+  // the whole query's in the same tree order (a depth-first walk of the same tree, pruned), so ties
+  // resolve as they would. Bug2 walks long m-lines past many obstacles: this keeps each step's
+  // query near the robot instead of along the whole remaining line.
+  double window = 1.0 / 16.0;
+  for (;;) {
+    const Vec2 end = window >= 1.0 ? b : Vec2(a + window * s);
+    found.clear();
+    best.reset();
+    m.tree.query(bgi::intersects(BgSegment(toBg(a), toBg(end))), std::back_inserter(found));
+    for (const EdgeValue& value : found) {
+      const auto [ring, index] = m.edgeIds[static_cast<std::size_t>(value.second)];
+      const Vec2& p = m.vertex(ring, index);
+      const Vec2& q = m.vertex(ring, index + 1);
+      const Vec2 e = q - p;
+      const double elen = e.norm();
+      const double denom = cross(s, e);
+      if (std::abs(denom) <= kAngleTolerance * length * elen) {
+        // Parallel: only a collinear overlap matters, and only at its vertices.
+        if (std::abs(cross(s, p - a)) > m.tol * length) continue;
+        for (int k = 0; k < 2; ++k) {
+          const Vec2& v = k == 0 ? p : q;
+          const double t = s.dot(v - a) / (length * length);
+          if (t >= -tolT && t <= 1.0 + tolT) vertexEvent(t, ring, index + k);
+        }
+        continue;
       }
-      continue;
+      const Vec2 w = p - a;
+      const double t = cross(w, e) / denom;
+      const double u = cross(w, s) / denom;
+      const double tolU = m.tol / elen;
+      if (t < -tolT || t > 1.0 + tolT || u < -tolU || u > 1.0 + tolU) continue;
+      if (u * elen <= m.tol) {
+        vertexEvent(t, ring, index);
+      } else if ((1.0 - u) * elen <= m.tol) {
+        vertexEvent(t, ring, index + 1);
+      } else if (m.intoEdge(ring, index, s)) {
+        consider(t, ring, index, u);
+      }
     }
-    const Vec2 w = p - a;
-    const double t = cross(w, e) / denom;
-    const double u = cross(w, s) / denom;
-    const double tolU = m.tol / elen;
-    if (t < -tolT || t > 1.0 + tolT || u < -tolU || u > 1.0 + tolU) continue;
-    if (u * elen <= m.tol) {
-      vertexEvent(t, ring, index);
-    } else if ((1.0 - u) * elen <= m.tol) {
-      vertexEvent(t, ring, index + 1);
-    } else if (m.intoEdge(ring, index, s)) {
-      consider(t, ring, index, u);
-    }
+    if (window >= 1.0 || (best && best->t < window - 4.0 * tolT)) break;
+    window = std::min(1.0, 4.0 * window);
   }
   return best;
 }

@@ -199,6 +199,40 @@ TEST(FreeSpace, FirstEntryIsWhereTheSegmentBecomesBlocked) {
   EXPECT_GT(clear, 100);
 }
 
+// Long segments across a map with hundreds of obstacles, where the query looks at growing
+// prefixes of the segment: the entry is still the first one (free before it, blocked after it).
+TEST(FreeSpace, FirstEntryOfLongSegmentsAcrossManyObstaclesIsTheFirst) {
+  RectMapSpec spec;
+  spec.bounds = {{0.0, 0.0}, {5000.0, 5000.0}};
+  spec.count = 500;
+  Rng rng(12);
+  const World w = generateRectMap(spec, rng);
+  const FreeSpace fs(w, 5.0);
+  int entries = 0, far = 0;
+  for (int i = 0; i < 1500; ++i) {
+    const Vec2 a(rng.uniform(0.0, 5000.0), rng.uniform(0.0, 5000.0));
+    const Vec2 b(rng.uniform(0.0, 5000.0), rng.uniform(0.0, 5000.0));
+    if (fs.blocked(a)) continue;
+    const auto hit = fs.firstEntry(a, b);
+    const double len = (b - a).norm();
+    const double end = hit ? hit->t : 1.0;
+    // Free before the entry (sampled every 2 units: obstacles are >= 40 units wide).
+    const int samples = static_cast<int>(std::ceil(end * len / 2.0));
+    for (int k = 0; k < samples; ++k) {
+      const double t = end * (k + 0.5) / samples;
+      ASSERT_FALSE(fs.blocked(a + t * (b - a))) << "sample " << k << " of segment " << i;
+    }
+    if (hit) {
+      ++entries;
+      far += hit->t > 1.0 / 16.0;  // beyond the first prefix
+      EXPECT_NEAR((hit->where.point - (a + hit->t * (b - a))).norm(), 0.0, 1e-6);
+      EXPECT_TRUE(fs.blocked(a + std::min(1.0, hit->t + 1e-4 / len) * (b - a))) << "segment " << i;
+    }
+  }
+  EXPECT_GT(entries, 1000);
+  EXPECT_GT(far, 50);
+}
+
 TEST(FreeSpace, SlidingAlongAnEdgeAndGrazingAVertexAreNotEntries) {
   World w;
   w.bounds = {{0.0, 0.0}, {100.0, 100.0}};
