@@ -53,7 +53,8 @@ void hungarianFromFile(benchmark::State& state) {
   const int n = std::stoi(size);
   rbso::CostMatrix m(n, n);
   std::ifstream in(path, std::ios::binary);
-  in.read(reinterpret_cast<char*>(m.values.data()), static_cast<std::streamsize>(m.values.size() * sizeof(double)));
+  in.read(reinterpret_cast<char*>(m.values.data()),
+          static_cast<std::streamsize>(m.values.size() * sizeof(double)));
   if (!in) {
     state.SkipWithError("cannot read the matrix file");
     return;

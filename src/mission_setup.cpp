@@ -80,8 +80,8 @@ MissionSetup::MissionSetup(Scenario scenario) : scenario_(std::move(scenario)) {
 MissionSetup::~MissionSetup() = default;
 
 RunRecord MissionSetup::run(const MissionOptions& options) {
-  MissionComponents components{strategy_.get(), costModel_.get(), assigner_.get(), planner_.get(),
-                               collision_.get(), allocator_.get()};
+  MissionComponents components{strategy_.get(), costModel_.get(), assigner_.get(),
+                               planner_.get(),  collision_.get(), allocator_.get()};
   return runMission(scenario_, components, options);
 }
 
@@ -101,8 +101,8 @@ Settings MissionSetup::resolvedConfig() const {
   auto cost =
       std::find_if(out.begin(), out.end(), [](const auto& kv) { return kv.first == "allocation.cost"; });
   if (cost == out.end()) out.emplace_back("allocation.cost", costName_);
-  auto evaluation =
-      std::find_if(out.begin(), out.end(), [](const auto& kv) { return kv.first == "allocation.evaluation"; });
+  auto evaluation = std::find_if(out.begin(), out.end(),
+                                 [](const auto& kv) { return kv.first == "allocation.evaluation"; });
   if (evaluation == out.end()) out.emplace_back("allocation.evaluation", evaluation_);
   return out;
 }

@@ -4,7 +4,6 @@
 #include "rbso/core/error.hpp"
 #include "rbso/core/params.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -39,6 +38,24 @@ double PathLengthCostModel::price(const PlanResult& result, const Vec2& start, c
   return penalty_ + (std::isfinite(remaining) ? remaining : 0.0);
 }
 
+std::vector<std::vector<PlanResult>> PathLengthCostModel::planRows(const std::vector<Vec2>& starts,
+                                                                   const std::vector<Vec2>& goals,
+                                                                   double robotRadius) const {
+  std::vector<std::vector<PlanResult>> answers =
+      planner_->planRows(starts, goals, robotRadius, StopCondition{});
+  if (answers.size() != starts.size()) {
+    throw Error("path_length cost model: the planner answered " + std::to_string(answers.size()) + " of " +
+                std::to_string(starts.size()) + " starts");
+  }
+  for (const std::vector<PlanResult>& row : answers) {
+    if (row.size() != goals.size()) {
+      throw Error("path_length cost model: the planner answered " + std::to_string(row.size()) + " of " +
+                  std::to_string(goals.size()) + " goals");
+    }
+  }
+  return answers;
+}
+
 PathLengthCostModel::PathLengthCostModel(const CostModelContext& context)
     : planner_(context.planner), penalty_(0.0) {
   if (planner_ == nullptr) throw Error("path_length cost model: no planner given");
@@ -60,19 +77,10 @@ CostTable PathLengthCostModel::costs(const std::vector<Vec2>& starts, const std:
   // One call for the matrix: roadmap and graph planners answer each row with one search, tree and
   // pairs planners compute rows in parallel (Planner::planRows).
   const auto begin = std::chrono::steady_clock::now();
-  std::vector<std::vector<PlanResult>> answers =
-      planner_->planRows(starts, goals, robotRadius, StopCondition{});
+  std::vector<std::vector<PlanResult>> answers = planRows(starts, goals, robotRadius);
   table.planningTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-  if (static_cast<int>(answers.size()) != rows) {
-    throw Error("path_length cost model: the planner answered " + std::to_string(answers.size()) + " of " +
-                std::to_string(rows) + " starts");
-  }
   for (int r = 0; r < rows; ++r) {
     std::vector<PlanResult>& row = answers[static_cast<std::size_t>(r)];
-    if (static_cast<int>(row.size()) != cols) {
-      throw Error("path_length cost model: the planner answered " + std::to_string(row.size()) + " of " +
-                  std::to_string(cols) + " goals");
-    }
     for (int c = 0; c < cols; ++c) {
       PlanResult& result = row[static_cast<std::size_t>(c)];
       ++table.queries;
@@ -92,31 +100,21 @@ CostBatch PathLengthCostModel::evaluate(const std::vector<Vec2>& starts, const s
   const int cols = static_cast<int>(goals.size());
   for (const MatrixCell& cell : cells) {
     if (cell.row < 0 || cell.row >= rows || cell.col < 0 || cell.col >= cols) {
-      throw Error("path_length cost model: cell (" + std::to_string(cell.row) + ", " + std::to_string(cell.col) +
-                  ") is outside the " + std::to_string(rows) + " x " + std::to_string(cols) + " matrix");
+      throw Error("path_length cost model: cell (" + std::to_string(cell.row) + ", " +
+                  std::to_string(cell.col) + ") is outside the " + std::to_string(rows) + " x " +
+                  std::to_string(cols) + " matrix");
     }
   }
   CostBatch batch;
   const auto begin = std::chrono::steady_clock::now();
   if (planner_->caps().rowSearch) {
     // A row costs one search: plan the whole rows of the robots asked (each once, ascending).
-    std::vector<int> rowIds;
-    for (const MatrixCell& cell : cells) rowIds.push_back(cell.row);
-    std::sort(rowIds.begin(), rowIds.end());
-    rowIds.erase(std::unique(rowIds.begin(), rowIds.end()), rowIds.end());
+    const std::vector<int> rowIds = rowsOf(cells);
     std::vector<Vec2> rowStarts;
     for (int r : rowIds) rowStarts.push_back(starts[r]);
-    std::vector<std::vector<PlanResult>> answers = planner_->planRows(rowStarts, goals, robotRadius, StopCondition{});
-    if (answers.size() != rowIds.size()) {
-      throw Error("path_length cost model: the planner answered " + std::to_string(answers.size()) + " of " +
-                  std::to_string(rowIds.size()) + " starts");
-    }
+    std::vector<std::vector<PlanResult>> answers = planRows(rowStarts, goals, robotRadius);
     for (std::size_t k = 0; k < rowIds.size(); ++k) {
       const int r = rowIds[k];
-      if (static_cast<int>(answers[k].size()) != cols) {
-        throw Error("path_length cost model: the planner answered " + std::to_string(answers[k].size()) +
-                    " of " + std::to_string(cols) + " goals");
-      }
       for (int c = 0; c < cols; ++c) {
         PlanResult& result = answers[k][static_cast<std::size_t>(c)];
         ++batch.queries;

@@ -16,8 +16,8 @@ constexpr double kLargest = 1e300;
 
 void checkMagnitude(double x, int r, int c) {
   if (!std::isfinite(x) || std::abs(x) > kLargest) {
-    throw Error("dynamic hungarian: cost (" + std::to_string(r) + ", " + std::to_string(c) + ") = " +
-                std::to_string(x) + " is not finite or beyond 1e300");
+    throw Error("dynamic hungarian: cost (" + std::to_string(r) + ", " + std::to_string(c) +
+                ") = " + std::to_string(x) + " is not finite or beyond 1e300");
   }
 }
 
@@ -27,8 +27,7 @@ struct DynamicHungarian::State {
   int n = 0;
   std::vector<double> c;  // n x n, padded with zeros
   detail::AugmentingPathSolver solver;
-  explicit State(int size)
-      : n(size), c(static_cast<std::size_t>(size) * size, 0.0), solver(size, size) {}
+  explicit State(int size) : n(size), c(static_cast<std::size_t>(size) * size, 0.0), solver(size, size) {}
   double& at(int r, int col) { return c[static_cast<std::size_t>(r) * n + col]; }
 };
 

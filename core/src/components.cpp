@@ -52,14 +52,19 @@ double assignmentCost(const CostMatrix& costs, const std::vector<int>& assignmen
   return total;
 }
 
-CostBatch CostModel::evaluate(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
-                              const std::vector<MatrixCell>& cells, double robotRadius) {
+std::vector<int> rowsOf(const std::vector<MatrixCell>& cells) {
   std::vector<int> rows;
+  rows.reserve(cells.size());
   for (const MatrixCell& cell : cells) rows.push_back(cell.row);
   std::sort(rows.begin(), rows.end());
   rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+  return rows;
+}
+
+CostBatch CostModel::evaluate(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                              const std::vector<MatrixCell>& cells, double robotRadius) {
   CostBatch batch;
-  for (int r : rows) {
+  for (int r : rowsOf(cells)) {
     CostTable row = costs({starts.at(static_cast<std::size_t>(r))}, goals, robotRadius);
     batch.queries += row.queries;
     batch.failures += row.failures;

@@ -83,8 +83,10 @@ class RobotGrid {
   }
   void move(int i, const Vec2& to) {
     if (cellIndex(to) == cellOf_[i]) return;
-    if (prev_[i] >= 0) next_[prev_[i]] = next_[i];
-    else head_[cellOf_[i]] = next_[i];
+    if (prev_[i] >= 0)
+      next_[prev_[i]] = next_[i];
+    else
+      head_[cellOf_[i]] = next_[i];
     if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
     insert(i, to);
   }
@@ -125,7 +127,10 @@ class RobotGrid {
 class FreeBalls {
  public:
   FreeBalls(const CollisionChecker& checker, int robots, double r, double stepLength)
-      : checker_(checker), bounds_(checker.world().bounds), r_(r), step_(stepLength),
+      : checker_(checker),
+        bounds_(checker.world().bounds),
+        r_(r),
+        step_(stepLength),
         balls_(static_cast<std::size_t>(robots)) {}
 
   bool discFree(int i, const Vec2& p) {
@@ -153,8 +158,8 @@ class FreeBalls {
     // A useful ball is renewed when the robot is half-way to its rim; near obstacles, where balls
     // are too small to carry a step, only every 8 steps of travel (bounded distance queries).
     if (b.valid && moved < (slack > 4.0 * step_ ? 0.5 * slack : 8.0 * step_)) return;
-    const double toBounds = std::min({p.x() - bounds_.min.x(), bounds_.max.x() - p.x(), p.y() - bounds_.min.y(),
-                                      bounds_.max.y() - p.y()});
+    const double toBounds = std::min(
+        {p.x() - bounds_.min.x(), bounds_.max.x() - p.x(), p.y() - bounds_.min.y(), bounds_.max.y() - p.y()});
     b.center = p;
     b.radius = std::min(checker_.obstacleDistance(p), toBounds);
     b.radius -= 1e-3 * r_ + 1e-6 * std::abs(b.radius);  // margin
@@ -182,12 +187,14 @@ class FreeBalls {
 void checkAllocation(const Allocation& a, int robots, int goals) {
   const std::size_t cells = static_cast<std::size_t>(robots) * static_cast<std::size_t>(goals);
   if (static_cast<int>(a.assignment.size()) != robots || static_cast<int>(a.plans.size()) != robots ||
-      a.exact.size() != cells || a.costs.rows != robots || a.costs.cols != goals || a.costs.values.size() != cells) {
+      a.exact.size() != cells || a.costs.rows != robots || a.costs.cols != goals ||
+      a.costs.values.size() != cells) {
     throw Error("mission: the allocator's answer does not fit " + std::to_string(robots) + " robots and " +
                 std::to_string(goals) + " goals");
   }
   for (int goal : a.assignment) {
-    if (goal < -1 || goal >= goals) throw Error("mission: the allocator assigned goal " + std::to_string(goal));
+    if (goal < -1 || goal >= goals)
+      throw Error("mission: the allocator assigned goal " + std::to_string(goal));
   }
 }
 
@@ -254,7 +261,8 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
   // all-pairs loops and per-move collision queries answer, so trajectories are unchanged.
   RobotGrid grid(scenario.world.bounds, r, n);
   for (int i = 0; i < n; ++i) grid.insert(i, robots[i].pos);
-  FreeBalls balls(*c.collision, n, r, stepLength);
+  FreeBalls balls(*c.collision, n, r, stepLength);  // refreshed after every step's moves
+  for (int i = 0; i < n; ++i) balls.refresh(i, robots[i].pos);
   auto overlapsOtherRobot = [&](int i, const Vec2& p) {
     return grid.anyNear(p, [&](int j) { return j != i && (robots[j].pos - p).squaredNorm() < 4.0 * r * r; });
   };
@@ -289,7 +297,6 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
     record.planningQueries += allocation.queries;
     record.planningFailures += allocation.failures;
     record.planningTime += allocation.planningTime;
-    record.assignmentTime += allocation.assignmentTime;
     AllocationStats stats{allocation.queries, allocation.rounds, allocation.assignmentTime};
 
     // The iteration's record is assembled only for a listener (the trace): no copies otherwise.
@@ -346,7 +353,6 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
         if (robot.busy()) continue;
         Advance a = advanceAlong(robot, stepLength);
         bool moved = false;
-        balls.refresh(i, robot.pos);
         if (!overlapsOtherRobot(i, a.pos) && obstacleFree(i, robot.pos, a)) {
           moved = true;
         } else {

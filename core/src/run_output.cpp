@@ -108,11 +108,13 @@ std::string resultsJson(const Scenario& scenario, const RunRecord& record, const
                    {"failures", record.planningFailures},
                    {"time_s", record.planningTime}};
   json queries = json::array(), rounds = json::array();
+  double assignmentTime = 0.0;
   for (const AllocationStats& a : record.allocations) {
     queries.push_back(a.queries);
     rounds.push_back(a.rounds);
+    assignmentTime += a.assignmentTime;
   }
-  j["allocation"] = {{"assignment_time_s", record.assignmentTime},
+  j["allocation"] = {{"assignment_time_s", assignmentTime},
                      {"queries_per_iteration", queries},
                      {"rounds_per_iteration", rounds}};
   j["stuck_events"] = record.stuckEvents;

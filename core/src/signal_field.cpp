@@ -23,7 +23,8 @@ SignalField::SignalField(SignalParams params, std::vector<Vec2> targets)
   double minX = 0.0, minY = 0.0, maxX = 0.0, maxY = 0.0;
   for (std::size_t i = 0; i < targets_.size(); ++i) {
     const Vec2& t = targets_[i];
-    if (!std::isfinite(t.x()) || !std::isfinite(t.y())) throw Error("signal: target " + std::to_string(i) + " is not finite");
+    if (!std::isfinite(t.x()) || !std::isfinite(t.y()))
+      throw Error("signal: target " + std::to_string(i) + " is not finite");
     minX = i == 0 ? t.x() : std::min(minX, t.x());
     minY = i == 0 ? t.y() : std::min(minY, t.y());
     maxX = i == 0 ? t.x() : std::max(maxX, t.x());
@@ -47,7 +48,8 @@ SignalField::SignalField(SignalParams params, std::vector<Vec2> targets)
   for (std::size_t c = 1; c < cellStart_.size(); ++c) cellStart_[c] += cellStart_[c - 1];
   items_.resize(targets_.size());
   std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
-  for (std::size_t i = 0; i < targets_.size(); ++i) items_[static_cast<std::size_t>(fill[cellOfTarget[i]]++)] = static_cast<int>(i);
+  for (std::size_t i = 0; i < targets_.size(); ++i)
+    items_[static_cast<std::size_t>(fill[cellOfTarget[i]]++)] = static_cast<int>(i);
 }
 
 double SignalField::strength(double d) const {

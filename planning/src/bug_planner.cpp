@@ -741,7 +741,8 @@ const FreeSpace& BugPlanner::freeSpace(double robotRadius) {
   return *it->second;
 }
 
-std::vector<PlanResult> BugPlanner::planPairs(const std::vector<PlanRequest>& requests, const StopCondition& stop) {
+std::vector<PlanResult> BugPlanner::planPairs(const std::vector<PlanRequest>& requests,
+                                              const StopCondition& stop) {
   // The free spaces first (the only state plan() changes); then the queries only read.
   for (const PlanRequest& request : requests) {
     if (std::isfinite(request.robotRadius) && request.robotRadius > 0.0) freeSpace(request.robotRadius);
@@ -757,10 +758,12 @@ std::vector<std::vector<PlanResult>> BugPlanner::planRows(const std::vector<Vec2
                                                           const StopCondition& stop) {
   if (std::isfinite(robotRadius) && robotRadius > 0.0) freeSpace(robotRadius);
   std::vector<std::vector<PlanResult>> rows(starts.size());
-  planning_detail::parallelFor(starts.size(), planning_detail::workerCount(params_.threads), [&](std::size_t i) {
-    rows[i].reserve(goals.size());
-    for (const Vec2& goal : goals) rows[i].push_back(plan({starts[i], goal, robotRadius}, stop));
-  });
+  planning_detail::parallelFor(starts.size(), planning_detail::workerCount(params_.threads),
+                               [&](std::size_t i) {
+                                 rows[i].reserve(goals.size());
+                                 for (const Vec2& goal : goals)
+                                   rows[i].push_back(plan({starts[i], goal, robotRadius}, stop));
+                               });
   return rows;
 }
 

@@ -59,7 +59,8 @@ TEST(DynamicHungarian, ColdSolveMatchesBruteForceOnSmallMatrices) {
   for (int trial = 0; trial < 1500; ++trial) {
     const int rows = drawSide(rng, 7), cols = drawSide(rng, 7);
     const CostMatrix m = randomMatrix(rows, cols, trial, rng);
-    SCOPED_TRACE("trial " + std::to_string(trial) + ", " + std::to_string(rows) + " x " + std::to_string(cols));
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", " + std::to_string(rows) + " x " +
+                 std::to_string(cols));
     const std::vector<int> assignment = DynamicHungarian(m).assignment();
     ASSERT_TRUE(isValidAssignment(m, assignment));
     const double optimum = bruteForceOptimum(m);
@@ -74,7 +75,8 @@ TEST(DynamicHungarian, StaysOptimalWhileEntriesRise) {
     const int rows = drawSide(rng, small ? 7 : 40), cols = drawSide(rng, small ? 7 : 40);
     CostMatrix m = randomMatrix(rows, cols, trial, rng);
     DynamicHungarian solver(m);
-    SCOPED_TRACE("trial " + std::to_string(trial) + ", " + std::to_string(rows) + " x " + std::to_string(cols));
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", " + std::to_string(rows) + " x " +
+                 std::to_string(cols));
     for (int round = 0; round < 6; ++round) {
       // Raise the assigned entries (what lazy allocation does) and a few others, sometimes by 0.
       std::vector<CostRaise> raises;
@@ -167,7 +169,8 @@ std::vector<Vec2> indices(int n) {
 TEST(LazyAllocator, EqualsTheFullEvaluationOn2000RandomMatrices) {
   Rng rng(11003);
   for (int trial = 0; trial < 2000; ++trial) {
-    const int rows = drawSide(rng, trial % 10 == 0 ? 60 : 25), cols = drawSide(rng, trial % 10 == 0 ? 60 : 25);
+    const int rows = drawSide(rng, trial % 10 == 0 ? 60 : 25),
+              cols = drawSide(rng, trial % 10 == 0 ? 60 : 25);
     HiddenCosts model;
     model.truth = randomMatrix(rows, cols, trial, rng);
     model.wholeRows = trial % 3 == 0;
@@ -178,7 +181,8 @@ TEST(LazyAllocator, EqualsTheFullEvaluationOn2000RandomMatrices) {
       const double u = rng.uniform();
       model.bounds.values[k] = u < 0.2 ? t : u < 0.9 ? t * (trial % 2 ? 0.5 : rng.uniform(0.0, 1.0)) : 0.0;
     }
-    SCOPED_TRACE("trial " + std::to_string(trial) + ", " + std::to_string(rows) + " x " + std::to_string(cols));
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", " + std::to_string(rows) + " x " +
+                 std::to_string(cols));
     HungarianAssigner hungarian;
     const Allocation full = FullAllocator(model, hungarian).allocate(indices(rows), indices(cols), 1.0);
     const Allocation lazy = LazyAllocator(model).allocate(indices(rows), indices(cols), 1.0);

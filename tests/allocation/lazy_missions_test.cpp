@@ -36,7 +36,9 @@ Traced runPaper(const std::string& planner, int seed, const std::string& evaluat
   return out;
 }
 
-double total(const CostMatrix& costs, const std::vector<int>& assignment) { return assignmentCost(costs, assignment); }
+double total(const CostMatrix& costs, const std::vector<int>& assignment) {
+  return assignmentCost(costs, assignment);
+}
 
 class LazyMissions : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
 
@@ -91,18 +93,20 @@ TEST_P(LazyMissions, SameCapturesAsTheFullEvaluationOrAnExactTie) {
         EXPECT_EQ(lazy.record.captures[c].robot, full.record.captures[c].robot);
       }
     } else {
-      std::printf("[ tie      ] %s seed %d: runs part at iteration %zu on an exact tie\n", planner.c_str(), seed,
-                  parted);
+      std::printf("[ tie      ] %s seed %d: runs part at iteration %zu on an exact tie\n", planner.c_str(),
+                  seed, parted);
     }
     EXPECT_LE(lazyQueries, fullQueries);
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperSeeds, LazyMissions,
-                         ::testing::Combine(::testing::Values("bug", "geodesic", "prm"), ::testing::Range(0, 4)),
+                         ::testing::Combine(::testing::Values("bug", "geodesic", "prm"),
+                                            ::testing::Range(0, 4)),
                          [](const auto& info) {
-                           return std::get<0>(info.param) + "_seeds" + std::to_string(5 * std::get<1>(info.param) + 1) +
-                                  "to" + std::to_string(5 * std::get<1>(info.param) + 5);
+                           return std::get<0>(info.param) + "_seeds" +
+                                  std::to_string(5 * std::get<1>(info.param) + 1) + "to" +
+                                  std::to_string(5 * std::get<1>(info.param) + 5);
                          });
 
 }  // namespace

@@ -154,9 +154,10 @@ TEST(Cli, MapRenderWritesAnSvgWithEveryObstacle) {
 TEST(Cli, RenderWithNoTrajectoryDrawsSnapshotsButWritesNoTrajectory) {
   const fs::path out = scratch() / "render-no-trajectory";
   fs::remove_all(out);
-  const Outcome o = runRbso("run '" + (kSource / "maps/paper.yaml").string() +
-                            "' --set mission.max_steps=500 --render --render-steps 400 --no-trajectory --out '" +
-                            out.string() + "'");
+  const Outcome o =
+      runRbso("run '" + (kSource / "maps/paper.yaml").string() +
+              "' --set mission.max_steps=500 --render --render-steps 400 --no-trajectory --out '" +
+              out.string() + "'");
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_TRUE(fs::exists(out / "snapshot-400.svg"));
   EXPECT_TRUE(fs::exists(out / "results.json"));

@@ -83,9 +83,9 @@ struct Checked {
 Checked runAndCheck(int seed, const std::string& map = "paper.yaml", const std::string& extra = "") {
   const fs::path out = scratch(map + "-seed" + std::to_string(seed));
   const std::string scenario = std::string(RBSO_SOURCE_DIR) + "/maps/" + map;
-  const int code = runRbso("run '" + scenario + "' --seed " + std::to_string(seed) + " --out '" + out.string() +
-                               "' " + extra,
-                           out / "log.txt");
+  const int code = runRbso(
+      "run '" + scenario + "' --seed " + std::to_string(seed) + " --out '" + out.string() + "' " + extra,
+      out / "log.txt");
   EXPECT_EQ(code, 0) << std::ifstream(out / "log.txt").rdbuf();
   const json results = readJson(out / "results.json");
   const double r = results["robot_radius"];
@@ -220,10 +220,11 @@ TEST(LazyEvaluation, TheThreadCountDoesNotChangeTheRun) {
   json first;
   for (int threads : {1, 2, 3}) {
     const fs::path out = scratch("threads" + std::to_string(threads));
-    ASSERT_EQ(runRbso("run '" + scenario + "' --no-trajectory --set mission.max_steps=2000 --set planner.threads=" +
-                          std::to_string(threads) + " --out '" + out.string() + "'",
-                      out / "log.txt"),
-              0);
+    ASSERT_EQ(
+        runRbso("run '" + scenario + "' --no-trajectory --set mission.max_steps=2000 --set planner.threads=" +
+                    std::to_string(threads) + " --out '" + out.string() + "'",
+                out / "log.txt"),
+        0);
     json results = readJson(out / "results.json");
     if (threads == 1) {
       first = results;

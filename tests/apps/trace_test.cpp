@@ -139,7 +139,8 @@ TEST(Trace, LazyCostsArePlannedWhereMarkedExactAndBoundsElsewhere) {
     for (std::size_t k = 0; k < trace.size(); ++k) {
       const json& it = trace[k];
       SCOPED_TRACE(evaluation + ", iteration " + std::to_string(k));
-      const json &costs = it["costs"], &exact = it["exact"], &goals = it["goals"], &positions = it["positions"];
+      const json &costs = it["costs"], &exact = it["exact"], &goals = it["goals"],
+                 &positions = it["positions"];
       ASSERT_EQ(exact.size(), costs.size());
       int planned = 0;
       for (std::size_t i = 0; i < costs.size(); ++i) {

@@ -62,6 +62,9 @@ class PathLengthCostModel final : public CostModel {
  private:
   // The cost of a planned pair (see the class comment); counts a failure.
   double price(const PlanResult& result, const Vec2& start, const Vec2& goal, int& failures) const;
+  // Planner::planRows, checked to answer every start and goal.
+  std::vector<std::vector<PlanResult>> planRows(const std::vector<Vec2>& starts,
+                                                const std::vector<Vec2>& goals, double robotRadius) const;
 
   Planner* planner_;
   double penalty_;

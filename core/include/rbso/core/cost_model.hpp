@@ -31,6 +31,9 @@ struct MatrixCell {
   int col = 0;
 };
 
+/// The distinct rows of `cells`, ascending.
+std::vector<int> rowsOf(const std::vector<MatrixCell>& cells);
+
 /// An entry priced by CostModel::evaluate(), with the plan behind it where the model planned one.
 struct PricedEntry {
   int row = 0;

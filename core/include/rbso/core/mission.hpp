@@ -54,7 +54,7 @@ struct IterationRecord {
   std::vector<std::vector<int>> groups;
   std::vector<int> centers;
   std::vector<Vec2> goals;
-  CostMatrix costs;             ///< exactly what the assigner saw (last round)
+  CostMatrix costs;  ///< exactly what the assigner saw (last round)
   /// rows * cols: 1 where `costs` is the planned cost, 0 where it is the cost model's lower bound
   /// (lazy allocation); every assigned entry is 1.
   std::vector<char> exact;
@@ -83,10 +83,9 @@ struct RunRecord {
   int robotObstacleCollisions = 0;     ///< robot-steps in collision with an obstacle (must be 0)
   int planningQueries = 0;
   int planningFailures = 0;
-  double planningTime = 0.0;  ///< s
-  int stuckEvents = 0;        ///< robot-iterations that ended stuck
+  double planningTime = 0.0;                 ///< s
+  int stuckEvents = 0;                       ///< robot-iterations that ended stuck
   std::vector<AllocationStats> allocations;  ///< per iteration
-  double assignmentTime = 0.0;               ///< s, in the assigner, all iterations
   /// Robot positions after every step from step 0, row-major [step][robot]; empty unless
   /// MissionOptions::recordTrajectory.
   std::vector<Vec2> trajectory;

@@ -56,7 +56,8 @@ class SignalField {
     for (long y = std::max(0L, cy - 1); y <= std::min(cellsY_ - 1, cy + 1); ++y) {
       for (long x = std::max(0L, cx - 1); x <= std::min(cellsX_ - 1, cx + 1); ++x) {
         const std::size_t cell = static_cast<std::size_t>(y * cellsX_ + x);
-        candidates_.insert(candidates_.end(), items_.begin() + cellStart_[cell], items_.begin() + cellStart_[cell + 1]);
+        candidates_.insert(candidates_.end(), items_.begin() + cellStart_[cell],
+                           items_.begin() + cellStart_[cell + 1]);
       }
     }
     std::sort(candidates_.begin(), candidates_.end());

@@ -113,10 +113,12 @@ class BugPlanner : public Planner {
   PlanResult plan(const PlanRequest& request, const StopCondition& stop) override;
   /// The queries on `threads` worker threads (after building their free spaces); each answer is
   /// plan()'s for that request.
-  std::vector<PlanResult> planPairs(const std::vector<PlanRequest>& requests, const StopCondition& stop) override;
+  std::vector<PlanResult> planPairs(const std::vector<PlanRequest>& requests,
+                                    const StopCondition& stop) override;
   /// A whole matrix (the full evaluation), one row per worker thread; equal to plan() per pair.
-  std::vector<std::vector<PlanResult>> planRows(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
-                                                double robotRadius, const StopCondition& stop) override;
+  std::vector<std::vector<PlanResult>> planRows(const std::vector<Vec2>& starts,
+                                                const std::vector<Vec2>& goals, double robotRadius,
+                                                const StopCondition& stop) override;
   /// reactive, deterministic, single-query.
   PlannerCaps caps() const override;
   std::vector<ParamInfo> params() const override;

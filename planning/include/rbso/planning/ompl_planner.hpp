@@ -166,7 +166,8 @@ class OmplPlanner : public Planner {
                                                 const StopCondition& stop) override;
   /// Pairs planners: the pairs on `threads` worker threads, each as plan() answers it. Roadmap and
   /// tree planners answer rows (caps().rowSearch): plan() per request.
-  std::vector<PlanResult> planPairs(const std::vector<PlanRequest>& requests, const StopCondition& stop) override;
+  std::vector<PlanResult> planPairs(const std::vector<PlanRequest>& requests,
+                                    const StopCondition& stop) override;
   PlannerCaps caps() const override;
   /// The adapter's parameters, then the OMPL planner's (current values; OMPL's suggested ranges, whose
   /// lower end is enforced).
