@@ -74,6 +74,9 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rbsoConfigVersion.c
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rbsoConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/rbsoConfigVersion.cmake
               cmake/rbsoDependencies.cmake DESTINATION ${RBSO_CMAKE_DIR})
 
+if(RBSO_BUILD_TESTS OR RBSO_BUILD_BENCH)
+  add_subdirectory(tests/support)
+endif()
 if(RBSO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -27,6 +27,8 @@ _rbso_find(fcl)
 # packages the paths do not exist (the "OMPL/Boost trap"). Find them first for a clear message.
 _rbso_find(Boost COMPONENTS serialization filesystem system)
 _rbso_find(ompl)
+# The geodesic planner's navigation mesh (a constrained Delaunay triangulation; header-only, GMP).
+_rbso_find(CGAL)
 
 if(NOT TARGET rbso::fcl_deps)
   add_library(rbso::fcl_deps INTERFACE IMPORTED)

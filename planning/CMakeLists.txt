@@ -3,10 +3,11 @@ rbso_add_library(planning
     src/free_space.cpp
     src/bug_planner.cpp
     src/geodesic_planner.cpp
-    src/obstacle_raster.cpp
+    src/nav_mesh.cpp
+    src/polyanya.cpp
     src/builtin_planners.cpp
     src/ompl_catalog.cpp
     src/ompl_graph.cpp
     src/ompl_planner.cpp
   PUBLIC_DEPS rbso_core
-  PRIVATE_DEPS Boost::headers rbso::ompl_deps)
+  PRIVATE_DEPS Boost::headers rbso::ompl_deps CGAL::CGAL)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of the grid map readers (fuzz/) with clang in build-fuzz/ and runs
-# each for SECONDS (default 60), seeded with ../shared/real-maps (when present), the bad-map corpus
+# each for SECONDS (default 60), seeded with maps/real, the bad-map corpus
 # tests/data/bad-maps and a few tiny maps. Exits non-zero when any target finds a crash, a leak,
 # undefined behaviour, an uncaught exception, a broken invariant or an allocation above the limit;
 # the reproducer is left in build-fuzz/findings/<target>/.
@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 root=$(pwd)
 seconds=${1:-60}
 build=${RBSO_FUZZ_BUILD:-$root/build-fuzz}
-real=$root/../shared/real-maps
+real=$root/maps/real
 bad=$root/tests/data/bad-maps
 
 cmake -S fuzz -B "$build" -DCMAKE_CXX_COMPILER="${CXX_FUZZ:-clang++}" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null

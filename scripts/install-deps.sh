@@ -10,6 +10,8 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libboost-graph-dev
   libfcl-dev libccd-dev libeigen3-dev
+  # The geodesic planner's navigation mesh (CGAL's constrained Delaunay triangulation).
+  libcgal-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   # libFuzzer targets and sanitizers (clang's runtime).

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 set(RBSO_TEST_DEFINITIONS
   RBSO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  RBSO_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  RBSO_REAL_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps/real")
 
 # Unit tests: one binary (the build is slow enough already).
 add_executable(rbso_unit_tests
@@ -25,7 +25,7 @@ add_executable(rbso_unit_tests
   experiment/bench_plots_test.cpp)
 # The bench writers are internal to the library (src/experiment, in the static rbso::rbso).
 target_include_directories(rbso_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(rbso_unit_tests PRIVATE rbso::rbso GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json
+target_link_libraries(rbso_unit_tests PRIVATE rbso::rbso rbso_test_support GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json
                       rbso_warnings)
 target_compile_definitions(rbso_unit_tests PRIVATE ${RBSO_TEST_DEFINITIONS})
 foreach(module planning allocation strategy)

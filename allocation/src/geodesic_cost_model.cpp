@@ -4,7 +4,6 @@
 #include "rbso/core/error.hpp"
 #include "rbso/core/params.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -44,14 +43,12 @@ CostTable GeodesicCostModel::costs(const std::vector<Vec2>& starts, const std::v
   const int cols = static_cast<int>(goals.size());
   CostTable table;
   table.costs = CostMatrix(rows, cols);
-  const StopCondition noLimit;
+  const auto matrix = planner_->planRows(starts, goals, robotRadius, StopCondition{});
   for (int r = 0; r < rows; ++r) {
-    const auto begin = std::chrono::steady_clock::now();
-    const std::vector<PlanResult> row =
-        planner_->planMany({starts[r], starts[r], robotRadius}, goals, noLimit);
-    table.planningTime += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    const std::vector<PlanResult>& row = matrix[static_cast<std::size_t>(r)];
     for (int c = 0; c < cols; ++c) {
       const PlanResult& result = row[static_cast<std::size_t>(c)];
+      table.planningTime += result.planningTime;
       ++table.queries;
       if (result.solved()) {
         table.costs(r, c) = result.length;

@@ -1,355 +1,88 @@
 #include "rbso/planning/geodesic_planner.hpp"
 
-#include "obstacle_raster.hpp"
+#include "nav_mesh.hpp"
+#include "parallel_for.hpp"
+#include "polyanya.hpp"
 
 #include "rbso/core/error.hpp"
 
-#include <boost/graph/compressed_sparse_row_graph.hpp>
-#include <boost/graph/dijkstra_shortest_paths.hpp>
-#include <boost/graph/properties.hpp>
-#include <boost/property_map/property_map.hpp>
-
-#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdint>
-#include <functional>
-#include <limits>
-#include <numeric>
+#include <mutex>
 #include <string>
 #include <utility>
-#include <variant>
 
 namespace rbso {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
-// Relative tolerance on the sine of the angle between a line and a ring edge in the tangency test.
-// Generous on purpose: a line accepted as tangent is still checked for visibility, so the tolerance
-// only costs time, never validity.
-constexpr double kTangentTolerance = 1e-9;
-// Angular slack (rad) of the group pruning, so that it never drops a pair tangentAt() accepts.
-constexpr double kPruneSlack = 1e-6;
-// Most vertices in a group of the pruning (keeps the groups' discs small on long arcs).
-constexpr std::uint32_t kGroupSize = 32;
-// Most cached point links per graph; the cache is emptied when full (results do not depend on it).
-constexpr std::size_t kLinkCacheCapacity = 4096;
-// The stop condition is read every this many vertices of the graph build.
-constexpr int kStopCheckPeriod = 16;
+// The direct start-goal segment is tested exactly when the mesh path is at most this many band
+// widths longer than it (see the file comment of the header).
+constexpr double kDirectSlackBands = 8.0;
 
-using Index = std::uint32_t;
-struct EdgeWeight {
-  double weight = 0.0;
-};
-using CsrGraph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, EdgeWeight,
-                                                    boost::no_property, Index, Index>;
-
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
 void checkRadius(double r) {
-  if (!std::isfinite(r) || !(r > 0.0)) {
-    throw GeometryError("geodesic planner: robot radius must be finite and > 0, got " + std::to_string(r));
+  if (!std::isfinite(r) || r < 0.0) {
+    throw GeometryError("geodesic planner: robot radius must be finite and >= 0, got " + std::to_string(r));
   }
 }
 
-// Raster cells per axis for the early "blocked" test: half the smallest rectangle or circle across,
-// so that every such obstacle marks cells (64 to 2048 per axis; a grid map gets about its own cells).
-int rasterCells(const World& world) {
-  double smallest = kInf;
-  for (const Shape& shape : world.obstacles) {
-    if (const Rect* r = std::get_if<Rect>(&shape)) smallest = std::min({smallest, r->width(), r->height()});
-    if (const Circle* c = std::get_if<Circle>(&shape)) smallest = std::min(smallest, 2.0 * c->radius);
-  }
-  const double side = std::max(world.bounds.width(), world.bounds.height());
-  const double cells = std::isfinite(smallest) && smallest > 0.0 ? 2.0 * side / smallest : 64.0;
-  return static_cast<int>(std::clamp(cells, 64.0, 2048.0));
-}
-
-// A convex vertex of a free-space ring with its ring neighbours. The lines tangent at it are those
-// whose direction lies within `halfAngle` of the line along `bisector` (the exterior angle between
-// its two edges).
-struct GraphVertex {
-  Vec2 point{0.0, 0.0};
-  Vec2 prev{0.0, 0.0};
-  Vec2 next{0.0, 0.0};
-  int component = -1;
-  Vec2 bisector{1.0, 0.0};
-  double tanHalfAngle = 0.0;  // tan(halfAngle + kPruneSlack); +inf when the cone covers everything
-};
-
-// Consecutive vertices [begin, end) of one ring (so of one component), within a disc: pairs are
-// pruned a group at a time.
-struct VertexGroup {
-  Index begin = 0;
-  Index end = 0;
-  Vec2 center{0.0, 0.0};
-  double radius = 0.0;
-};
-
-// A point's connection to a graph vertex.
-struct Link {
-  Index vertex = 0;
-  double length = 0.0;
-};
-
-// True when the line through v along `d` is tangent to the boundary at v: both ring neighbours lie
-// on one (closed) side of it. A vanishing `d` counts as tangent.
-bool tangentAt(const GraphVertex& v, const Vec2& d, double tol) {
-  const double len = d.norm();
-  if (len <= tol) return true;
-  const Vec2 a = v.prev - v.point;
-  const Vec2 b = v.next - v.point;
-  const double ca = cross(d, a);
-  const double cb = cross(d, b);
-  const double ea = kTangentTolerance * len * a.norm();
-  const double eb = kTangentTolerance * len * b.norm();
-  return !((ca > ea && cb < -eb) || (ca < -ea && cb > eb));
-}
-
-// False when no line tangent at u meets the disc of group g, so that no vertex of g can pair with u.
-bool mayPair(const GraphVertex& u, const VertexGroup& g) {
-  if (!std::isfinite(u.tanHalfAngle)) return true;
-  const Vec2 c = g.center - u.point;
-  const double d2 = c.squaredNorm();
-  const double rho2 = g.radius * g.radius;
-  if (d2 <= rho2 * (1.0 + 1e-9)) return true;
-  // The lines through u meeting the disc make an angle <= delta with c, tan(delta) = rho / sqrt(d2 - rho2);
-  // a tangent line exists among them iff the angle between c and the bisector's line is at most
-  // halfAngle + delta.
-  const double tanDelta = g.radius / std::sqrt(d2 - rho2);
-  const double denominator = 1.0 - u.tanHalfAngle * tanDelta;
-  if (denominator <= 0.0) return true;  // halfAngle + delta >= 90 degrees
-  const double tanSum = (u.tanHalfAngle + tanDelta) / denominator;
-  return std::abs(cross(u.bisector, c)) <= tanSum * std::abs(u.bisector.dot(c));
+double seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
 }  // namespace
 
-struct GeodesicPlanner::Graph {
+struct GeodesicPlanner::Structure {
   double radius = 0.0;
   std::unique_ptr<FreeSpace> space;
-  std::unique_ptr<ObstacleRaster> raster;  // an early "blocked" for long candidate segments
-  std::vector<GraphVertex> vertices;
-  CsrGraph csr;
-  VisibilityGraphStats stats;
-  std::map<std::pair<double, double>, std::vector<Link>> links;  // cache: point -> its links
+  std::unique_ptr<planning_detail::NavMesh> mesh;
+  NavMeshStats stats;
+  // Search workspaces, one per worker that needs one (taken and given back under the mutex).
+  std::mutex mutex;
+  std::vector<std::unique_ptr<planning_detail::MeshSearch>> idle;
 
-  // Builds the graph; false when `stop` expired first.
-  bool build(const CollisionChecker& checker, double r, int circleSegments, const StopCondition& stop);
-  // The links of a valid point p (cached).
-  const std::vector<Link>& linksOf(const CollisionChecker& checker, const Vec2& p);
-  // One row: Dijkstra from `start`, then every goal. Start and goals are valid.
-  void answer(const CollisionChecker& checker, const Vec2& start, const std::vector<Vec2>& goals,
-              const std::vector<bool>& goalValid, std::vector<PlanResult>& results);
+  std::unique_ptr<planning_detail::MeshSearch> take() {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (idle.empty()) return std::make_unique<planning_detail::MeshSearch>(*mesh);
+    auto search = std::move(idle.back());
+    idle.pop_back();
+    return search;
+  }
+  void give(std::unique_ptr<planning_detail::MeshSearch> search) {
+    std::lock_guard<std::mutex> lock(mutex);
+    idle.push_back(std::move(search));
+  }
+
+  // Where the search starts or ends for a valid point p: p itself when the free space holds it;
+  // for a point in the blocked band, its nearest free boundary point when the disc can drive there
+  // straight. False when neither.
+  bool entry(const CollisionChecker& checker, const Vec2& p, Vec2& at) const {
+    std::vector<int> faces;
+    if (!space->blocked(p)) {
+      mesh->locate(p, faces);
+      if (!faces.empty()) {
+        at = p;
+        return true;
+      }
+    }
+    const Vec2 q = space->nearestFreePoint(p);
+    mesh->locate(q, faces);
+    if (faces.empty() || !checker.sweptDiscFree(p, q, radius)) return false;
+    at = q;
+    return true;
+  }
 };
-
-bool GeodesicPlanner::Graph::build(const CollisionChecker& checker, double r, int circleSegments,
-                                   const StopCondition& stop) {
-  const auto t0 = std::chrono::steady_clock::now();
-  radius = r;
-  space = std::make_unique<FreeSpace>(checker.world(), r, circleSegments);
-  raster = std::make_unique<ObstacleRaster>(checker.world(), rasterCells(checker.world()));
-  const auto& rings = space->rings();
-  std::vector<VertexGroup> groups;
-  for (std::size_t k = 0; k < rings.size(); ++k) {
-    const auto& ring = rings[k];
-    const std::size_t n = ring.size();
-    bool extend = false;  // whether the previous ring vertex joined the last group
-    for (std::size_t i = 0; i < n; ++i) {
-      GraphVertex v;
-      v.prev = ring[(i + n - 1) % n];
-      v.point = ring[i];
-      v.next = ring[(i + 1) % n];
-      // Free space on the left of every edge: a right turn opens a free angle above 180 degrees.
-      const Vec2 in = (v.point - v.prev).normalized();
-      const Vec2 out = (v.next - v.point).normalized();
-      if (cross(in, out) >= 0.0) {
-        extend = false;
-        continue;
-      }
-      v.component = space->component(static_cast<int>(k));
-      const double halfAngle = 0.5 * std::acos(std::clamp(in.dot(out), -1.0, 1.0)) + kPruneSlack;
-      v.bisector = (in + out).normalized();
-      v.tanHalfAngle = halfAngle < 0.5 * kPi - 1e-6 && v.bisector.allFinite() ? std::tan(halfAngle) : kInf;
-      const Index id = static_cast<Index>(vertices.size());
-      if (!extend || groups.back().end - groups.back().begin >= kGroupSize) {
-        VertexGroup group;
-        group.begin = id;
-        groups.push_back(group);
-      }
-      groups.back().end = id + 1;
-      extend = true;
-      vertices.push_back(v);
-    }
-  }
-  for (VertexGroup& g : groups) {
-    Vec2 lo = vertices[g.begin].point, hi = lo;
-    for (Index i = g.begin; i < g.end; ++i) {
-      lo = lo.cwiseMin(vertices[i].point);
-      hi = hi.cwiseMax(vertices[i].point);
-    }
-    g.center = 0.5 * (lo + hi);
-    for (Index i = g.begin; i < g.end; ++i)
-      g.radius = std::max(g.radius, (vertices[i].point - g.center).norm());
-    g.radius = g.radius * (1.0 + 1e-9) + space->tolerance();
-  }
-
-  const double tol = space->tolerance();
-  const Index count = static_cast<Index>(vertices.size());
-  std::vector<std::pair<Index, Index>> arcs;
-  std::vector<EdgeWeight> weights;
-  for (Index i = 0; i < count; ++i) {
-    if (i % kStopCheckPeriod == 0 && stop.expired()) return false;
-    const GraphVertex& u = vertices[i];
-    for (const VertexGroup& g : groups) {
-      if (g.end <= i + 1 || vertices[g.begin].component != u.component || !mayPair(u, g)) continue;
-      for (Index j = std::max(g.begin, i + 1); j < g.end; ++j) {
-        const GraphVertex& w = vertices[j];
-        const Vec2 d = w.point - u.point;
-        if (!tangentAt(u, d, tol) || !tangentAt(w, d, tol)) continue;
-        ++stats.candidatePairs;
-        if (raster->blocks(u.point, w.point) || space->firstEntry(u.point, w.point) ||
-            !checker.sweptDiscFree(u.point, w.point, r)) {
-          continue;
-        }
-        const double length = d.norm();
-        arcs.emplace_back(i, j);
-        arcs.emplace_back(j, i);
-        weights.push_back({length});
-        weights.push_back({length});
-      }
-    }
-  }
-  csr = CsrGraph(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), weights.begin(), count);
-  stats.vertices = static_cast<int>(count);
-  stats.edges = static_cast<int>(arcs.size() / 2);
-  stats.buildTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return true;
-}
-
-const std::vector<Link>& GeodesicPlanner::Graph::linksOf(const CollisionChecker& checker, const Vec2& p) {
-  const std::pair<double, double> key{p.x(), p.y()};
-  auto it = links.find(key);
-  if (it != links.end()) return it->second;
-  if (links.size() >= kLinkCacheCapacity) links.clear();
-  std::vector<Link> out;
-  const double tol = space->tolerance();
-  const int component = space->componentOf(p);
-  for (Index i = 0; i < static_cast<Index>(vertices.size()); ++i) {
-    const GraphVertex& v = vertices[i];
-    if (component >= 0) {
-      // A free point: the tangent links of the polygonal domain, confirmed by the checker.
-      if (v.component != component || !tangentAt(v, p - v.point, tol)) continue;
-      if (raster->blocks(p, v.point) || space->firstEntry(p, v.point)) continue;
-    } else if (raster->blocks(p, v.point)) {
-      continue;
-    }
-    // A point in the band FreeSpace blocks (free for the disc): the checker alone decides.
-    if (!checker.sweptDiscFree(p, v.point, radius)) continue;
-    out.push_back({i, (v.point - p).norm()});
-  }
-  return links.emplace(key, std::move(out)).first->second;
-}
-
-void GeodesicPlanner::Graph::answer(const CollisionChecker& checker, const Vec2& start,
-                                    const std::vector<Vec2>& goals, const std::vector<bool>& goalValid,
-                                    std::vector<PlanResult>& results) {
-  const Index count = static_cast<Index>(vertices.size());
-  std::vector<double> dist(count, kInf);
-  std::vector<Index> pred(count);
-  std::iota(pred.begin(), pred.end(), Index{0});
-  std::vector<boost::default_color_type> color(count, boost::white_color);
-  // The start's links seed the search (a super-source with edges of the link lengths). Copied: linking
-  // the goals may empty the cache.
-  const std::vector<Link> startLinks = linksOf(checker, start);
-  std::vector<Index> sources;
-  for (const Link& link : startLinks) {
-    if (link.length < dist[link.vertex]) {
-      if (dist[link.vertex] == kInf) sources.push_back(link.vertex);
-      dist[link.vertex] = link.length;
-    }
-  }
-  const auto index = boost::get(boost::vertex_index, csr);
-  boost::dijkstra_shortest_paths_no_init(
-      csr, sources.begin(), sources.end(), boost::make_iterator_property_map(pred.begin(), index),
-      boost::make_iterator_property_map(dist.begin(), index), boost::get(&EdgeWeight::weight, csr), index,
-      std::less<double>(), boost::closed_plus<double>(kInf), 0.0, boost::default_dijkstra_visitor(),
-      boost::make_iterator_property_map(color.begin(), index));
-
-  // The path start -> ... -> vertex v (v reached).
-  auto routeTo = [&](Index v) {
-    std::vector<Vec2> chain;
-    for (Index x = v;; x = pred[x]) {
-      chain.push_back(vertices[x].point);
-      if (pred[x] == x) break;
-    }
-    std::vector<Vec2> path{start};
-    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-      if (*it != path.back()) path.push_back(*it);
-    }
-    return path;
-  };
-
-  for (std::size_t k = 0; k < goals.size(); ++k) {
-    PlanResult& result = results[k];
-    const Vec2& goal = goals[k];
-    result.path = {start};
-    if (!goalValid[k]) {
-      result.status = PlanStatus::InvalidGoal;
-      continue;
-    }
-    if (goal == start) {
-      result.status = PlanStatus::ExactSolution;
-      continue;
-    }
-    double best = kInf;
-    bool direct = false;
-    Index via = 0;
-    if (checker.sweptDiscFree(start, goal, radius)) {
-      best = (goal - start).norm();
-      direct = true;
-    }
-    for (const Link& link : linksOf(checker, goal)) {
-      const double d = dist[link.vertex] + link.length;
-      if (d < best) {
-        best = d;
-        direct = false;
-        via = link.vertex;
-      }
-    }
-    if (best < kInf) {
-      result.status = PlanStatus::ExactSolution;
-      if (!direct) result.path = routeTo(via);
-      if (result.path.back() != goal) result.path.push_back(goal);
-      continue;
-    }
-    // Not connected: go to the reached node nearest to the goal (ties: the shorter route).
-    result.status = PlanStatus::ApproximateSolution;
-    double nearest = (goal - start).norm();
-    double route = 0.0;
-    bool atStart = true;
-    Index to = 0;
-    for (Index v = 0; v < count; ++v) {
-      if (dist[v] == kInf) continue;
-      const double g = (goal - vertices[v].point).norm();
-      if (g < nearest || (g == nearest && dist[v] < route)) {
-        nearest = g;
-        route = dist[v];
-        atStart = false;
-        to = v;
-      }
-    }
-    if (!atStart) result.path = routeTo(to);
-  }
-}
 
 GeodesicPlanner::GeodesicPlanner(const PlannerContext& context) : checker_(context.collision) {
   if (!checker_) throw Error("geodesic planner: the planner context has no collision checker");
-  paramSet_.add("circle_segments", params_.circleSegments, Interval::closed(8, 1024),
-                "segments per circle of rounded C-space corners; more: closer to the true optimum, "
-                "a larger graph");
+  paramSet_
+      .add("circle_segments", params_.circleSegments, Interval::closed(8, 1024),
+           "segments per circle of rounded C-space corners; more: closer to the true optimum, a larger mesh")
+      .add("threads", params_.threads, Interval::closed(0, 1024),
+           "worker threads for rows and batches of queries, 0: one per hardware thread; results do not "
+           "depend on it");
   paramSet_.bind(context.params);
 }
 
@@ -361,71 +94,158 @@ PlannerCaps GeodesicPlanner::caps() const {
   caps.reactive = false;
   caps.optimizing = false;
   caps.deterministic = true;
-  caps.rowSearch = true;  // one Dijkstra on the kept graph answers a row
+  caps.rowSearch = true;  // one search on the kept mesh answers a row
   return caps;
 }
 
 std::vector<ParamInfo> GeodesicPlanner::params() const { return paramSet_.describe(); }
 
-GeodesicPlanner::Graph* GeodesicPlanner::graph(double robotRadius, const StopCondition& stop) {
+GeodesicPlanner::Structure& GeodesicPlanner::structure(double robotRadius) {
   checkRadius(robotRadius);
-  auto it = graphs_.find(robotRadius);
-  if (it != graphs_.end()) return it->second.get();
-  auto built = std::make_unique<Graph>();
-  if (!built->build(*checker_, robotRadius, params_.circleSegments, stop)) return nullptr;
-  return graphs_.emplace(robotRadius, std::move(built)).first->second.get();
+  auto it = structures_.find(robotRadius);
+  if (it != structures_.end()) return *it->second;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto built = std::make_unique<Structure>();
+  built->radius = robotRadius;
+  built->space = std::make_unique<FreeSpace>(checker_->world(), robotRadius, params_.circleSegments);
+  built->mesh = std::make_unique<planning_detail::NavMesh>(*built->space);
+  built->stats.vertices = static_cast<int>(built->mesh->points().size());
+  for (int v = 0; v < built->stats.vertices; ++v) built->stats.corners += built->mesh->corner(v) ? 1 : 0;
+  built->stats.triangles = static_cast<int>(built->mesh->triangles().size());
+  built->stats.buildTime = seconds(t0);
+  return *structures_.emplace(robotRadius, std::move(built)).first->second;
 }
 
-const FreeSpace& GeodesicPlanner::freeSpace(double robotRadius) {
-  return *graph(robotRadius, StopCondition{})->space;
-}
+const FreeSpace& GeodesicPlanner::freeSpace(double robotRadius) { return *structure(robotRadius).space; }
 
-VisibilityGraphStats GeodesicPlanner::graphStats(double robotRadius) {
-  return graph(robotRadius, StopCondition{})->stats;
-}
+NavMeshStats GeodesicPlanner::meshStats(double robotRadius) { return structure(robotRadius).stats; }
 
 double GeodesicPlanner::cornerExcess(double robotRadius) {
   const FreeSpace& space = freeSpace(robotRadius);
   return space.inflation() / std::cos(kPi / space.circleSegments()) - robotRadius;
 }
 
+std::vector<PlanResult> GeodesicPlanner::row(Structure& s, const Vec2& start, const std::vector<Vec2>& goals,
+                                             const StopCondition& stop) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double r = s.radius;
+  std::vector<PlanResult> results(goals.size());
+  for (PlanResult& result : results) result.path = {start};
+  auto finish = [&] {
+    const double each = seconds(t0) / static_cast<double>(std::max<std::size_t>(1, goals.size()));
+    for (PlanResult& result : results) {
+      result.length = pathLength(result.path);
+      result.planningTime = each;
+    }
+    return results;
+  };
+  if (!finite(start) || !checker_->discFree(start, r)) {
+    for (PlanResult& result : results) result.status = PlanStatus::InvalidStart;
+    return finish();
+  }
+  if (stop.expired()) {
+    for (PlanResult& result : results) result.status = PlanStatus::Timeout;
+    return finish();
+  }
+
+  Vec2 from = start;
+  const bool startJoined = s.entry(*checker_, start, from);
+  // The goals the mesh search answers, at their entry points.
+  std::vector<Vec2> ends;
+  std::vector<int> endOf(goals.size(), -1);
+  for (std::size_t k = 0; k < goals.size(); ++k) {
+    const Vec2& goal = goals[k];
+    if (!finite(goal) || !checker_->discFree(goal, r)) {
+      results[k].status = PlanStatus::InvalidGoal;
+      continue;
+    }
+    Vec2 at = goal;
+    if (startJoined && goal != start && s.entry(*checker_, goal, at)) {
+      endOf[k] = static_cast<int>(ends.size());
+      ends.push_back(at);
+    }
+  }
+  std::vector<planning_detail::MeshRoute> routes;
+  bool completed = true;
+  if (startJoined && !ends.empty()) {
+    auto search = s.take();
+    completed = search->run(from, ends, stop, routes);
+    s.give(std::move(search));
+  }
+
+  const double slack = kDirectSlackBands * s.space->maxBandWidth() + s.space->tolerance();
+  for (std::size_t k = 0; k < goals.size(); ++k) {
+    PlanResult& result = results[k];
+    if (result.status == PlanStatus::InvalidGoal) continue;
+    const Vec2& goal = goals[k];
+    if (goal == start) {
+      result.status = PlanStatus::ExactSolution;
+      continue;
+    }
+    const planning_detail::MeshRoute* route =
+        endOf[k] >= 0 ? &routes[static_cast<std::size_t>(endOf[k])] : nullptr;
+    // start -> (entry) -> mesh path -> (exit) -> goal
+    std::vector<Vec2> path{start};
+    if (route) {
+      for (const Vec2& p : route->path) {
+        if (p != path.back()) path.push_back(p);
+      }
+    }
+    const bool reached = route && route->reached;
+    if (reached && path.back() != goal) path.push_back(goal);
+    const double direct = (goal - start).norm();
+    const double length = reached ? pathLength(path) : 0.0;
+    if ((!reached || length > direct * (1.0 + 1e-12)) && (!reached || length <= direct + slack) &&
+        checker_->sweptDiscFree(start, goal, r)) {
+      result.status = PlanStatus::ExactSolution;
+      result.path = {start, goal};
+    } else if (reached) {
+      result.status = PlanStatus::ExactSolution;
+      result.path = std::move(path);
+    } else if (!completed) {
+      result.status = PlanStatus::Timeout;
+    } else {
+      result.status = PlanStatus::ApproximateSolution;
+      result.path = std::move(path);
+    }
+  }
+  return finish();
+}
+
 PlanResult GeodesicPlanner::plan(const PlanRequest& request, const StopCondition& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult result = planMany(request, {request.goal}, stop).front();
-  result.planningTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.planningTime = seconds(t0);
   return result;
 }
 
 std::vector<PlanResult> GeodesicPlanner::planMany(const PlanRequest& request, const std::vector<Vec2>& goals,
                                                   const StopCondition& stop) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const double r = request.robotRadius;
-  checkRadius(r);
-  const Vec2& start = request.start;
-  std::vector<PlanResult> results(goals.size());
-  auto all = [&](PlanStatus status) {
-    for (PlanResult& result : results) {
-      result.status = status;
-      result.path = {start};
-    }
-  };
-  if (!finite(start) || !checker_->discFree(start, r)) {
-    all(PlanStatus::InvalidStart);
-  } else if (stop.expired()) {
-    all(PlanStatus::Timeout);
-  } else if (Graph* g = graph(r, stop)) {
-    std::vector<bool> valid(goals.size());
-    for (std::size_t k = 0; k < goals.size(); ++k)
-      valid[k] = finite(goals[k]) && checker_->discFree(goals[k], r);
-    g->answer(*checker_, start, goals, valid, results);
-  } else {
-    all(PlanStatus::Timeout);
-  }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (PlanResult& result : results) {
-    result.length = pathLength(result.path);
-    result.planningTime = seconds / static_cast<double>(goals.size());
-  }
+  return row(structure(request.robotRadius), request.start, goals, stop);
+}
+
+std::vector<std::vector<PlanResult>> GeodesicPlanner::planRows(const std::vector<Vec2>& starts,
+                                                               const std::vector<Vec2>& goals,
+                                                               double robotRadius,
+                                                               const StopCondition& stop) {
+  Structure& s = structure(robotRadius);
+  std::vector<std::vector<PlanResult>> rows(starts.size());
+  planning_detail::parallelFor(starts.size(), planning_detail::workerCount(params_.threads),
+                               [&](std::size_t i) { rows[i] = row(s, starts[i], goals, stop); });
+  return rows;
+}
+
+std::vector<PlanResult> GeodesicPlanner::planPairs(const std::vector<PlanRequest>& requests,
+                                                   const StopCondition& stop) {
+  std::vector<Structure*> of(requests.size());
+  for (std::size_t i = 0; i < requests.size(); ++i) of[i] = &structure(requests[i].robotRadius);
+  std::vector<PlanResult> results(requests.size());
+  planning_detail::parallelFor(
+      requests.size(), planning_detail::workerCount(params_.threads), [&](std::size_t i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        results[i] = row(*of[i], requests[i].start, {requests[i].goal}, stop).front();
+        results[i].planningTime = seconds(t0);
+      });
   return results;
 }
 

@@ -31,7 +31,7 @@ int lineCount(const std::string& s) { return static_cast<int>(std::count(s.begin
 
 std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
-const fs::path kRealMaps = fs::path(RBSO_SHARED_DIR) / "real-maps";
+const fs::path kRealMaps = fs::path(RBSO_REAL_MAPS_DIR);
 const fs::path kBad = fs::path(RBSO_SOURCE_DIR) / "tests/data/bad-maps";
 
 #define REQUIRE_REAL_MAPS()                                                                            \

@@ -1,4 +1,4 @@
-// The MovingAI scenarios of ../shared/real-maps solved by the `geodesic` planner (radius 0.1): every
+// The MovingAI scenarios of maps/real solved by the `geodesic` planner (radius 0.1): every
 // path runs through free cells only, is never longer than the scenario's octile optimum (+0.5 for its
 // rounding and the disc's clearance round corners), and never shorter than the Euclidean optimum of a
 // point robot among the blocked cells, computed here independently (a visibility graph on the
@@ -29,7 +29,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kMovingAi = fs::path(RBSO_SHARED_DIR) / "real-maps/movingai";
+const fs::path kMovingAi = fs::path(RBSO_REAL_MAPS_DIR) / "movingai";
 
 // Every point of the polyline, sampled at most 0.01 cells apart, lies over a free cell.
 bool throughFreeCells(const GridMap& g, const std::vector<Vec2>& path, std::string& where) {

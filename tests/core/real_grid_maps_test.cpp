@@ -1,4 +1,4 @@
-// Every real map of ../shared/real-maps (SOURCES.md there) loads, with the free cells this test
+// Every real map of maps/real (SOURCES.md there; copied from ../shared/real-maps) loads, with the free cells this test
 // counts itself from the raw files, exactly as obstacles (cell by cell), and through every format.
 
 #include "rbso/core/error.hpp"
@@ -20,7 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kRealMaps = fs::path(RBSO_SHARED_DIR) / "real-maps";
+const fs::path kRealMaps = fs::path(RBSO_REAL_MAPS_DIR);
 
 #define REQUIRE_REAL_MAPS()                                                                            \
   do {                                                                                                 \
@@ -132,7 +132,7 @@ RawGrid rawPpm(const fs::path& p) {
 }
 
 struct RealMap {
-  std::string file;  // relative to real-maps/
+  std::string file;  // relative to maps/real/
   std::string format;
 };
 

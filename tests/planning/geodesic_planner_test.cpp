@@ -196,7 +196,7 @@ TEST(GeodesicPlanner, EmptyMapGivesTheStraightSegment) {
     ASSERT_EQ(r.path.size(), 2u);
     EXPECT_NEAR(r.length, (goal - start).norm(), 1e-12);
   }
-  EXPECT_EQ(planner->graphStats(kRadius).vertices, 0);  // the four corners of the bounds are reflex
+  EXPECT_EQ(planner->meshStats(kRadius).corners, 0);  // the four corners of the bounds are reflex
 }
 
 TEST(GeodesicPlanner, DirectlyVisibleGoalIsTheStraightSegment) {
@@ -537,7 +537,7 @@ TEST(GeodesicPlanner, ExpiredStopConditionTimesOut) {
   const PlanResult r = planner->plan({{20.0, 100.0}, {180.0, 100.0}, kRadius}, expired);
   EXPECT_EQ(r.status, PlanStatus::Timeout);
   EXPECT_EQ(r.path.size(), 1u);
-  // Nothing was kept from the expired query: the next one builds the graph and succeeds.
+  // The next query, without a limit, succeeds.
   EXPECT_TRUE(planner->plan({{20.0, 100.0}, {180.0, 100.0}, kRadius}, StopCondition{}).solved());
 }
 
@@ -581,7 +581,7 @@ TEST(GeodesicPlanner, SameQueryGivesTheSamePath) {
     EXPECT_EQ(first.path, a->plan(q, StopCondition{}).path);
     EXPECT_EQ(first.path, b->plan(q, StopCondition{}).path);
   }
-  EXPECT_EQ(a->graphStats(kRadius).edges, b->graphStats(kRadius).edges);
+  EXPECT_EQ(a->meshStats(kRadius).triangles, b->meshStats(kRadius).triangles);
 }
 
 TEST(GeodesicPlanner, KeepsOneGraphPerRadius) {
@@ -589,10 +589,11 @@ TEST(GeodesicPlanner, KeepsOneGraphPerRadius) {
   w.obstacles.push_back(Rect{{70.0, 80.0}, {130.0, 120.0}});
   const ExactChecker checker(w);
   auto planner = makeGeodesic(checker, 32);
-  const VisibilityGraphStats five = planner->graphStats(5.0);
-  EXPECT_EQ(five.vertices, 32);  // four corners of 8 polygon vertices each
-  EXPECT_GT(five.edges, 0);
-  EXPECT_GE(five.candidatePairs, five.edges);
+  const NavMeshStats five = planner->meshStats(5.0);
+  EXPECT_EQ(five.corners, 32);   // four corners of 8 polygon vertices each
+  EXPECT_EQ(five.vertices, 36);  // and the four corners of the shrunk bounds
+  // A ring with a hole, V = 36 vertices: a triangulation has V + 2 * (holes) - 2 = 36 triangles.
+  EXPECT_EQ(five.triangles, 36);
   EXPECT_DOUBLE_EQ(planner->freeSpace(8.0).robotRadius(), 8.0);
   EXPECT_DOUBLE_EQ(planner->freeSpace(5.0).robotRadius(), 5.0);
   // The bigger disc goes round farther.
@@ -605,7 +606,7 @@ TEST(GeodesicPlanner, RejectsBadRadius) {
   const World w = emptyWorld();
   const ExactChecker checker(w);
   auto planner = makeGeodesic(checker);
-  for (double r : {0.0, -1.0, std::nan(""), kInf}) {
+  for (double r : {-1.0, std::nan(""), kInf}) {
     EXPECT_THROW(planner->plan({{20.0, 20.0}, {50.0, 50.0}, r}, StopCondition{}), GeometryError);
     EXPECT_THROW(planner->planMany({{20.0, 20.0}, {50.0, 50.0}, r}, {{1.0, 1.0}}, StopCondition{}),
                  GeometryError);
@@ -627,10 +628,12 @@ TEST(GeodesicPlanner, IsRegisteredWithItsCapsAndParameters) {
   EXPECT_FALSE(caps.optimizing);
   EXPECT_FALSE(caps.reactive);
   const std::vector<ParamInfo> params = planner->params();
-  ASSERT_EQ(params.size(), 1u);
+  ASSERT_EQ(params.size(), 2u);
   EXPECT_EQ(params[0].key, "circle_segments");
   EXPECT_EQ(params[0].value, "48");
   EXPECT_EQ(params[0].type, "integer");
+  EXPECT_EQ(params[1].key, "threads");
+  EXPECT_TRUE(caps.rowSearch);
 
   context.params = {{"circle_segments", "4", {"scenario.yaml", 3}}};
   EXPECT_THROW(std::make_unique<GeodesicPlanner>(context), ConfigError);

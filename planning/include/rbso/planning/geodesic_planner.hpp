@@ -3,67 +3,47 @@
 /// Exact shortest paths for a disc robot among the static obstacles (SPEC §6-§7, `geodesic`): the
 /// optimum every other planner and cost model is measured against.
 ///
-/// Method: the visibility graph of the configuration space (Lozano-Pérez & Wesley, "An algorithm for
-/// planning collision-free paths among polyhedral obstacles", CACM 22(10), 1979; de Berg, Cheong, van
-/// Kreveld & Overmars, "Computational Geometry", 3rd ed., Springer 2008, chapter 15). The C-space is
-/// the FreeSpace of radius r (free_space.hpp): the obstacles grown by r as polygons that circumscribe
-/// the true rounded offset. A shortest path among polygonal obstacles is a polyline whose inner
-/// vertices are obstacle vertices (de Berg et al., Lemma 15.1); it can only bend round a CONVEX one
-/// (a reflex vertex never lies on it), and at such a vertex both of its segments are tangent to the
-/// obstacle (the "reduced" visibility graph). So:
-/// - graph vertices: the convex vertices of the FreeSpace rings (where the boundary turns right with
-///   the free space on its left, i.e. the free angle exceeds 180 degrees);
-/// - graph edges: pairs (u, w) in the same free component whose line is tangent at u and at w (both
-///   ring neighbours of each end on one side of it), that FreeSpace::firstEntry finds free of any
-///   C-obstacle, and that CollisionChecker::sweptDiscFree confirms;
-/// - a query links its start and each goal to the vertices it sees tangentially (the same tests),
-///   adds the direct start-goal segment when sweptDiscFree allows it, and runs Dijkstra (Boost.Graph
-///   dijkstra_shortest_paths_no_init on a compressed sparse row graph, the start's links as seeds).
+/// Method: Polyanya (Cui, Harabor & Grastien, "Compromise-free pathfinding on a navigation mesh",
+/// IJCAI 2017) on a navigation mesh of the configuration space. The C-space is the FreeSpace of
+/// radius r (free_space.hpp): the obstacles grown by r as polygons that circumscribe the true
+/// rounded offset. Its boundary rings are triangulated once per radius (CGAL's constrained Delaunay
+/// triangulation, exact predicates); a query is an online search of that mesh whose nodes are
+/// intervals of mesh edges with the corner that sees them as root. A shortest path among polygons
+/// bends only at boundary vertices where the free angle exceeds 180 degrees, and Polyanya returns
+/// the shortest such polyline inside the mesh. One search answers a whole row (every goal of
+/// planMany/planRows), settling the goals in order of distance.
 ///
-/// Authority: a segment is part of a path only if CollisionChecker::sweptDiscFree(a, b, r) holds
-/// (touching allowed); FreeSpace only proposes (vertices, tangency, the firstEntry prefilter). Every
-/// segment of every returned path therefore passes sweptDiscFree, whatever the FreeSpace rounding.
-///
-/// What "exact" means here: the path is a shortest path in the closed conservative free space (the
-/// polygons), with the direct start-goal segment and band points (below) judged by sweptDiscFree
-/// alone, so it is never longer than the polygonal optimum. Against the TRUE optimum of the disc
-/// (round corners) it is never shorter (every path is valid for the disc) and, where the path can be
-/// pushed outwards by d = R - r (R = FreeSpace::inflation() / cos(pi / n), the circumradius of the
-/// corner polygons; d ~ r (1 / cos(pi / n) - 1) + the FreeSpace margin; cornerExcess()), longer by
-/// at most about d * Theta, Theta the total turning angle of the path in radians (follow the true
-/// path offset by d: its arcs of radius r + d enclose the corner polygons). For the default n = 128,
-/// r = 5 on a 1000-unit map, d = 0.0025 (0.0015 from the polygons, 0.001 the margin), i.e. < 0.004
-/// per quarter turn. Gaps narrower than 2 R may be closed here although the disc fits (no bound).
+/// What "exact" means here (unchanged from the visibility graph this planner replaced, which the
+/// tests keep as a reference, tests/support/visibility_graph_planner.hpp): the path is a shortest
+/// path in the closed conservative free space (the polygons), with the direct start-goal segment
+/// judged by CollisionChecker::sweptDiscFree alone, so it is never longer than the polygonal
+/// optimum. Against the TRUE optimum of the disc (round corners) it is never shorter (every path is
+/// valid for the disc) and, where the path can be pushed outwards by d = R - r (R =
+/// FreeSpace::inflation() / cos(pi / n), the circumradius of the corner polygons; cornerExcess()),
+/// longer by at most about d * Theta, Theta the total turning angle of the path in radians. For the
+/// default n = 128, r = 5 on a 1000-unit map, d = 0.0025, i.e. < 0.004 per quarter turn. Gaps
+/// narrower than 2 R may be closed here although the disc fits (no bound).
 ///
 /// Band points: a start or goal can be free for the disc (discFree) but inside the thin band that
-/// FreeSpace blocks round corners (and along straight sides, by its margin). Such a point is linked
-/// to EVERY convex vertex (any component) for which sweptDiscFree holds, without the tangency and
-/// firstEntry tests, which assume a free point. Cost O(V) swept-disc queries, once per such point.
+/// FreeSpace blocks round corners and along straight sides (at most FreeSpace::maxBandWidth() w
+/// wide). Such a point is joined to its nearest free-space boundary point q by a segment that
+/// sweptDiscFree confirms, and the search runs from q: its paths are at most 2 w longer than the
+/// optimum through the band (the visibility graph linked band points to every vertex instead, O(V)
+/// swept-disc queries each). The direct start-goal segment is tested exactly with sweptDiscFree
+/// whenever the mesh path is not longer than it by more than 8 w (more cannot be saved by a segment
+/// through the band), so a direct segment that grazes corners inside the band is found as before.
 ///
 /// Outcomes: ExactSolution with a path from the start to exactly the goal (a single point when they
 /// coincide); InvalidStart / InvalidGoal (not finite, or discFree fails; path {start});
-/// ApproximateSolution when the goal is not connected to the start (another free component, or every
-/// link refused): the path leads by the shortest route to the reached graph node (start or vertex)
-/// nearest to the goal, the closest point the graph can say it reaches; Timeout when the stop
-/// condition has expired before the query, or during the build of a radius' graph (a partial graph is
-/// never kept, so results stay deterministic). Trapped is never returned (this is not reactive).
+/// ApproximateSolution when the goal is not connected to the start (another free component, or a
+/// band point that cannot be joined): the path leads by the shortest route to the reached corner
+/// nearest to the goal (the start when none is nearer); Timeout when the stop condition expired
+/// before or during the search (the mesh build itself runs to its end, so results stay
+/// deterministic). Trapped is never returned (this is not reactive).
 ///
-/// Complexity, V convex vertices, E FreeSpace boundary edges, G graph edges: building the graph of a
-/// radius costs the FreeSpace build, then for each vertex u one constant-time test per group of up to
-/// 32 consecutive ring vertices (can a line tangent at u reach the group's disc?) and the tangency
-/// tests of the pairs in the groups that pass: O(V^2 / 32 + V M) with M the vertices near u's tangent
-/// lines (~2 V / n). The K pairs tangent at both ends (K << V^2: 3320 of 3.3 million pairs on the
-/// paper map at n = 128) cost one firstEntry, O(log E + k), and when free one sweptDiscFree. A query
-/// costs O(V) tangency tests and O(k) visibility tests per new point (the links of a point are
-/// cached, so a goal is linked once for a whole matrix), one Dijkstra O((V + G) log V) from the
-/// start, then O(links) per goal. Measured on maps/paper-map.yaml, r = 5, n = 128 (2 cores, Release):
-/// build 14 ms (V = 2560, G = 2843; FreeSpace 2 ms of it); a 20 x 20 matrix of new points 7.5 ms.
-/// Candidate segments through a cell that lies inside a rectangle or circle of the world are refused
-/// early by a raster of such cells (obstacle_raster.hpp; it never changes a result). Large grid maps
-/// stay expensive, as the graph is all-pairs: the MovingAI lak503d map (922 rectangles, r = 0.3) takes
-/// 1.0 s (1.8 s without the raster); the 2000 x 2000 ROS map 100by100_10 (5715 rectangles, r = 0.1)
-/// 6.7 s with circle_segments 8 (8.6 s without), 34 s with the default 128 (not within 60 s without;
-/// confirming the visible edges with FCL dominates); prm answers there in 0.2 s.
+/// Complexity, V FreeSpace boundary vertices: the mesh has ~2 V triangles, built in O(V log V) time
+/// and O(V) memory after the FreeSpace (itself O(V log V)); queries touch the triangles between
+/// start and goals. Measured figures: README, "Geodesic planner".
 
 #include "rbso/core/params.hpp"
 #include "rbso/core/planner.hpp"
@@ -79,66 +59,78 @@ namespace rbso {
 struct GeodesicParams {
   /// Segments per full circle of the rounded C-space corners, [8, 1024], rounded up to a multiple of
   /// 4. More: paths closer to the true optimum (excess per radian of turning ~ r (pi / n)^2 / 2),
-  /// more graph vertices (V grows linearly, the build about quadratically).
+  /// a larger mesh (V grows linearly).
   int circleSegments = 128;
+  /// Worker threads for rows (planRows, planPairs); 0: one per hardware thread. Results do not
+  /// depend on it.
+  int threads = 0;
 };
 
-/// Size and cost of one radius' visibility graph.
-struct VisibilityGraphStats {
-  int vertices = 0;        ///< convex free-space vertices
-  int edges = 0;           ///< undirected graph edges
-  int candidatePairs = 0;  ///< vertex pairs that passed the tangency test (checked for visibility)
-  double buildTime = 0.0;  ///< s, FreeSpace and graph together
+/// Size and cost of one radius' navigation mesh.
+struct NavMeshStats {
+  int vertices = 0;        ///< FreeSpace boundary vertices in the mesh
+  int corners = 0;         ///< of them, where a shortest path may bend (free angle > 180 degrees)
+  int triangles = 0;       ///< free triangles
+  double buildTime = 0.0;  ///< s, FreeSpace and mesh together
 };
 
-/// The visibility-graph shortest-path planner (see the file comment). Keeps one graph per robot
+/// The navigation-mesh shortest-path planner (see the file comment). Keeps one mesh per robot
 /// radius for its whole life (the obstacles are static). Not thread-safe: one instance per thread
-/// (queries mutate the caches). Deterministic.
+/// (its batch calls run their own threads). Deterministic.
 class GeodesicPlanner : public Planner {
  public:
   /// @param context collision checker (must be set and outlive the planner) and planner.* entries
-  ///        (`circle_segments`).
+  ///        (`circle_segments`, `threads`).
   /// @throws ConfigError for an unknown key (listing the known ones) or a bad value;
   ///         Error when context.collision is null.
   explicit GeodesicPlanner(const PlannerContext& context);
   ~GeodesicPlanner() override;
 
   /// One query (see the file comment for the outcomes); the same as planMany() with one goal.
-  /// @throws GeometryError when request.robotRadius is not finite and > 0 (misuse).
+  /// @throws GeometryError when request.robotRadius is not finite and >= 0 (misuse).
   PlanResult plan(const PlanRequest& request, const StopCondition& stop) override;
-  /// One Dijkstra from the start answers every goal: each goal's distance is the minimum over its
-  /// links (vertex v: dist(v) + |v - goal|; or the direct segment). Results equal plan() per goal.
-  /// Each result's planningTime is the row's time divided by the number of goals.
+  /// One search from the start answers every goal. Results equal plan() per goal. Each result's
+  /// planningTime is the row's time divided by the number of goals.
   /// @param request start and robot radius; its goal is ignored.
-  /// @throws GeometryError when request.robotRadius is not finite and > 0 (misuse).
+  /// @throws GeometryError when request.robotRadius is not finite and >= 0 (misuse).
   std::vector<PlanResult> planMany(const PlanRequest& request, const std::vector<Vec2>& goals,
                                    const StopCondition& stop) override;
-  /// multiQuery, deterministic, neither reactive nor optimizing.
+  /// planMany() per start, on `threads` workers sharing the mesh.
+  std::vector<std::vector<PlanResult>> planRows(const std::vector<Vec2>& starts,
+                                                const std::vector<Vec2>& goals, double robotRadius,
+                                                const StopCondition& stop) override;
+  /// plan() per request, on `threads` workers.
+  std::vector<PlanResult> planPairs(const std::vector<PlanRequest>& requests,
+                                    const StopCondition& stop) override;
+  /// multiQuery, deterministic, rowSearch; neither reactive nor optimizing.
   PlannerCaps caps() const override;
   std::vector<ParamInfo> params() const override;
 
   /// The bound parameters.
   const GeodesicParams& settings() const { return params_; }
-  /// The free space of radius r, building the radius' graph on first use.
-  /// @throws GeometryError for a radius that is not finite and > 0.
+  /// The free space of radius r, building the radius' mesh on first use.
+  /// @throws GeometryError for a radius that is not finite and >= 0.
   const FreeSpace& freeSpace(double robotRadius);
-  /// Statistics of the graph of radius r, building it on first use.
-  /// @throws GeometryError for a radius that is not finite and > 0.
-  VisibilityGraphStats graphStats(double robotRadius);
+  /// Statistics of the mesh of radius r, building it on first use.
+  /// @throws GeometryError for a radius that is not finite and >= 0.
+  NavMeshStats meshStats(double robotRadius);
   /// d = R - r for radius r (see the file comment): the excess over the true optimum per radian of
-  /// turning, units. Builds the radius' graph on first use.
-  /// @throws GeometryError for a radius that is not finite and > 0.
+  /// turning, units. Builds the radius' mesh on first use.
+  /// @throws GeometryError for a radius that is not finite and >= 0.
   double cornerExcess(double robotRadius);
 
  private:
-  struct Graph;
-  // The graph of radius r, built on first use; nullptr when `stop` expired during the build.
-  Graph* graph(double robotRadius, const StopCondition& stop);
+  struct Structure;
+  // The structure of radius r, built on first use.
+  Structure& structure(double robotRadius);
+  // Answers one row (thread-safe for one structure: each call takes its own search workspace).
+  std::vector<PlanResult> row(Structure& s, const Vec2& start, const std::vector<Vec2>& goals,
+                              const StopCondition& stop);
 
   const CollisionChecker* checker_ = nullptr;
   GeodesicParams params_;
   ParamSet paramSet_{"planner"};
-  std::map<double, std::unique_ptr<Graph>> graphs_;
+  std::map<double, std::unique_ptr<Structure>> structures_;
 };
 
 }  // namespace rbso

@@ -1,0 +1,169 @@
+#include "nav_mesh.hpp"
+
+#include "rbso/core/error.hpp"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
+#include <algorithm>
+#include <deque>
+#include <limits>
+#include <map>
+#include <utility>
+
+namespace rbso {
+namespace planning_detail {
+namespace {
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+
+struct FaceInfo {
+  int nesting = -1;  // constraints crossed from the outside; odd: inside the free space
+  int id = -1;       // index into NavMesh::triangles_ (free faces only)
+};
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
+using FaceInfoBase = CGAL::Triangulation_face_base_with_info_2<FaceInfo, Kernel>;
+using FaceBase = CGAL::Constrained_triangulation_face_base_2<Kernel, FaceInfoBase>;
+using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
+// Exact predicates: the rings never cross (they bound a valid Boost.Geometry multipolygon), but two
+// may touch, and the CDT must not fail on such input.
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_predicates_tag>;
+using FaceHandle = Cdt::Face_handle;
+
+// Marks the faces reachable from `start` without crossing a constraint with `level`, collecting
+// the constrained edges on the way (CGAL's "polygon with holes" recipe).
+void markDomain(Cdt& cdt, FaceHandle start, int level, std::deque<Cdt::Edge>& border) {
+  if (start->info().nesting != -1) return;
+  std::deque<FaceHandle> queue{start};
+  while (!queue.empty()) {
+    const FaceHandle f = queue.front();
+    queue.pop_front();
+    if (f->info().nesting != -1) continue;
+    f->info().nesting = level;
+    for (int i = 0; i < 3; ++i) {
+      const FaceHandle n = f->neighbor(i);
+      if (n->info().nesting != -1) continue;
+      if (cdt.is_constrained(Cdt::Edge(f, i))) {
+        border.emplace_back(f, i);
+      } else {
+        queue.push_back(n);
+      }
+    }
+  }
+}
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+}  // namespace
+
+struct NavMesh::Index {
+  using Box = bg::model::box<bg::model::point<double, 2, bg::cs::cartesian>>;
+  using Value = std::pair<Box, int>;
+  bgi::rtree<Value, bgi::rstar<16>> tree;
+};
+
+NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), tolerance_(space.tolerance()) {
+  // Every ring vertex with its bend flag, the ring edges as index pairs; CGAL inserts them in one
+  // spatially sorted batch and merges points that coincide (rings may touch).
+  std::vector<Kernel::Point_2> ringPoints;
+  std::vector<char> bends;
+  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  for (const auto& ring : space.rings()) {
+    const std::size_t n = ring.size();
+    if (n < 3) continue;
+    const std::size_t first = ringPoints.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      ringPoints.emplace_back(ring[i].x(), ring[i].y());
+      // A shortest path bends only where the boundary turns away from the free space (a right turn:
+      // the free angle exceeds 180 degrees); nearly straight counts too.
+      const Vec2 in = ring[i] - ring[(i + n - 1) % n];
+      const Vec2 out = ring[(i + 1) % n] - ring[i];
+      bends.push_back(cross(in, out) <= 1e-9 * in.norm() * out.norm() ? 1 : 0);
+      if (ring[i] != ring[(i + 1) % n]) edges.emplace_back(first + i, first + (i + 1) % n);
+    }
+  }
+  Cdt cdt;
+  cdt.insert_constraints(ringPoints.begin(), ringPoints.end(), edges.begin(), edges.end());
+  // Bend flags by position (a merged point bends when any of its occurrences does).
+  std::map<std::pair<double, double>, bool> bendAt;
+  for (std::size_t i = 0; i < ringPoints.size(); ++i) {
+    bool& flag = bendAt[{ringPoints[i].x(), ringPoints[i].y()}];
+    flag = flag || bends[i] != 0;
+  }
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
+  std::deque<Cdt::Edge> border;
+  markDomain(cdt, cdt.infinite_face(), 0, border);
+  while (!border.empty()) {
+    const Cdt::Edge e = border.front();
+    border.pop_front();
+    const FaceHandle n = e.first->neighbor(e.second);
+    if (n->info().nesting == -1) markDomain(cdt, n, e.first->info().nesting + 1, border);
+  }
+
+  // Vertex ids in the triangulation's (deterministic) order.
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
+    v->info() = static_cast<int>(points_.size());
+    points_.emplace_back(v->point().x(), v->point().y());
+    const auto it = bendAt.find({v->point().x(), v->point().y()});
+    // A vertex CGAL created where two constraints cross lies on the boundary: keep it as a corner.
+    corner_.push_back(it == bendAt.end() || it->second ? 1 : 0);
+  }
+  int count = 0;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (f->info().nesting % 2 == 1) f->info().id = count++;
+  }
+  triangles_.resize(static_cast<std::size_t>(count));
+  std::vector<Index::Value> boxes;
+  boxes.reserve(triangles_.size());
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    const int id = f->info().id;
+    if (id < 0) continue;
+    Triangle& t = triangles_[static_cast<std::size_t>(id)];
+    Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (int i = 0; i < 3; ++i) {
+      t.v[static_cast<std::size_t>(i)] = f->vertex(i)->info();
+      // Edge i runs from vertex i to vertex i + 1: CGAL's edge opposite vertex i + 2.
+      const int opposite = (i + 2) % 3;
+      const FaceHandle n = f->neighbor(opposite);
+      const bool open =
+          !cdt.is_constrained(Cdt::Edge(f, opposite)) && !cdt.is_infinite(n) && n->info().id >= 0;
+      t.next[static_cast<std::size_t>(i)] = open ? n->info().id : -1;
+      const Vec2& p = points_[static_cast<std::size_t>(t.v[static_cast<std::size_t>(i)])];
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    const Vec2 pad = Vec2::Constant(tolerance_);
+    boxes.emplace_back(Index::Box({lo.x() - pad.x(), lo.y() - pad.y()}, {hi.x() + pad.x(), hi.y() + pad.y()}),
+                       id);
+  }
+  index_->tree = decltype(index_->tree)(boxes.begin(), boxes.end());
+}
+
+NavMesh::~NavMesh() = default;
+
+void NavMesh::locate(const Vec2& p, std::vector<int>& out) const {
+  out.clear();
+  const Index::Box box({p.x(), p.y()}, {p.x(), p.y()});
+  for (auto it = index_->tree.qbegin(bgi::intersects(box)); it != index_->tree.qend(); ++it) {
+    const Triangle& t = triangles_[static_cast<std::size_t>(it->second)];
+    bool inside = true;
+    for (int i = 0; i < 3 && inside; ++i) {
+      const Vec2& a = points_[static_cast<std::size_t>(t.v[static_cast<std::size_t>(i)])];
+      const Vec2& b = points_[static_cast<std::size_t>(t.v[static_cast<std::size_t>((i + 1) % 3)])];
+      // Left of (or on) edge a -> b, up to the tolerance measured as a distance from its line.
+      inside = cross(b - a, p - a) >= -tolerance_ * (b - a).norm();
+    }
+    if (inside) out.push_back(it->second);
+  }
+  std::sort(out.begin(), out.end());
+}
+
+}  // namespace planning_detail
+}  // namespace rbso

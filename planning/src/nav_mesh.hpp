@@ -1,0 +1,55 @@
+#pragma once
+// The navigation mesh of a free space (private to planning/): a constrained Delaunay triangulation
+// of the FreeSpace rings (CGAL, Constrained_Delaunay_triangulation_2 with exact predicates), keeping
+// only the triangles inside the free space. Polyanya (polyanya.hpp) searches it.
+//
+// Size: V = the rings' vertices, about 2 V triangles; memory and build time O(V log V), i.e.
+// proportional to the free-space boundary (no vertex pairs). Immutable after construction: every
+// const query may run concurrently.
+
+#include "rbso/core/geometry.hpp"
+#include "rbso/planning/free_space.hpp"
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace rbso {
+namespace planning_detail {
+
+class NavMesh {
+ public:
+  /// A free triangle, vertices counter-clockwise. next[i] is the triangle across edge i, the edge
+  /// from v[i] to v[(i + 1) % 3], or -1 when that edge is part of the free-space boundary.
+  struct Triangle {
+    std::array<int, 3> v{};
+    std::array<int, 3> next{};
+  };
+
+  /// Triangulates `space` (which need not outlive the mesh).
+  explicit NavMesh(const FreeSpace& space);
+  ~NavMesh();
+  NavMesh(const NavMesh&) = delete;
+  NavMesh& operator=(const NavMesh&) = delete;
+
+  const std::vector<Vec2>& points() const { return points_; }
+  const std::vector<Triangle>& triangles() const { return triangles_; }
+  /// True when vertex v lies on the free-space boundary (a shortest path may bend there).
+  bool corner(int v) const { return corner_[static_cast<std::size_t>(v)] != 0; }
+  /// The triangles whose closed region contains p (up to the length tolerance), ascending; empty
+  /// when p is outside the free space. O(log T + k).
+  void locate(const Vec2& p, std::vector<int>& out) const;
+  /// Points closer than this coincide, units (FreeSpace::tolerance()).
+  double tolerance() const { return tolerance_; }
+
+ private:
+  struct Index;
+  std::vector<Vec2> points_;
+  std::vector<char> corner_;
+  std::vector<Triangle> triangles_;
+  std::unique_ptr<Index> index_;
+  double tolerance_ = 0.0;
+};
+
+}  // namespace planning_detail
+}  // namespace rbso
