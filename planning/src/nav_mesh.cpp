@@ -74,6 +74,7 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
   // spatially sorted batch and merges points that coincide (rings may touch).
   std::vector<Kernel::Point_2> ringPoints;
   std::vector<char> bends;
+  std::vector<std::array<Vec2, 2>> neighbours;
   std::vector<std::pair<std::size_t, std::size_t>> edges;
   for (const auto& ring : space.rings()) {
     const std::size_t n = ring.size();
@@ -86,16 +87,25 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
       const Vec2 in = ring[i] - ring[(i + n - 1) % n];
       const Vec2 out = ring[(i + 1) % n] - ring[i];
       bends.push_back(cross(in, out) <= 1e-9 * in.norm() * out.norm() ? 1 : 0);
+      neighbours.push_back({ring[(i + n - 1) % n], ring[(i + 1) % n]});
       if (ring[i] != ring[(i + 1) % n]) edges.emplace_back(first + i, first + (i + 1) % n);
     }
   }
   Cdt cdt;
   cdt.insert_constraints(ringPoints.begin(), ringPoints.end(), edges.begin(), edges.end());
-  // Bend flags by position (a merged point bends when any of its occurrences does).
-  std::map<std::pair<double, double>, bool> bendAt;
+  // Per position: bend flag (a merged point bends when any of its occurrences does), ring
+  // neighbours and the number of occurrences.
+  struct Occurrence {
+    bool bend = false;
+    int count = 0;
+    std::array<Vec2, 2> neighbours{};
+  };
+  std::map<std::pair<double, double>, Occurrence> at;
   for (std::size_t i = 0; i < ringPoints.size(); ++i) {
-    bool& flag = bendAt[{ringPoints[i].x(), ringPoints[i].y()}];
-    flag = flag || bends[i] != 0;
+    Occurrence& o = at[{ringPoints[i].x(), ringPoints[i].y()}];
+    o.bend = o.bend || bends[i] != 0;
+    ++o.count;
+    o.neighbours = neighbours[i];
   }
   for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
   std::deque<Cdt::Edge> border;
@@ -111,9 +121,13 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
     v->info() = static_cast<int>(points_.size());
     points_.emplace_back(v->point().x(), v->point().y());
-    const auto it = bendAt.find({v->point().x(), v->point().y()});
-    // A vertex CGAL created where two constraints cross lies on the boundary: keep it as a corner.
-    corner_.push_back(it == bendAt.end() || it->second ? 1 : 0);
+    const auto it = at.find({v->point().x(), v->point().y()});
+    // A vertex CGAL created where two constraints cross lies on the boundary: keep it as a corner
+    // that allows every turn.
+    const bool known = it != at.end();
+    corner_.push_back(!known || it->second.bend ? 1 : 0);
+    touching_.push_back(!known || it->second.count > 1 ? 1 : 0);
+    ringNeighbours_.push_back(known ? it->second.neighbours : std::array<Vec2, 2>{});
   }
   int count = 0;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
@@ -147,6 +161,22 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
 }
 
 NavMesh::~NavMesh() = default;
+
+bool NavMesh::tautTurn(int v, const Vec2& direction, bool left) const {
+  const auto i = static_cast<std::size_t>(v);
+  if (touching_[i]) return true;
+  const Vec2& p = points_[i];
+  // The obstacle's wedge at a corner spans less than 180 degrees between the two ring edges, so it
+  // reaches the inner side of the turn iff one of its edges does (up to a small tolerance).
+  for (const Vec2& q : ringNeighbours_[i]) {
+    const Vec2 e = q - p;
+    const double c = cross(direction, e);
+    // Within a sine of 1e-9 of the line counts as the inner side (compared squared).
+    if (left ? c > 0.0 : c < 0.0) return true;
+    if (c * c <= 1e-18 * direction.squaredNorm() * e.squaredNorm()) return true;
+  }
+  return false;
+}
 
 void NavMesh::locate(const Vec2& p, std::vector<int>& out) const {
   out.clear();

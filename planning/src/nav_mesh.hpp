@@ -34,8 +34,13 @@ class NavMesh {
 
   const std::vector<Vec2>& points() const { return points_; }
   const std::vector<Triangle>& triangles() const { return triangles_; }
-  /// True when vertex v lies on the free-space boundary (a shortest path may bend there).
+  /// True when a shortest path may bend at vertex v: the boundary turns away from the free space
+  /// there (free angle above 180 degrees, or nearly straight).
   bool corner(int v) const { return corner_[static_cast<std::size_t>(v)] != 0; }
+  /// False only when a path arriving at corner v along `direction` and turning left (`left`) or
+  /// right there cannot be taut: no boundary edge at v lies on the turn's inner side, so a shorter
+  /// path cuts the turn. (A vertex where rings touch allows every turn.)
+  bool tautTurn(int v, const Vec2& direction, bool left) const;
   /// The triangles whose closed region contains p (up to the length tolerance), ascending; empty
   /// when p is outside the free space. O(log T + k).
   void locate(const Vec2& p, std::vector<int>& out) const;
@@ -46,6 +51,8 @@ class NavMesh {
   struct Index;
   std::vector<Vec2> points_;
   std::vector<char> corner_;
+  std::vector<std::array<Vec2, 2>> ringNeighbours_;  // the previous and next ring vertex
+  std::vector<char> touching_;                       // the vertex occurs more than once in the rings
   std::vector<Triangle> triangles_;
   std::unique_ptr<Index> index_;
   double tolerance_ = 0.0;

@@ -20,8 +20,9 @@ double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(
 int orientation(const Vec2& a, const Vec2& b, const Vec2& c) {
   const Vec2 ab = b - a, ac = c - a;
   const double z = cross(ab, ac);
-  const double eps = kCollinear * ab.norm() * ac.norm();
-  return z > eps ? 1 : (z < -eps ? -1 : 0);
+  // |z| <= kCollinear |ab| |ac|, compared squared (no square roots on the hot path).
+  if (z * z <= kCollinear * kCollinear * ab.squaredNorm() * ac.squaredNorm()) return 0;
+  return z > 0.0 ? 1 : -1;
 }
 
 // The point of segment [a, b] on the line through r and p (clamped to the segment).
@@ -85,21 +86,50 @@ double MeshSearch::priority(const Node& node) const {
   return node.g + (std::isfinite(h) ? h : distanceToSegment(r, node.left, node.right));
 }
 
-void MeshSearch::push(const Node& node) {
-  if (node.face < 0) return;
-  if (node.root >= 0) {
-    const auto v = static_cast<std::size_t>(node.root);
-    if (rootStamp_[v] == run_ && rootG_[v] + mesh_.tolerance() < node.g) return;  // reached shorter
-    const bool better = rootStamp_[v] != run_ || node.g < rootG_[v];
-    if (better) {
-      rootStamp_[v] = run_;
-      rootG_[v] = node.g;
-      rootNode_[v] = static_cast<int>(nodes_.size());
-    }
+bool MeshSearch::admit(const Node& node, int index) {
+  if (node.root < 0) return true;
+  const auto v = static_cast<std::size_t>(node.root);
+  if (rootStamp_[v] == run_) {
+    if (rootG_[v] + mesh_.tolerance() < node.g) return false;  // reached shorter before
+    if (node.g >= rootG_[v]) return true;
   }
+  rootStamp_[v] = run_;
+  rootG_[v] = node.g;
+  rootNode_[v] = index;
+  return true;
+}
+
+void MeshSearch::push(const Node& node) {
+  if (node.face < 0 || !admit(node, static_cast<int>(nodes_.size()))) return;
   nodes_.push_back(node);
   open_.push_back({priority(node), order_++, static_cast<int>(nodes_.size() - 1), false, settledCount_});
   std::push_heap(open_.begin(), open_.end(), std::greater<>());
+}
+
+void MeshSearch::process(int index) {
+  for (;;) {
+    queueGoals(index);
+    expand(index);
+    // Keep only the successors that lead somewhere.
+    std::size_t live = 0;
+    for (const Node& s : successors_) {
+      if (s.face >= 0) successors_[live++] = s;
+    }
+    successors_.resize(live);
+    if (successors_.size() != 1) break;
+    Node next = successors_.front();
+    if (next.root == nodes_[static_cast<std::size_t>(index)].root) {
+      // Same root: the node moves on in place (its parent, hence its route, is unchanged).
+      next.parent = nodes_[static_cast<std::size_t>(index)].parent;
+      nodes_[static_cast<std::size_t>(index)] = next;
+      continue;
+    }
+    const int at = static_cast<int>(nodes_.size());
+    if (!admit(next, at)) return;
+    nodes_.push_back(next);
+    index = at;
+  }
+  for (const Node& s : successors_) push(s);
 }
 
 void MeshSearch::queueGoals(int index) {
@@ -111,18 +141,13 @@ void MeshSearch::queueGoals(int index) {
     const int goal = registrations_[static_cast<std::size_t>(k)].first;
     if (settled_[static_cast<std::size_t>(goal)]) continue;
     const Vec2& q = (*goals_)[static_cast<std::size_t>(goal)];
-    Final fin{goal, index, 0, 0.0};
-    if (r == n.left || r == n.right) {
-      fin.length = n.g + (q - r).norm();
-    } else if (orientation(r, n.left, q) > 0) {
-      fin.turn = 1;
-      fin.length = n.g + (n.left - r).norm() + (q - n.left).norm();
-    } else if (orientation(r, n.right, q) < 0) {
-      fin.turn = 2;
-      fin.length = n.g + (n.right - r).norm() + (q - n.right).norm();
-    } else {
-      fin.length = n.g + (q - r).norm();
+    Final fin{goal, index, r, 0.0};
+    if (r != n.left && r != n.right && orientation(r, n.left, q) > 0) {
+      fin.via = n.left;
+    } else if (r != n.left && r != n.right && orientation(r, n.right, q) < 0) {
+      fin.via = n.right;
     }
+    fin.length = n.g + (fin.via - r).norm() + (q - fin.via).norm();
     finals_.push_back(fin);
     open_.push_back({fin.length, order_++, static_cast<int>(finals_.size() - 1), true});
     std::push_heap(open_.begin(), open_.end(), std::greater<>());
@@ -130,6 +155,7 @@ void MeshSearch::queueGoals(int index) {
 }
 
 void MeshSearch::expand(int index) {
+  successors_.clear();
   const Node n = nodes_[static_cast<std::size_t>(index)];
   const auto& points = mesh_.points();
   const NavMesh::Triangle& t = mesh_.triangles()[static_cast<std::size_t>(n.face)];
@@ -153,13 +179,14 @@ void MeshSearch::expand(int index) {
 
   // Successors on edge t1-t2 (left end towards t2) and t2-t3 (left end towards t3).
   auto on12 = [&](const Vec2& left, const Vec2& right, int root, double g) {
-    push({index, root, left, right, v2, v1, next12, g});
+    successors_.push_back({index, root, left, right, v2, v1, next12, g});
   };
   auto on23 = [&](const Vec2& left, const Vec2& right, int root, double g) {
-    push({index, root, left, right, v3, v2, next23, g});
+    successors_.push_back({index, root, left, right, v3, v2, next23, g});
   };
-  const bool turnLeft = L == t3 && mesh_.corner(v3);
-  const bool turnRight = R == t1 && mesh_.corner(v1);
+  // Turns happen only round corners, and only taut ones (the obstacle on the inner side).
+  const bool turnLeft = L == t3 && mesh_.corner(v3) && mesh_.tautTurn(v3, t3 - r, true);
+  const bool turnRight = R == t1 && mesh_.corner(v1) && mesh_.tautTurn(v1, t1 - r, false);
   const double gLeft = n.g + (t3 - r).norm();
   const double gRight = n.g + (t1 - r).norm();
 
@@ -280,8 +307,7 @@ bool MeshSearch::run(const Vec2& start, const std::vector<Vec2>& goals, const St
     if (fin.node < 0) {
       out.path = {start};
     } else {
-      const Node& n = nodes_[static_cast<std::size_t>(fin.node)];
-      out.path = route(fin.node, fin.turn == 1 ? n.left : (fin.turn == 2 ? n.right : rootPoint(n.root)));
+      out.path = route(fin.node, fin.via);
     }
     if (out.path.back() != q) out.path.push_back(q);
     settled_[static_cast<std::size_t>(fin.goal)] = 1;
@@ -304,7 +330,7 @@ bool MeshSearch::run(const Vec2& start, const std::vector<Vec2>& goals, const St
       for (int k = faceGoals_[fi]; k >= 0; k = registrations_[static_cast<std::size_t>(k)].second) {
         const int goal = registrations_[static_cast<std::size_t>(k)].first;
         if (settled_[static_cast<std::size_t>(goal)]) continue;
-        settle({goal, -1, 0, (goals[static_cast<std::size_t>(goal)] - start).norm()});
+        settle({goal, -1, start, (goals[static_cast<std::size_t>(goal)] - start).norm()});
       }
     }
   }
@@ -346,8 +372,7 @@ bool MeshSearch::run(const Vec2& start, const std::vector<Vec2>& goals, const St
         continue;
       }
     }
-    queueGoals(e.index);
-    expand(e.index);
+    process(e.index);
   }
 
   // Not reached: lead to the reached corner nearest to the goal (ties: the shorter route).

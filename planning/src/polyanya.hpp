@@ -67,8 +67,8 @@ class MeshSearch {
   };
   struct Final {
     int goal = -1;
-    int node = -1;  // -1: seen directly from the start
-    int turn = 0;   // 0 straight from the node's root, 1 through the interval's left end, 2 its right end
+    int node = -1;       // the node whose roots lead here; -1: seen directly from the start
+    Vec2 via{0.0, 0.0};  // the last point before the goal: the node's root or an end of its interval
     double length = 0.0;
   };
   struct Entry {
@@ -82,8 +82,14 @@ class MeshSearch {
 
   const Vec2& rootPoint(int root) const;
   double priority(const Node& node) const;
+  // Root pruning: false when the node's root was reached with a shorter g; records the root's best.
+  bool admit(const Node& node, int index);
   void push(const Node& node);
+  // The successors of node `index` into successors_ (not yet admitted).
   void expand(int index);
+  // Expands node `index`, following single successors without the open list (Polyanya's
+  // "intermediate pruning"), and queues what branches.
+  void process(int index);
   void queueGoals(int index);
   std::vector<Vec2> route(int node, const Vec2& last) const;
 
@@ -103,6 +109,7 @@ class MeshSearch {
   std::vector<int> unsettledSlot_;  // position of each goal in unsettled_, -1 when absent
   std::uint32_t settledCount_ = 0;
   std::vector<Node> nodes_;
+  std::vector<Node> successors_;
   std::vector<Final> finals_;
   std::vector<Entry> open_;
   std::uint64_t order_ = 0;
