@@ -12,7 +12,8 @@
 #include <algorithm>
 #include <deque>
 #include <limits>
-#include <map>
+#include <functional>
+#include <unordered_map>
 #include <utility>
 
 namespace rbso {
@@ -100,7 +101,13 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
     int count = 0;
     std::array<Vec2, 2> neighbours{};
   };
-  std::map<std::pair<double, double>, Occurrence> at;
+  struct PairHash {
+    std::size_t operator()(const std::pair<double, double>& p) const {
+      return std::hash<double>()(p.first) * 1000003u ^ std::hash<double>()(p.second);
+    }
+  };
+  std::unordered_map<std::pair<double, double>, Occurrence, PairHash> at;
+  at.reserve(ringPoints.size());
   for (std::size_t i = 0; i < ringPoints.size(); ++i) {
     Occurrence& o = at[{ringPoints[i].x(), ringPoints[i].y()}];
     o.bend = o.bend || bends[i] != 0;
