@@ -11,6 +11,12 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Orientation tolerance: the sine of the angle below which three points count as collinear.
 constexpr double kCollinear = 1e-12;
+// Above this many unsettled goals the priority is g plus the distance to the interval (cheap, no
+// goal favoured) instead of the minimum of the heuristic over the goals (one evaluation per goal;
+// never smaller, so the switch as goals settle only raises priorities). Measured: 100 goals on
+// maps/swarm-100-map.yaml 12.7 ms per row with the minimum, 29 ms without; 1,000 goals on
+// maps/swarm-1000-map.yaml 5.1 s with it, 1.4 s without.
+constexpr std::size_t kHeuristicGoals = 128;
 // The stop condition is read every this many pops.
 constexpr int kStopCheckPeriod = 256;
 
@@ -79,6 +85,7 @@ const Vec2& MeshSearch::rootPoint(int root) const {
 
 double MeshSearch::priority(const Node& node) const {
   const Vec2& r = rootPoint(node.root);
+  if (unsettled_.size() > kHeuristicGoals) return node.g + distanceToSegment(r, node.left, node.right);
   double h = kInf;
   for (const int goal : unsettled_) {
     h = std::min(h, throughInterval(r, (*goals_)[static_cast<std::size_t>(goal)], node.left, node.right));

@@ -14,8 +14,9 @@
 // One search answers a whole row: every goal is registered in the triangles containing it, and a
 // node entering such a triangle queues the goal with its exact length through the node. The
 // priority is g plus Polyanya's heuristic (the distance from the root through the interval to the
-// goal) minimised over the goals not yet settled; when a goal settles, the priorities only rise, so
-// a popped node whose priority is stale is re-evaluated and pushed back if it rose. The search stops
+// goal) minimised over the goals not yet settled (over 128 of them: g plus the distance to the
+// interval, which costs one evaluation instead of one per goal); when a goal settles, the priorities only
+// rise, so a popped node whose priority is stale is re-evaluated and pushed back if it rose. The search stops
 // when every goal is settled. (A pure Dijkstra flood, g plus the distance to the interval, expands
 // far more: nodes of different roots that cover the same region are not pruned, and a polygonised
 // corner has many roots; measured 100 times more nodes on the paper map at 128 segments.)

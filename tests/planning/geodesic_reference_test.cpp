@@ -123,6 +123,26 @@ TEST(GeodesicRows, RowsOnThreadsEqualSingleQueries) {
   for (std::size_t i = 0; i < pairs.size(); ++i) EXPECT_EQ(batch[i].path, matrix[i][i].path);
 }
 
+// A row of more goals than the heuristic minimises over (128) is searched with the cheaper
+// priority until goals settle: the lengths still equal the single queries'.
+TEST(GeodesicRows, LongRowsEqualSingleQueries) {
+  const World world = loadMap(std::string(RBSO_SOURCE_DIR) + "/maps/maze.yaml");
+  const CollisionWorld collision(world);
+  auto rows = geodesic(collision, 1);
+  auto single = geodesic(collision, 1);
+  Rng rng(11);
+  const std::vector<Vec2> starts = sampleFreePoints(world, 2, 5.0, 0.0, rng);
+  const std::vector<Vec2> goals = sampleFreePoints(world, 300, 5.0, 0.0, rng);
+  for (const Vec2& s : starts) {
+    const std::vector<PlanResult> row = rows->planMany({s, s, 5.0}, goals, StopCondition{});
+    for (std::size_t j = 0; j < goals.size(); ++j) {
+      const PlanResult one = single->plan({s, goals[j], 5.0}, StopCondition{});
+      ASSERT_EQ(row[j].status, one.status) << j;
+      EXPECT_NEAR(row[j].length, one.length, 1e-9 * one.length) << j;
+    }
+  }
+}
+
 // A point robot: the shortest path round a rectangle runs along its top corners, as computed by hand
 // (the free space keeps its margin of 1e-6 of the map scale, so it is at most a few margins longer).
 TEST(GeodesicRadiusZero, GoesRoundARectangleThroughItsCorners) {
