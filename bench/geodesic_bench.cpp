@@ -9,8 +9,9 @@
 //   process, for the ratio.
 // - BM_GeodesicLaterQueries/<map>: 200 queries between free points (fixed seed) on a built mesh;
 //   counters median_ms and p90_ms per query.
-// - BM_GeodesicMatrix1000: the 1,000 x 1,000 cost matrix on maps/swarm-1000-map.yaml (robots and goals
-//   drawn with a fixed seed), planRows on 2 threads.
+// - BM_GeodesicMatrix1000: rows of the 1,000 x 1,000 cost matrix on maps/swarm-1000-map.yaml (robots
+//   and goals drawn with a fixed seed): 20 rows with planRows on 2 threads, and the whole matrix
+//   extrapolated from them (matrix_s; the full matrix takes minutes, too long for a benchmark run).
 #include "paper_world.hpp"
 #include "rbso/collision/collision_world.hpp"
 #include "rbso/core/map_generator.hpp"
@@ -193,17 +194,22 @@ void BM_GeodesicMatrix1000(benchmark::State& state) {
   const auto build0 = std::chrono::steady_clock::now();
   planner.meshStats(kRadius);
   const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - build0).count();
-  const std::vector<Vec2> robots = freePoints(world, 1000, kRadius, 3);
+  std::vector<Vec2> robots = freePoints(world, 1000, kRadius, 3);
   const std::vector<Vec2> goals = freePoints(world, 1000, kRadius, 4);
+  robots.resize(20);
   int solved = 0;
+  double seconds = 0.0;
   for (auto _ : state) {
     solved = 0;
+    const auto t0 = std::chrono::steady_clock::now();
     for (const auto& row : planner.planRows(robots, goals, kRadius, rbso::StopCondition{})) {
       for (const rbso::PlanResult& result : row) solved += result.solved() ? 1 : 0;
     }
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   state.counters["solved"] = solved;
   state.counters["structure_s"] = build;
+  state.counters["matrix_s"] = seconds * 1000.0 / 20.0;
 }
 BENCHMARK(BM_GeodesicMatrix1000)->Unit(benchmark::kMillisecond)->Iterations(1);
 

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <string>
 #include <utility>
@@ -39,13 +40,17 @@ struct GeodesicPlanner::Structure {
   std::unique_ptr<FreeSpace> space;
   std::unique_ptr<planning_detail::NavMesh> mesh;
   NavMeshStats stats;
+  // Points this far outside the mesh (the blocked band) join it directly; the exact swept-disc test
+  // judges the segments through the band.
+  double bandReach = 0.0;
+  planning_detail::MeshSearch::BandTest bandTest;
   // Search workspaces, one per worker that needs one (taken and given back under the mutex).
   std::mutex mutex;
   std::vector<std::unique_ptr<planning_detail::MeshSearch>> idle;
 
   std::unique_ptr<planning_detail::MeshSearch> take() {
     std::lock_guard<std::mutex> lock(mutex);
-    if (idle.empty()) return std::make_unique<planning_detail::MeshSearch>(*mesh);
+    if (idle.empty()) return std::make_unique<planning_detail::MeshSearch>(*mesh, bandReach, bandTest);
     auto search = std::move(idle.back());
     idle.pop_back();
     return search;
@@ -109,6 +114,10 @@ GeodesicPlanner::Structure& GeodesicPlanner::structure(double robotRadius) {
   built->radius = robotRadius;
   built->space = std::make_unique<FreeSpace>(checker_->world(), robotRadius, params_.circleSegments);
   built->mesh = std::make_unique<planning_detail::NavMesh>(*built->space);
+  built->bandReach = 2.0 * built->space->maxBandWidth() + built->space->tolerance();
+  built->bandTest = [checker = checker_, robotRadius](const Vec2& a, const Vec2& b) {
+    return checker->sweptDiscFree(a, b, robotRadius);
+  };
   built->stats.vertices = static_cast<int>(built->mesh->points().size());
   for (int v = 0; v < built->stats.vertices; ++v) built->stats.corners += built->mesh->corner(v) ? 1 : 0;
   built->stats.triangles = static_cast<int>(built->mesh->triangles().size());
@@ -148,65 +157,95 @@ std::vector<PlanResult> GeodesicPlanner::row(Structure& s, const Vec2& start, co
     return finish();
   }
 
-  Vec2 from = start;
-  const bool startJoined = s.entry(*checker_, start, from);
-  // The goals the mesh search answers, at their entry points.
+  // The goals the search answers (valid, not the start itself).
+  std::vector<std::size_t> asked;
   std::vector<Vec2> ends;
-  std::vector<int> endOf(goals.size(), -1);
   for (std::size_t k = 0; k < goals.size(); ++k) {
     const Vec2& goal = goals[k];
     if (!finite(goal) || !checker_->discFree(goal, r)) {
       results[k].status = PlanStatus::InvalidGoal;
-      continue;
-    }
-    Vec2 at = goal;
-    if (startJoined && goal != start && s.entry(*checker_, goal, at)) {
-      endOf[k] = static_cast<int>(ends.size());
-      ends.push_back(at);
+    } else if (goal != start) {
+      asked.push_back(k);
+      ends.push_back(goal);
     }
   }
+  // 1. The search itself: a start or goal in the blocked band joins the mesh straight through the
+  //    boundary edges near it (the last segments are checked inside, the first ones here).
   std::vector<planning_detail::MeshRoute> routes;
   bool completed = true;
-  if (startJoined && !ends.empty()) {
+  if (!ends.empty()) {
     auto search = s.take();
-    completed = search->run(from, ends, stop, routes);
+    completed = search->run(start, ends, stop, routes);
     s.give(std::move(search));
+  }
+  const bool startInBand = s.space->blocked(start);
+  std::vector<std::size_t> again;  // indices into `asked` for the second stage
+  for (std::size_t i = 0; i < asked.size(); ++i) {
+    planning_detail::MeshRoute& route = routes[i];
+    if (route.reached && startInBand && route.path.size() >= 2 &&
+        !checker_->sweptDiscFree(route.path[0], route.path[1], r)) {
+      route = planning_detail::MeshRoute{false, std::numeric_limits<double>::infinity(), {start}};
+    }
+    if (!route.reached && completed && (startInBand || s.space->blocked(ends[i]))) again.push_back(i);
+  }
+  // 2. Band points the first stage could not join: through their nearest free boundary point.
+  Vec2 from = start;
+  if (!again.empty() && s.entry(*checker_, start, from)) {
+    std::vector<Vec2> exits;
+    std::vector<std::size_t> which;
+    for (const std::size_t i : again) {
+      Vec2 at = ends[i];
+      if (s.entry(*checker_, ends[i], at)) {
+        exits.push_back(at);
+        which.push_back(i);
+      }
+    }
+    std::vector<planning_detail::MeshRoute> bridged;
+    if (!exits.empty()) {
+      auto search = s.take();
+      completed = search->run(from, exits, stop, bridged) && completed;
+      s.give(std::move(search));
+    }
+    for (std::size_t j = 0; j < which.size(); ++j) {
+      if (!bridged[j].reached) continue;
+      planning_detail::MeshRoute& route = routes[which[j]];
+      route.reached = true;
+      route.path = {start};
+      for (const Vec2& p : bridged[j].path) {
+        if (p != route.path.back()) route.path.push_back(p);
+      }
+      if (route.path.back() != ends[which[j]]) route.path.push_back(ends[which[j]]);
+    }
   }
 
   const double slack = kDirectSlackBands * s.space->maxBandWidth() + s.space->tolerance();
-  for (std::size_t k = 0; k < goals.size(); ++k) {
-    PlanResult& result = results[k];
-    if (result.status == PlanStatus::InvalidGoal) continue;
-    const Vec2& goal = goals[k];
-    if (goal == start) {
-      result.status = PlanStatus::ExactSolution;
-      continue;
-    }
-    const planning_detail::MeshRoute* route =
-        endOf[k] >= 0 ? &routes[static_cast<std::size_t>(endOf[k])] : nullptr;
-    // start -> (entry) -> mesh path -> (exit) -> goal
-    std::vector<Vec2> path{start};
-    if (route) {
-      for (const Vec2& p : route->path) {
-        if (p != path.back()) path.push_back(p);
-      }
-    }
-    const bool reached = route && route->reached;
-    if (reached && path.back() != goal) path.push_back(goal);
+  for (PlanResult& result : results) {
+    if (result.status != PlanStatus::InvalidGoal)
+      result.status = PlanStatus::ExactSolution;  // the start itself
+  }
+  for (std::size_t i = 0; i < asked.size(); ++i) {
+    PlanResult& result = results[asked[i]];
+    const Vec2& goal = ends[i];
+    planning_detail::MeshRoute& route = routes[i];
     const double direct = (goal - start).norm();
-    const double length = reached ? pathLength(path) : 0.0;
-    if ((!reached || length > direct * (1.0 + 1e-12)) && (!reached || length <= direct + slack) &&
-        checker_->sweptDiscFree(start, goal, r)) {
+    const double length = route.reached ? pathLength(route.path) : 0.0;
+    // The direct segment, judged by the exact test alone, when it may be shorter: always for a band
+    // point (two points in the band along one wall see each other only through it), otherwise when
+    // the mesh path is not straight but within the slack of it.
+    const bool band = startInBand || s.space->blocked(goal);
+    const bool tryDirect =
+        !route.reached || (length > direct * (1.0 + 1e-12) && (band || length <= direct + slack));
+    if (tryDirect && checker_->sweptDiscFree(start, goal, r)) {
       result.status = PlanStatus::ExactSolution;
       result.path = {start, goal};
-    } else if (reached) {
+    } else if (route.reached) {
       result.status = PlanStatus::ExactSolution;
-      result.path = std::move(path);
+      result.path = std::move(route.path);
     } else if (!completed) {
       result.status = PlanStatus::Timeout;
     } else {
       result.status = PlanStatus::ApproximateSolution;
-      result.path = std::move(path);
+      result.path = std::move(route.path);
     }
   }
   return finish();

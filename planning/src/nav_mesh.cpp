@@ -185,6 +185,25 @@ bool NavMesh::tautTurn(int v, const Vec2& direction, bool left) const {
   return false;
 }
 
+void NavMesh::entries(const Vec2& p, double reach, std::vector<std::pair<int, int>>& out) const {
+  out.clear();
+  const Index::Box box({p.x() - reach, p.y() - reach}, {p.x() + reach, p.y() + reach});
+  for (auto it = index_->tree.qbegin(bgi::intersects(box)); it != index_->tree.qend(); ++it) {
+    const Triangle& t = triangles_[static_cast<std::size_t>(it->second)];
+    for (int i = 0; i < 3; ++i) {
+      if (t.next[static_cast<std::size_t>(i)] >= 0) continue;
+      const Vec2& a = points_[static_cast<std::size_t>(t.v[static_cast<std::size_t>(i)])];
+      const Vec2& b = points_[static_cast<std::size_t>(t.v[static_cast<std::size_t>((i + 1) % 3)])];
+      const Vec2 ab = b - a;
+      const double len2 = ab.squaredNorm();
+      if (len2 == 0.0 || cross(ab, p - a) >= 0.0) continue;  // not beyond the edge
+      const double u = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
+      if ((a + u * ab - p).norm() <= reach) out.emplace_back(it->second, i);
+    }
+  }
+  std::sort(out.begin(), out.end());
+}
+
 void NavMesh::locate(const Vec2& p, std::vector<int>& out) const {
   out.clear();
   const Index::Box box({p.x(), p.y()}, {p.x(), p.y()});

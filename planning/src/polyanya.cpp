@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <utility>
 
 namespace rbso {
 namespace planning_detail {
@@ -71,8 +72,10 @@ double throughInterval(const Vec2& r, Vec2 q, const Vec2& left, const Vec2& righ
 
 }  // namespace
 
-MeshSearch::MeshSearch(const NavMesh& mesh)
+MeshSearch::MeshSearch(const NavMesh& mesh, double bandReach, BandTest bandTest)
     : mesh_(mesh),
+      bandReach_(bandReach),
+      bandTest_(std::move(bandTest)),
       rootStamp_(mesh.points().size(), 0),
       rootG_(mesh.points().size(), kInf),
       rootNode_(mesh.points().size(), -1),
@@ -139,13 +142,34 @@ void MeshSearch::process(int index) {
   for (const Node& s : successors_) push(s);
 }
 
+bool MeshSearch::leavesThrough(int face, int edge, const Vec2& from, const Vec2& q) const {
+  const NavMesh::Triangle& t = mesh_.triangles()[static_cast<std::size_t>(face)];
+  const Vec2& a = mesh_.points()[static_cast<std::size_t>(t.v[static_cast<std::size_t>(edge)])];
+  const Vec2& b = mesh_.points()[static_cast<std::size_t>(t.v[static_cast<std::size_t>((edge + 1) % 3)])];
+  // The segment from -> q (from in the closed triangle, q beyond the edge) must cross the edge
+  // itself, not the line beyond its ends; the band test then judges the part outside the mesh.
+  if (orientation(from, q, a) * orientation(from, q, b) > 0) return false;
+  return !bandTest_ || bandTest_(from, q);
+}
+
+void MeshSearch::registerGoal(int goal, int face, int edge) {
+  const auto fi = static_cast<std::size_t>(face);
+  if (faceStamp_[fi] != run_) {
+    faceStamp_[fi] = run_;
+    faceGoals_[fi] = -1;
+  }
+  registrations_.push_back({goal, faceGoals_[fi], edge});
+  faceGoals_[fi] = static_cast<int>(registrations_.size() - 1);
+}
+
 void MeshSearch::queueGoals(int index) {
   const Node& n = nodes_[static_cast<std::size_t>(index)];
   const auto f = static_cast<std::size_t>(n.face);
   if (faceStamp_[f] != run_) return;
   const Vec2& r = rootPoint(n.root);
-  for (int k = faceGoals_[f]; k >= 0; k = registrations_[static_cast<std::size_t>(k)].second) {
-    const int goal = registrations_[static_cast<std::size_t>(k)].first;
+  for (int k = faceGoals_[f]; k >= 0; k = registrations_[static_cast<std::size_t>(k)].next) {
+    const Registration& reg = registrations_[static_cast<std::size_t>(k)];
+    const int goal = reg.goal;
     if (settled_[static_cast<std::size_t>(goal)]) continue;
     const Vec2& q = (*goals_)[static_cast<std::size_t>(goal)];
     Final fin{goal, index, r, 0.0};
@@ -154,6 +178,7 @@ void MeshSearch::queueGoals(int index) {
     } else if (r != n.left && r != n.right && orientation(r, n.right, q) < 0) {
       fin.via = n.right;
     }
+    if (reg.edge >= 0 && !leavesThrough(n.face, reg.edge, fin.via, q)) continue;
     fin.length = n.g + (fin.via - r).norm() + (q - fin.via).norm();
     finals_.push_back(fin);
     open_.push_back({fin.length, order_++, static_cast<int>(finals_.size() - 1), true});
@@ -287,23 +312,24 @@ bool MeshSearch::run(const Vec2& start, const std::vector<Vec2>& goals, const St
 
   mesh_.locate(start, located_);
   const std::vector<int> startFaces = located_;
-  if (startFaces.empty()) return true;
-  std::size_t open = 0;  // goals in the mesh, not yet settled
+  std::vector<std::pair<int, int>> startEntries;
+  if (startFaces.empty() && bandReach_ > 0.0) mesh_.entries(start, bandReach_, startEntries);
+  if (startFaces.empty() && startEntries.empty()) return true;
+  std::size_t open = 0;  // goals in reach of the mesh, not yet settled
   for (std::size_t k = 0; k < goals.size(); ++k) {
+    const int goal = static_cast<int>(k);
     mesh_.locate(goals[k], located_);
-    if (!located_.empty()) {
+    for (const int f : located_) registerGoal(goal, f, -1);
+    bool inReach = !located_.empty();
+    if (!inReach && bandReach_ > 0.0) {
+      mesh_.entries(goals[k], bandReach_, entries_);
+      for (const auto& [f, edge] : entries_) registerGoal(goal, f, edge);
+      inReach = !entries_.empty();
+    }
+    if (inReach) {
       ++open;
       unsettledSlot_[k] = static_cast<int>(unsettled_.size());
-      unsettled_.push_back(static_cast<int>(k));
-    }
-    for (const int f : located_) {
-      const auto fi = static_cast<std::size_t>(f);
-      if (faceStamp_[fi] != run_) {
-        faceStamp_[fi] = run_;
-        faceGoals_[fi] = -1;
-      }
-      registrations_.emplace_back(static_cast<int>(k), faceGoals_[fi]);
-      faceGoals_[fi] = static_cast<int>(registrations_.size() - 1);
+      unsettled_.push_back(goal);
     }
   }
   auto settle = [&](const Final& fin) {
@@ -334,12 +360,22 @@ bool MeshSearch::run(const Vec2& start, const std::vector<Vec2>& goals, const St
   for (const int f : startFaces) {
     const auto fi = static_cast<std::size_t>(f);
     if (faceStamp_[fi] == run_) {
-      for (int k = faceGoals_[fi]; k >= 0; k = registrations_[static_cast<std::size_t>(k)].second) {
-        const int goal = registrations_[static_cast<std::size_t>(k)].first;
-        if (settled_[static_cast<std::size_t>(goal)]) continue;
-        settle({goal, -1, start, (goals[static_cast<std::size_t>(goal)] - start).norm()});
+      for (int k = faceGoals_[fi]; k >= 0; k = registrations_[static_cast<std::size_t>(k)].next) {
+        const Registration& reg = registrations_[static_cast<std::size_t>(k)];
+        if (settled_[static_cast<std::size_t>(reg.goal)]) continue;
+        const Vec2& q = goals[static_cast<std::size_t>(reg.goal)];
+        if (reg.edge >= 0 && !leavesThrough(f, reg.edge, start, q)) continue;
+        settle({reg.goal, -1, start, (q - start).norm()});
       }
     }
+  }
+  // A start in the band enters through the boundary edges near it: each a node whose root (the
+  // start) lies beyond the edge, expanding into the edge's triangle.
+  for (const auto& [f, i] : startEntries) {
+    const NavMesh::Triangle& t = mesh_.triangles()[static_cast<std::size_t>(f)];
+    const int a = t.v[static_cast<std::size_t>(i)], b = t.v[static_cast<std::size_t>((i + 1) % 3)];
+    push({-1, -1, mesh_.points()[static_cast<std::size_t>(a)], mesh_.points()[static_cast<std::size_t>(b)], a,
+          b, f, 0.0});
   }
   for (const int f : startFaces) {
     const NavMesh::Triangle& t = mesh_.triangles()[static_cast<std::size_t>(f)];

@@ -26,6 +26,7 @@
 #include "rbso/core/planner.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -45,10 +46,20 @@ struct MeshRoute {
 /// per thread; the mesh is shared.
 class MeshSearch {
  public:
-  explicit MeshSearch(const NavMesh& mesh);
+  /// Whether the straight segment between two points, one of them outside the mesh, is free: the
+  /// judge of the band outside the mesh (the planner's exact swept-disc test).
+  using BandTest = std::function<bool(const Vec2&, const Vec2&)>;
 
-  /// Shortest paths from `start` to every goal. A start or goal outside the mesh is not reached.
-  /// Returns false when `stop` expired during the search (unsettled goals are not reached).
+  /// @param bandReach how far outside the mesh a start or goal may lie (the band's width): such a
+  ///        point joins the search through the boundary edges within that distance (`entries`).
+  explicit MeshSearch(const NavMesh& mesh, double bandReach = 0.0, BandTest bandTest = nullptr);
+
+  /// Shortest paths from `start` to every goal. A start or goal outside the mesh and farther than
+  /// bandReach from it is not reached. A path from a start outside the mesh enters it straight
+  /// through a boundary edge; its first segment is NOT checked here (the caller checks it with its
+  /// band test). A path to a goal outside the mesh leaves it straight through a boundary edge, on a
+  /// last segment the band test accepted. Returns false when `stop` expired during the search
+  /// (unsettled goals are not reached).
   bool run(const Vec2& start, const std::vector<Vec2>& goals, const StopCondition& stop,
            std::vector<MeshRoute>& routes);
 
@@ -94,7 +105,15 @@ class MeshSearch {
   void queueGoals(int index);
   std::vector<Vec2> route(int node, const Vec2& last) const;
 
+  void registerGoal(int goal, int face, int edge);
+  // True when the segment from `from` (in triangle `face`) to q (beyond its boundary edge `edge`)
+  // leaves through that edge and the band test accepts it.
+  bool leavesThrough(int face, int edge, const Vec2& from, const Vec2& q) const;
+
   const NavMesh& mesh_;
+  double bandReach_ = 0.0;
+  BandTest bandTest_;
+  std::vector<std::pair<int, int>> entries_;
   // Per-run state; arrays indexed by vertex or triangle are stamped with run_ instead of cleared.
   Vec2 start_{0.0, 0.0};
   const std::vector<Vec2>* goals_ = nullptr;
@@ -103,8 +122,13 @@ class MeshSearch {
   std::vector<double> rootG_;
   std::vector<int> rootNode_;
   std::vector<std::uint32_t> faceStamp_;
-  std::vector<int> faceGoals_;                      // first registration of a triangle's goals
-  std::vector<std::pair<int, int>> registrations_;  // (goal, next registration)
+  std::vector<int> faceGoals_;  // first registration of a triangle's goals
+  struct Registration {
+    int goal = -1;
+    int next = -1;  // the triangle's next registration
+    int edge = -1;  // -1: the goal lies in the triangle; else beyond this boundary edge of it
+  };
+  std::vector<Registration> registrations_;
   std::vector<char> settled_;
   std::vector<int> unsettled_;      // goals in the mesh not yet settled
   std::vector<int> unsettledSlot_;  // position of each goal in unsettled_, -1 when absent

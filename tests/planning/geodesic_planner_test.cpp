@@ -1,6 +1,7 @@
 #include "rbso/planning/geodesic_planner.hpp"
 
 #include "exact_checker.hpp"
+#include "visibility_graph_planner.hpp"
 #include "rbso/collision/collision_world.hpp"
 #include "rbso/core/error.hpp"
 #include "rbso/core/map_generator.hpp"
@@ -541,8 +542,11 @@ TEST(GeodesicPlanner, ExpiredStopConditionTimesOut) {
   EXPECT_TRUE(planner->plan({{20.0, 100.0}, {180.0, 100.0}, kRadius}, StopCondition{}).solved());
 }
 
-// A start or goal inside the thin band FreeSpace blocks round a corner (free for the disc) is linked
-// by the disc test alone and reaches everything.
+// A start or goal inside the thin band FreeSpace blocks round a corner (free for the disc) joins the
+// mesh through the disc test and reaches everything, within the documented 2 w (w the band width) of
+// the visibility graph, which linked such a point to every vertex the disc sees (seen both shorter
+// and longer: the mesh also lets the point see past vertices through the band). Every path is
+// checked by the exact independent test.
 TEST(GeodesicPlanner, ReachesAndLeavesPointsInTheCornerBand) {
   World w = emptyWorld();
   const Rect box{{70.0, 80.0}, {130.0, 120.0}};
@@ -557,6 +561,8 @@ TEST(GeodesicPlanner, ReachesAndLeavesPointsInTheCornerBand) {
         box.max + (kRadius + 0.5 * planner->cornerExcess(kRadius)) * Vec2(std::cos(a), std::sin(a));
     ASSERT_TRUE(space.blocked(band));
     ASSERT_TRUE(checker.discFree(band, kRadius));
+    reference::VisibilityGraphPlanner graph(checker, n);
+    const double bound = 2.0 * space.maxBandWidth() + 1e-9;
     for (const Vec2& other : {Vec2(20.0, 100.0), Vec2(100.0, 190.0), Vec2(180.0, 20.0)}) {
       const PlanResult to = planner->plan({other, band, kRadius}, StopCondition{});
       expectWellFormed(w, to, other, band);
@@ -564,7 +570,10 @@ TEST(GeodesicPlanner, ReachesAndLeavesPointsInTheCornerBand) {
       const PlanResult from = planner->plan({band, other, kRadius}, StopCondition{});
       expectWellFormed(w, from, band, other);
       EXPECT_EQ(from.status, PlanStatus::ExactSolution) << "n " << n;
-      EXPECT_NEAR(to.length, from.length, 1e-6);
+      const double old = graph.plan({other, band, kRadius}, StopCondition{}).length;
+      for (const double length : {to.length, from.length}) {
+        EXPECT_NEAR(length, old, bound) << "n " << n;
+      }
       EXPECT_GE(to.length, (other - band).norm() - 1e-9);
     }
   }

@@ -26,12 +26,16 @@
 ///
 /// Band points: a start or goal can be free for the disc (discFree) but inside the thin band that
 /// FreeSpace blocks round corners and along straight sides (at most FreeSpace::maxBandWidth() w
-/// wide). Such a point is joined to its nearest free-space boundary point q by a segment that
-/// sweptDiscFree confirms, and the search runs from q: its paths are at most 2 w longer than the
-/// optimum through the band (the visibility graph linked band points to every vertex instead, O(V)
-/// swept-disc queries each). The direct start-goal segment is tested exactly with sweptDiscFree
-/// whenever the mesh path is not longer than it by more than 8 w (more cannot be saved by a segment
-/// through the band), so a direct segment that grazes corners inside the band is found as before.
+/// wide; a BSO goal clamped to the map's edge lies in it). Such a point joins the search straight
+/// through the boundary edges within 2 w of it: a start as the root of cones through those edges, a
+/// goal as reached across them; every segment through the band is confirmed by
+/// CollisionChecker::sweptDiscFree. When that fails, the point is joined through its nearest free
+/// boundary point instead (at most 2 w longer). Against the visibility graph this planner replaced
+/// (which linked a band point to every vertex the disc sees, O(V) swept-disc queries each), band
+/// paths agree within 2 w (tests/planning/geodesic_planner_test.cpp), along straight walls within
+/// about 1e-5 units on the paper map. The direct start-goal segment is tested exactly with
+/// sweptDiscFree whenever a band point is involved or the mesh path is not straight but at most 8 w
+/// longer than it.
 ///
 /// Outcomes: ExactSolution with a path from the start to exactly the goal (a single point when they
 /// coincide); InvalidStart / InvalidGoal (not finite, or discFree fails; path {start});
@@ -41,9 +45,12 @@
 /// before or during the search (the mesh build itself runs to its end, so results stay
 /// deterministic). Trapped is never returned (this is not reactive).
 ///
-/// Complexity, V FreeSpace boundary vertices: the mesh has ~2 V triangles, built in O(V log V) time
-/// and O(V) memory after the FreeSpace (itself O(V log V)); queries touch the triangles between
-/// start and goals. Measured figures: README, "Geodesic planner".
+/// Complexity, V FreeSpace boundary vertices: the mesh has ~V triangles (plus 2 per hole), built in
+/// O(V log V) time and O(V) memory after the FreeSpace (itself O(V log V)); no vertex pairs are
+/// stored. A query expands the mesh between start and goals; its cost grows about with the square
+/// of circle_segments n, because every vertex of a polygonised corner is a corner of its own whose
+/// thin "wedge" of space behind it is searched separately (paper map, mean expansions per query:
+/// 62 at n = 16, 2,616 at n = 128). Measured figures: README, "Geodesic planner".
 
 #include "rbso/core/params.hpp"
 #include "rbso/core/planner.hpp"
