@@ -65,7 +65,8 @@ int plan(const PlanArgs& args) {
   const World& world = scenario.world;
   const CollisionWorld collision(world);
   const SourceLocation cli{"command line", 0};
-  if (!(args.radius > 0.0) || !std::isfinite(args.radius)) throw ConfigError(cli, "--radius", "must be > 0");
+  if (!(args.radius >= 0.0) || !std::isfinite(args.radius))
+    throw ConfigError(cli, "--radius", "must be >= 0");
   if (!(args.timeLimit > 0.0) || !std::isfinite(args.timeLimit))
     throw ConfigError(cli, "--time-limit", "must be > 0");
   const Vec2 start(args.start[0], args.start[1]), goal(args.goal[0], args.goal[1]);
@@ -86,7 +87,15 @@ int plan(const PlanArgs& args) {
   }
   std::unique_ptr<Planner> planner = makePlanner(args.planner, collision, entries, args.timeLimit, args.seed);
   const auto begin = std::chrono::steady_clock::now();
-  const PlanResult result = planner->plan({start, goal, args.radius}, StopCondition::after(args.timeLimit));
+  PlanResult result;
+  try {
+    result = planner->plan({start, goal, args.radius}, StopCondition::after(args.timeLimit));
+  } catch (const GeometryError& e) {
+    // Only some planners plan for a point robot (geodesic does): a radius the planner refuses is
+    // bad input, located at the option.
+    if (args.radius > 0.0) throw;
+    throw ConfigError(cli, "--radius", std::string("0 is not accepted by this planner (") + e.what() + ")");
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   if (args.json) {
     nlohmann::json j;

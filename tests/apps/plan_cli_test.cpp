@@ -71,6 +71,26 @@ TEST(PlanCli, StartInCollisionOrOutsideIsBadInput) {
   EXPECT_EQ(rbsoCli("plan --map '" + kMap + "' --start 20,20 --goal 980,980 --param nosuch=1").code, 2);
 }
 
+// A point robot (--radius 0): geodesic plans for it, touching obstacles' corners; a planner that
+// needs a disc says so at the option, exit 2.
+TEST(PlanCli, RadiusZeroIsAPointRobotForGeodesicAndBadInputElsewhere) {
+  const Outcome o =
+      rbsoCli("plan --map '" + kMap + "' --start 20,20 --goal 980,980 --radius 0 --planner geodesic --json");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const json j = json::parse(o.out);
+  ASSERT_TRUE(j["solved"].get<bool>());
+  const double disc = json::parse(
+      rbsoCli("plan --map '" + kMap + "' --start 20,20 --goal 980,980 --radius 5 --planner geodesic --json")
+          .out)["length"];
+  EXPECT_LT(j["length"].get<double>(), disc);  // the point cuts closer round the corners
+  EXPECT_GE(j["length"].get<double>(), std::hypot(960.0, 960.0) - 1e-9);
+  const Outcome bug =
+      rbsoCli("plan --map '" + kMap + "' --start 20,20 --goal 980,980 --radius 0 --planner bug");
+  EXPECT_EQ(bug.code, 2);
+  EXPECT_NE(bug.err.find(":0: --radius: "), std::string::npos) << bug.err;
+  EXPECT_EQ(rbsoCli("plan --map '" + kMap + "' --start 20,20 --goal 980,980 --radius -1").code, 2);
+}
+
 TEST(PlanCli, EveryPlannerReportsAnEnclosedGoalUnsolvedAndExitsZero) {
   // A closed room (walls 10 thick) around the goal.
   const fs::path map = scratch() / "room.yaml";
