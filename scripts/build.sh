@@ -3,4 +3,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$(nproc 2>/dev/null || echo 2)"
+cmake --build build -j"$(nproc 2>/dev/null || echo 2)" "$@"

@@ -5,5 +5,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-bash scripts/build.sh
+# Only the command-line tool: the tests and benchmarks are built by scripts/test.sh.
+bash scripts/build.sh --target rbso
 ./build/apps/rbso run maps/paper.yaml --out out/paper --render "$@"
