@@ -34,9 +34,10 @@ std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 const fs::path kRealMaps = fs::path(RBSO_REAL_MAPS_DIR);
 const fs::path kBad = fs::path(RBSO_SOURCE_DIR) / "tests/data/bad-maps";
 
-#define REQUIRE_REAL_MAPS()                                                                            \
-  do {                                                                                                 \
-    if (!fs::is_directory(kRealMaps)) GTEST_SKIP() << "real maps not found at " << kRealMaps.string(); \
+#define REQUIRE_REAL_MAPS()                                                             \
+  do {                                                                                  \
+    if (!fs::is_directory(kRealMaps))                                                   \
+      FAIL() << "real maps (shipped in maps/real) not found at " << kRealMaps.string(); \
   } while (0)
 
 std::vector<bool> blockedOf(const rbso::GridMap& g) {

@@ -203,7 +203,8 @@ class PointOptimum {
 };
 
 TEST(RealMapScenarios, GeodesicPathsStayInFreeCellsAndMatchTheOctileOptimum) {
-  if (!fs::is_directory(kMovingAi)) GTEST_SKIP() << "real maps not found at " << kMovingAi.string();
+  if (!fs::is_directory(kMovingAi))
+    FAIL() << "real maps (shipped in maps/real) not found at " << kMovingAi.string();
   registerBuiltins();
   const double radius = 0.1;
   int files = 0, queries = 0;

@@ -1,5 +1,5 @@
-// Every real map of maps/real (SOURCES.md there; copied from ../shared/real-maps) loads, with the free cells this test
-// counts itself from the raw files, exactly as obstacles (cell by cell), and through every format.
+// Every real map of maps/real (SOURCES.md there; copied from ../shared/real-maps) loads, with the free cells
+// this test counts itself from the raw files, exactly as obstacles (cell by cell), and through every format.
 
 #include "rbso/core/error.hpp"
 #include "rbso/core/grid_formats.hpp"
@@ -22,9 +22,10 @@ namespace fs = std::filesystem;
 
 const fs::path kRealMaps = fs::path(RBSO_REAL_MAPS_DIR);
 
-#define REQUIRE_REAL_MAPS()                                                                            \
-  do {                                                                                                 \
-    if (!fs::is_directory(kRealMaps)) GTEST_SKIP() << "real maps not found at " << kRealMaps.string(); \
+#define REQUIRE_REAL_MAPS()                                                             \
+  do {                                                                                  \
+    if (!fs::is_directory(kRealMaps))                                                   \
+      FAIL() << "real maps (shipped in maps/real) not found at " << kRealMaps.string(); \
   } while (0)
 
 std::string slurp(const fs::path& p) {

@@ -1,7 +1,8 @@
 #pragma once
-// A CollisionChecker on core's exact geometry (linear scans): the reference the planners are tested
-// against, independent of FCL. Touching counts as free, up to a slack of 1e-13 of the map's scale
-// (the same convention as rbso::CollisionWorld).
+// The one CollisionChecker test double: core's exact geometry (linear scans), the reference the
+// planners and strategies are tested against, independent of FCL. Touching counts as free, up to a
+// slack of 1e-13 of the map's scale (the same convention as rbso::CollisionWorld). Counts its
+// discFree() calls (strategy tests check termination with it).
 
 #include "rbso/core/collision_checker.hpp"
 #include "rbso/core/geometry.hpp"
@@ -31,6 +32,7 @@ class ExactChecker : public CollisionChecker {
   const World& world() const override { return world_; }
 
   bool discFree(const Vec2& c, double r) const override {
+    ++discQueries;
     if (!inBounds(c, r)) return false;
     for (const Shape& s : world_.obstacles) {
       if (distance(s, c) < r - slack_) return false;
@@ -84,6 +86,8 @@ class ExactChecker : public CollisionChecker {
     return out;
   }
 
+  mutable long discQueries = 0;  ///< number of discFree() calls
+
  private:
   bool inBounds(const Vec2& c, double r) const {
     const Rect& b = world_.bounds;
@@ -96,6 +100,14 @@ class ExactChecker : public CollisionChecker {
   std::vector<Vec2> robots_;
   double robotRadius_ = 0.0;
 };
+
+/// An obstacle-free square map [0, side]^2.
+inline World openWorld(double side) {
+  World w;
+  w.name = "open";
+  w.bounds = {{0.0, 0.0}, {side, side}};
+  return w;
+}
 
 // The independent check of a planned path: every segment keeps the disc at least r - 1e-9 from
 // every obstacle (exact core geometry) and inside the bounds (both ends, the bounds being convex).
