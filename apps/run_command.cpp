@@ -41,7 +41,7 @@ nlohmann::json points(const std::vector<Vec2>& ps) {
   return a;
 }
 
-/// One line of iterations.jsonl (SPEC section 8).
+/// One line of iterations.jsonl (docs/algorithm.md §8).
 std::string traceLine(const IterationRecord& it) {
   nlohmann::json j;
   j["iteration"] = it.iteration;

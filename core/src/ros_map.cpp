@@ -1,5 +1,5 @@
 // ROS map_server maps: a YAML file of metadata and a PGM image (http://wiki.ros.org/map_server,
-// nav2_map_server's map_io), read as SPEC section 9 describes.
+// nav2_map_server's map_io), read as docs/algorithm.md §9 describes.
 
 #include "pnm_image.hpp"
 #include "rbso/core/error.hpp"

@@ -1,4 +1,4 @@
-// BSO new-position generation (SPEC §5).
+// BSO new-position generation (docs/algorithm.md §5).
 
 #include "rbso/strategy/generation.hpp"
 

@@ -1,4 +1,4 @@
-// DIANA and farthest-pair grouping with the SPEC §4 stop rules, and group centres.
+// DIANA and farthest-pair grouping with the docs/algorithm.md §4 stop rules, and group centres.
 
 #include "rbso/strategy/grouping.hpp"
 
@@ -162,7 +162,7 @@ Parts splitFarthestPair(const std::vector<int>& members, const Distances& d) {
   return parts;
 }
 
-/// The split loop shared by both methods (SPEC §4).
+/// The split loop shared by both methods (docs/algorithm.md §4).
 Grouping divisive(const std::vector<Vec2>& points, const GroupingParams& params, double Group::*selectionKey,
                   const std::function<Parts(const std::vector<int>&, const Distances&)>& split) {
   const Distances d(points);

@@ -1,4 +1,4 @@
-// `rbso run --trace`: iterations.jsonl checked against the properties SPEC section 8 promises.
+// `rbso run --trace`: iterations.jsonl checked against the properties docs/algorithm.md §8 promises.
 
 #include <gtest/gtest.h>
 

@@ -20,7 +20,7 @@ GridMap randomGrid(int w, int h, double density, std::uint64_t seed, double res 
   return GridMap(w, h, std::move(cells), res, origin);
 }
 
-// The exact claim of SPEC section 1, checked with World::pointFree: at every cell centre and just
+// The exact claim of docs/algorithm.md §1, checked with World::pointFree: at every cell centre and just
 // inside each edge and corner of every cell, the point is free iff the cell is not blocked.
 void expectCellExact(const GridMap& g, const World& w) {
   const double in = 1e-7 * g.resolution();

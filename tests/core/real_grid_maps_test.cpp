@@ -96,7 +96,7 @@ std::map<std::string, std::string> rawYaml(const fs::path& p) {
   return kv;
 }
 
-// SPEC section 9: p = (255 - v) / 255 (v / 255 with negate); free when p < free_thresh; unknown
+// docs/algorithm.md §9: p = (255 - v) / 255 (v / 255 with negate); free when p < free_thresh; unknown
 // and occupied cells are blocked.
 RawGrid rawRos(const fs::path& yaml) {
   auto kv = rawYaml(yaml);

@@ -1,4 +1,4 @@
-// The OMPL benchmark log of `rbso bench`: its text has the shape of SPEC §9, and
+// The OMPL benchmark log of `rbso bench`: its text has the shape of docs/algorithm.md §9, and
 // ompl_benchmark_statistics (the judge) reads it into the right rows of its SQLite database.
 
 #include "experiment/bench_data.hpp"

@@ -1,4 +1,4 @@
-// New-position generation (SPEC §5): draw statistics against p_one / p_center / group sizes, the
+// New-position generation (docs/algorithm.md §5): draw statistics against p_one / p_center / group sizes, the
 // step-size schedule, the documented draw order, clamping, redraws and the nearest-free repair.
 
 #include "exact_checker.hpp"

@@ -5,7 +5,7 @@
 /// the same conservative free space (FreeSpace polygons), so both must give equal shortest lengths.
 /// Not registered, not installed. Its documentation as it was follows.
 ///
-/// Exact shortest paths for a disc robot among the static obstacles (SPEC §6-§7, `geodesic`): the
+/// Exact shortest paths for a disc robot among the static obstacles (docs/algorithm.md §6-§7, `geodesic`): the
 /// optimum every other planner and cost model is measured against.
 ///
 /// Method: the visibility graph of the configuration space (Lozano-Pérez & Wesley, "An algorithm for

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The built-in allocation cost models (SPEC section 6), selected by the scenario key
+/// The built-in allocation cost models (docs/algorithm.md §6), selected by the scenario key
 /// `allocation.cost`: `path_length` (the default) and `euclidean` (the paper's).
 ///
 /// Both receive the scenario's allocation.* entries without `solver` and `cost` (the engine reads

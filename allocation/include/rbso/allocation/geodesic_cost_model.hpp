@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The `geodesic` allocation cost model (SPEC section 6): cost = exact shortest-path length among the
+/// The `geodesic` allocation cost model (docs/algorithm.md §6): cost = exact shortest-path length among the
 /// obstacles inflated by the robot radius, from the model's own GeodesicPlanner (visibility graph;
 /// see rbso/planning/geodesic_planner.hpp). "Optimal lengths, any planner for execution": the model
 /// plans nothing for the engine (CostTable::plans stays empty), so the engine plans the assigned

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Readers and writers of the grid map formats of SPEC section 9: ROS map_server (YAML + PGM),
+/// Readers and writers of the grid map formats of docs/algorithm.md §9: ROS map_server (YAML + PGM),
 /// MovingAI `.map` (and its `.scen` queries) and OMPL's PPM mazes. Each reader has a from-memory entry
 /// point (used by the fuzz targets) and a from-file one. loadMap() (map_io.hpp) dispatches to them,
 /// so a grid map works wherever a map is accepted; use loadGridFile() to keep the grid itself.

@@ -1,9 +1,9 @@
 #pragma once
 /// @file
 /// Occupancy grids (the cells of a ROS map_server, MovingAI or OMPL PPM map) and their exact
-/// conversion to a World (SPEC section 1: "a point is in collision iff the cell under it is blocked").
+/// conversion to a World (docs/algorithm.md §1: "a point is in collision iff the cell under it is blocked").
 ///
-/// World frame (SPEC section 9): the grid has `width` columns and `height` rows, row 0 at the TOP (the
+/// World frame (docs/algorithm.md §9): the grid has `width` columns and `height` rows, row 0 at the TOP (the
 /// first line of a MovingAI map, the first row of an image). With resolution s and origin o (the
 /// lower-left corner of the grid), cell (col, row) covers
 ///   [o.x + col * s, o.x + (col + 1) * s] x [o.y + (height - 1 - row) * s, o.y + (height - row) * s],

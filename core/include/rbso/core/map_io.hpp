@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Reading and writing maps. The native format is YAML (DESIGN.md "Map (native)"):
+/// Reading and writing maps. The native format is YAML (README "Map and scenario files"):
 ///   name: paper-1000
 ///   bounds: {min: [0, 0], max: [1000, 1000]}
 ///   obstacles:

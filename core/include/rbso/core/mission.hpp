@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The mission engine: the RBSO loop of SPEC section 3 over the component interfaces only.
+/// The mission engine: the RBSO loop of docs/algorithm.md §3 over the component interfaces only.
 ///
 /// Each iteration: the strategy proposes one goal per robot, the cost model prices every
 /// (robot, goal) pair (planning the paths where it plans), the assigner picks the cheapest
@@ -44,7 +44,7 @@ struct CaptureEvent {
   Vec2 position{0.0, 0.0};  ///< the robot's position then
 };
 
-/// Everything decided in one iteration (the `--trace` record of SPEC section 8).
+/// Everything decided in one iteration (the `--trace` record of docs/algorithm.md §8).
 struct IterationRecord {
   int iteration = 0;
   int step = 0;                 ///< the step at the iteration's start

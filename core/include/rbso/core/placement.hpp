@@ -16,7 +16,7 @@ struct Placement {
   std::vector<Vec2> robotStarts;  ///< by robot index
 };
 
-/// Places the targets (where a robot disc centred on them is free, SPEC section 2, at least two
+/// Places the targets (where a robot disc centred on them is free, docs/algorithm.md §2, at least two
 /// capture distances apart) and the robots (discs free and not overlapping each other). Random
 /// draws use streams derived from the scenario's seed, so the targets do not change when only the
 /// swarm does.

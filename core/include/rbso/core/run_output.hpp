@@ -22,7 +22,7 @@ struct RunInfo {
   Settings config;        ///< fully resolved configuration (scenario + components' parameters)
 };
 
-/// The results.json document (SPEC section 8, issue 3's field list) as text.
+/// The results.json document (docs/algorithm.md §8, issue 3's field list) as text.
 std::string resultsJson(const Scenario& scenario, const RunRecord& record, const RunInfo& info);
 
 /// trajectory.csv: header "step,robot,x,y", one row per robot per step from step 0; numbers in

@@ -16,7 +16,7 @@ namespace rbso {
 std::string renderSnapshotSvg(const World& world, const RunRecord& record, int robots, int step,
                               double robotRadius);
 
-/// One iteration of a trace (SPEC section 8, `--trace`): pbest positions as dots coloured by group,
+/// One iteration of a trace (docs/algorithm.md §8, `--trace`): pbest positions as dots coloured by group,
 /// group centres ringed, the generated goals as crosses, a line from each robot's position to its
 /// assigned goal, and the targets (green: still broadcasting at the iteration's start).
 std::string renderIterationSvg(const World& world, const IterationRecord& iteration,

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// A mission scenario (DESIGN.md "Scenario"): the world plus swarm, targets, signal and mission
+/// A mission scenario (README "Map and scenario files"): the world plus swarm, targets, signal and mission
 /// settings, and the raw settings of the pluggable components (strategy, planner, allocation),
 /// which those components bind and check themselves through their ParamSets.
 
@@ -38,7 +38,7 @@ struct TargetsConfig {
   std::vector<Vec2> listed;  ///< explicit targets (the map's own targets when it lists some)
 };
 
-/// Time and step budgets of a mission (SPEC section 3).
+/// Time and step budgets of a mission (docs/algorithm.md §3).
 struct MissionConfig {
   double dt = 0.1;                 ///< time step, s, > 0
   int maxSteps = 20000;            ///< T_g: the mission's step budget, >= 1

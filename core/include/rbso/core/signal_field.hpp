@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The targets' signal (paper eq. 1, SPEC section 2): s(d) = exp(-d / a^2) / (a sqrt(pi)) for
+/// The targets' signal (paper eq. 1, docs/algorithm.md §2): s(d) = exp(-d / a^2) / (a sqrt(pi)) for
 /// d <= R, else 0; the fitness at a point combines the targets that still broadcast.
 
 #include "rbso/core/geometry.hpp"

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// The free-space boundary of a world for a disc robot of radius r (DESIGN.md, "One derived
-/// structure serves several parts"): the configuration space of the disc's centre, as polygons.
+/// The free-space boundary of a world for a disc robot of radius r, one structure that several
+/// planners share (Bug's sensing, the geodesic mesh): the configuration space of the disc's centre,
+/// as polygons.
 ///
 /// C-obstacles are the obstacles grown by r, i.e. their Minkowski sums with the disc, united
 /// (obstacles may overlap, so their grown outlines merge); the free space is the bounds shrunk by r

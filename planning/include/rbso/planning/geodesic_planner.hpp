@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Exact shortest paths for a disc robot among the static obstacles (SPEC §6-§7, `geodesic`): the
+/// Exact shortest paths for a disc robot among the static obstacles (docs/algorithm.md §6-§7, `geodesic`): the
 /// optimum every other planner and cost model is measured against.
 ///
 /// Method: Polyanya (Cui, Harabor & Grastien, "Compromise-free pathfinding on a navigation mesh",

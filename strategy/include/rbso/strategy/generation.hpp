@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// BSO new-position generation (Y. Shi, "Brain Storm Optimization Algorithm", ICSI 2011; paper
-/// §3.2; SPEC §5), with every draw exposed as a GoalDraw so that the mission trace and the tests can
+/// §3.2; docs/algorithm.md §5), with every draw exposed as a GoalDraw so that the mission trace and the tests can
 /// see which base each goal came from.
 ///
 /// The random draws of one goal, in this order, all from the Rng passed in:
@@ -31,7 +31,7 @@
 
 namespace rbso {
 
-/// Parameters of new-position generation (SPEC §5).
+/// Parameters of new-position generation (docs/algorithm.md §5).
 struct GenerationParams {
   double pOne = 0.4;       ///< probability of a one-group base, [0, 1]
   double pCenter = 0.8;    ///< probability of centres rather than random members, [0, 1]
@@ -77,7 +77,7 @@ struct GoalDraw {
 /// @param iteration k >= 0; @param budget K = T_g / m_s; @param slope > 0.
 double stepFactor(int iteration, int budget, double slope);
 
-/// Generates goals from groups, their centres and the robots' points (SPEC §5) against one
+/// Generates goals from groups, their centres and the robots' points (docs/algorithm.md §5) against one
 /// collision checker. Stateless apart from its configuration; draw() is const and thread-safe for
 /// distinct Rngs.
 class GoalGenerator {

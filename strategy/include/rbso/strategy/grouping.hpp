@@ -1,9 +1,9 @@
 #pragma once
 /// @file
-/// Grouping of the swarm's pbest positions (paper §3.1, Alg. 2; SPEC §4): top-down hierarchical
+/// Grouping of the swarm's pbest positions (paper §3.1, Alg. 2; docs/algorithm.md §4): top-down hierarchical
 /// clustering on Euclidean distances, by DIANA (divisive analysis; L. Kaufman and P. J. Rousseeuw,
 /// "Finding Groups in Data", Wiley 1990, ch. 6) or by the farthest-pair split printed as the paper's
-/// Alg. 2, with the two stop rules SPEC §4 names; and the choice of group centres (paper §3.2).
+/// Alg. 2, with the two stop rules docs/algorithm.md §4 names; and the choice of group centres (paper §3.2).
 ///
 /// Split order. Groups are kept in a list in the order they were created. Splitting a group removes
 /// it from the list and appends its two parts at the end, the part holding the lower robot index
@@ -25,7 +25,7 @@
 
 namespace rbso {
 
-/// When the split loop stops (SPEC §4). Both rules make at least 2 groups when N >= 2 and stop at
+/// When the split loop stops (docs/algorithm.md §4). Both rules make at least 2 groups when N >= 2 and stop at
 /// `maxGroups` groups.
 enum class StopRule {
   /// Stop as soon as the newest split's mean between-group distance D (paper eq. 3) exceeds
@@ -71,7 +71,7 @@ struct Grouping {
   GroupingStop stop = GroupingStop::TooFewPoints;
 };
 
-/// DIANA (Kaufman & Rousseeuw 1990, ch. 6) with the stop rules of SPEC §4. Each step splits the
+/// DIANA (Kaufman & Rousseeuw 1990, ch. 6) with the stop rules of docs/algorithm.md §4. Each step splits the
 /// group of largest diameter among those with >= 2 members: the member with the largest mean
 /// distance to the others seeds a splinter group; then, while some remaining member's (mean distance
 /// to the rest) - (mean distance to the splinter) is positive, the largest such member moves over.
@@ -83,7 +83,7 @@ struct Grouping {
 /// @throws rbso::Error when a point is not finite.
 Grouping groupDiana(const std::vector<Vec2>& points, const GroupingParams& params);
 
-/// The paper's Alg. 2 as printed, with the stop rules of SPEC §4: split the selected group at its
+/// The paper's Alg. 2 as printed, with the stop rules of docs/algorithm.md §4: split the selected group at its
 /// most distant pair (i, j), i < j, every other member joining the nearer of i and j (i on equal
 /// distance); then select the group of largest mean internal distance among those with >= 2 members
 /// (the first selected group is the whole swarm).
@@ -101,7 +101,7 @@ double meanInternalDistance(const std::vector<Vec2>& points, const std::vector<i
 double meanBetweenDistance(const std::vector<Vec2>& points, const std::vector<int>& a,
                            const std::vector<int>& b);
 
-/// Group centres (paper §3.2, SPEC §4): per group, the member of highest pbest fitness; among
+/// Group centres (paper §3.2, docs/algorithm.md §4): per group, the member of highest pbest fitness; among
 /// several members sharing the maximum (exactly equal values, e.g. all 0 before any signal), one
 /// drawn uniformly with `rng` (one rng.index() call per such group, none for a unique maximum).
 /// @param groups non-empty groups of robot indices into `fitness`.

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The RBSO strategy (paper §3.1-3.2; SPEC §4-5): group the pbest positions (DIANA or the
+/// The RBSO strategy (paper §3.1-3.2; docs/algorithm.md §4-5): group the pbest positions (DIANA or the
 /// farthest-pair split), pick each group's centre by pbest fitness, and generate one goal per robot
 /// by BSO's new-individual rule (Y. Shi, "Brain Storm Optimization Algorithm", ICSI 2011).
 /// Registered as "rbso" by registerBuiltinStrategies().
@@ -32,10 +32,10 @@ struct RbsoParams {
   double groupDistance = 250;
   /// grouping: diana | farthest_pair.
   std::string grouping = "diana";
-  /// stop_rule: between | within (SPEC §4).
+  /// stop_rule: between | within (docs/algorithm.md §4).
   std::string stopRule = "between";
   /// step_scale: noise standard deviation at xi = 1, units, >= 0; 0 means kDefaultStepScaleFactor
-  /// times the larger map side. Larger explores more. SPEC §5 suggests 0.5; with robot-robot
+  /// times the larger map side. Larger explores more. docs/algorithm.md §5 suggests 0.5; with robot-robot
   /// conflicts and Bug2 paths the paper scenario found all targets in 85 of 100 seeds at 0.5 and
   /// in 99 of 100 at 0.7 (scripts/paper_reproduction.py), so the default is 0.7.
   double stepScale = 0;
@@ -71,7 +71,7 @@ class RbsoStrategy : public Strategy {
   RbsoStrategy(const RbsoStrategy&) = delete;
   RbsoStrategy& operator=(const RbsoStrategy&) = delete;
 
-  /// Groups, centres and N goals (SPEC §4-5). Every goal is inside the bounds and free for the robot
+  /// Groups, centres and N goals (docs/algorithm.md §4-5). Every goal is inside the bounds and free for the robot
   /// radius. N = 0 gives an empty decision; N = 1 a single group, and every goal a one-group base.
   /// @throws rbso::Error when view.pbestFitness and view.pbestPositions differ in size, or the map
   /// has no free point for the radius.
