@@ -253,11 +253,14 @@ PlanResult refused(PlanStatus status, const Vec2& start) {
   return r;
 }
 
-ob::PlannerTerminationCondition makePtc(Clock::time_point deadline, int iterations) {
+// Stops at `deadline` (at most the stop condition's), after `iterations` polls when > 0, or when the
+// stop condition is cancelled.
+ob::PlannerTerminationCondition makePtc(const StopCondition& stop, Clock::time_point deadline,
+                                        int iterations) {
   auto count = std::make_shared<std::atomic<long long>>(0);
-  return ob::PlannerTerminationCondition([deadline, iterations, count] {
+  return ob::PlannerTerminationCondition([stop, deadline, iterations, count] {
     if (iterations > 0 && count->fetch_add(1) >= iterations) return true;
-    return Clock::now() >= deadline;
+    return stop.cancelled() || Clock::now() >= deadline;
   });
 }
 
@@ -546,7 +549,7 @@ struct OmplPlanner::Impl {
       return g;
     });
     const Clock::time_point deadline = std::min(stop.deadline, t0 + toDuration(params.timeLimit));
-    const ob::PlannerStatus status = solve(run, makePtc(deadline, params.iterations));
+    const ob::PlannerStatus status = solve(run, makePtc(stop, deadline, params.iterations));
     std::vector<Vec2> pts;
     if (status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
       auto path = std::dynamic_pointer_cast<og::PathGeometric>(run.pdef->getSolutionPath());
@@ -621,8 +624,9 @@ struct OmplPlanner::Impl {
       const Clock::time_point deadline =
           std::min(stop.deadline, t0 + toDuration(params.roadmapTime - rm.buildSeconds));
       ob::Planner& planner = *rm.run.planner;
-      const ob::PlannerTerminationCondition ptc(
-          [&] { return spec->milestones(planner) >= target || Clock::now() >= deadline; });
+      const ob::PlannerTerminationCondition ptc([&] {
+        return spec->milestones(planner) >= target || stop.cancelled() || Clock::now() >= deadline;
+      });
       try {
         spec->grow(planner, ptc);
       } catch (const ompl::Exception& e) {
@@ -655,7 +659,7 @@ struct OmplPlanner::Impl {
       return std::make_shared<RowGoal>(si, goals);
     });
     const Clock::time_point deadline = std::min(stop.deadline, t0 + toDuration(params.timeLimit));
-    solve(run, makePtc(deadline, params.iterations));
+    solve(run, makePtc(stop, deadline, params.iterations));
     int root = -1;
     LazyGraph graph = exportGraph(*run.planner, run.si, &start, &root);
     const std::vector<Route> routes = graph.routes(*checker, r, start, root, goals, params.connectNeighbors);

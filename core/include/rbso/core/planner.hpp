@@ -7,6 +7,7 @@
 #include "rbso/core/params.hpp"
 #include "rbso/core/registry.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <limits>
@@ -36,12 +37,18 @@ struct PlanRequest {
   double robotRadius = 5.0;  ///< units, > 0
 };
 
-/// When a planner must stop: a wall-clock deadline (steady clock). Default: no limit.
+/// When a planner must stop: a wall-clock deadline (steady clock), or a cancel flag another thread
+/// sets (a SIGINT handler, an embedding application's stop button). Default: no limit, no flag.
+/// Every planner polls expired() during its search.
 struct StopCondition {
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  /// Not owned (it must outlive the queries that watch it); null: not cancellable. Setting it to
+  /// true stops every query watching it at its next poll.
+  const std::atomic<bool>* cancel = nullptr;
   /// A condition that expires `seconds` from now.
   static StopCondition after(double seconds);
-  bool expired() const { return std::chrono::steady_clock::now() >= deadline; }
+  bool cancelled() const { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }
+  bool expired() const { return cancelled() || std::chrono::steady_clock::now() >= deadline; }
 };
 
 /// The answer to a query. `path` runs from the start to where the robot ends (the goal for an
