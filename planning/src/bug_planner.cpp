@@ -770,8 +770,8 @@ std::vector<std::vector<PlanResult>> BugPlanner::planRows(const std::vector<Vec2
 PlanResult BugPlanner::plan(const PlanRequest& request, const StopCondition& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   const double r = request.robotRadius;
-  if (!std::isfinite(r) || !(r > 0.0)) {
-    throw GeometryError("bug planner: robot radius must be finite and > 0, got " + std::to_string(r));
+  if (!std::isfinite(r) || !(r >= 0.0)) {
+    throw GeometryError("bug planner: robot radius must be finite and >= 0, got " + std::to_string(r));
   }
   PlanResult result;
   result.path = {request.start};

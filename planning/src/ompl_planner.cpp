@@ -241,8 +241,8 @@ struct Run {
 };
 
 void checkRadius(double r, const std::string& name) {
-  if (!std::isfinite(r) || !(r > 0.0)) {
-    throw GeometryError("ompl planner " + name + ": robot radius " + std::to_string(r) + " is not > 0");
+  if (!std::isfinite(r) || !(r >= 0.0)) {
+    throw GeometryError("ompl planner " + name + ": robot radius " + std::to_string(r) + " is not >= 0");
   }
 }
 

@@ -71,9 +71,9 @@ TEST(PlanCli, StartInCollisionOrOutsideIsBadInput) {
   EXPECT_EQ(rbsoCli("plan --map '" + kMap + "' --start 20,20 --goal 980,980 --param nosuch=1").code, 2);
 }
 
-// A point robot (--radius 0): geodesic plans for it, touching obstacles' corners; a planner that
-// needs a disc says so at the option, exit 2.
-TEST(PlanCli, RadiusZeroIsAPointRobotForGeodesicAndBadInputElsewhere) {
+// A point robot (--radius 0) is a valid request: geodesic cuts closer round the corners than for a
+// disc, bug plans too; a negative radius is bad input.
+TEST(PlanCli, RadiusZeroIsAPointRobot) {
   const Outcome o =
       rbsoCli("plan --map '" + kMap + "' --start 20,20 --goal 980,980 --radius 0 --planner geodesic --json");
   ASSERT_EQ(o.code, 0) << o.err;
@@ -85,9 +85,9 @@ TEST(PlanCli, RadiusZeroIsAPointRobotForGeodesicAndBadInputElsewhere) {
   EXPECT_LT(j["length"].get<double>(), disc);  // the point cuts closer round the corners
   EXPECT_GE(j["length"].get<double>(), std::hypot(960.0, 960.0) - 1e-9);
   const Outcome bug =
-      rbsoCli("plan --map '" + kMap + "' --start 20,20 --goal 980,980 --radius 0 --planner bug");
-  EXPECT_EQ(bug.code, 2);
-  EXPECT_NE(bug.err.find(":0: --radius: "), std::string::npos) << bug.err;
+      rbsoCli("plan --map '" + kMap + "' --start 20,20 --goal 980,980 --radius 0 --planner bug --json");
+  ASSERT_EQ(bug.code, 0) << bug.err;
+  EXPECT_TRUE(json::parse(bug.out)["solved"].get<bool>());
   EXPECT_EQ(rbsoCli("plan --map '" + kMap + "' --start 20,20 --goal 980,980 --radius -1").code, 2);
 }
 

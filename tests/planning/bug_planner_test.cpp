@@ -282,7 +282,7 @@ TEST_P(BugVariants, CapsEndTheQuery) {
 TEST_P(BugVariants, RejectsBadRadius) {
   const ExactChecker checker(emptyWorld());
   auto planner = makePlanner(GetParam(), checker);
-  EXPECT_THROW(planner->plan({{10.0, 10.0}, {20.0, 20.0}, 0.0}, StopCondition{}), GeometryError);
+  EXPECT_THROW(planner->plan({{10.0, 10.0}, {20.0, 20.0}, -1.0}, StopCondition{}), GeometryError);
   EXPECT_THROW(planner->plan({{10.0, 10.0}, {20.0, 20.0}, std::nan("")}, StopCondition{}), GeometryError);
 }
 

@@ -369,7 +369,7 @@ TEST(OmplPlanner, EachRadiusHasItsOwnRoadmap) {
     std::string why;
     EXPECT_TRUE(pathClear(world, result.path, r, &why)) << why;
   }
-  EXPECT_THROW(planner->plan({start, goal, 0.0}, StopCondition{}), GeometryError);
+  EXPECT_THROW(planner->plan({start, goal, -1.0}, StopCondition{}), GeometryError);
 }
 
 TEST(OmplPlanner, InvalidGoalsInARowAreMarked) {

@@ -6,6 +6,7 @@ target_sources(rbso_unit_tests PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/geodesic_planner_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/geodesic_reference_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/cancel_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/planning/radius_zero_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/obstacle_raster_test.cpp)
 # Private headers of planning/ (the static rbso_planning) that the tests use.
 target_include_directories(rbso_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/planning/src)
