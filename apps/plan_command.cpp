@@ -42,20 +42,30 @@ bool declares(const Planner& planner, const std::string& key) {
   return false;
 }
 
-/// A planner from the registry, with `--param` entries and the time limit where it takes one.
+/// A planner from the registry, with `--param` entries, the time limit where it takes one, and no
+/// iteration cap unless one is given: a single query runs until solved or until its limit, and an
+/// anytime planner (rrtstar, ...) uses the whole limit. (Missions keep their reproducible iteration
+/// cap, `planner.iterations`, from the scenario.)
 std::unique_ptr<Planner> makePlanner(const std::string& name, const CollisionChecker& collision,
                                      ParamEntries entries, double timeLimit, std::uint64_t seed) {
   const SourceLocation where{"--planner", 0};
   PlannerContext context{&collision, entries, seed};
   std::unique_ptr<Planner> planner = plannerRegistry().create(name, context, where, "planner.name");
-  const bool timeSet =
-      std::any_of(entries.begin(), entries.end(), [](const ParamEntry& e) { return e.key == "time_limit"; });
-  if (!timeSet && declares(*planner, "time_limit")) {
+  auto given = [&](const char* key) {
+    return std::any_of(entries.begin(), entries.end(), [&](const ParamEntry& e) { return e.key == key; });
+  };
+  bool again = false;
+  if (!given("time_limit") && declares(*planner, "time_limit")) {
     std::ostringstream value;
     value << timeLimit;
     context.params.push_back({"time_limit", value.str(), {"--time-limit", 0}});
-    planner = plannerRegistry().create(name, context, where, "planner.name");
+    again = true;
   }
+  if (!given("iterations") && declares(*planner, "iterations")) {
+    context.params.push_back({"iterations", "0", {"--time-limit", 0}});
+    again = true;
+  }
+  if (again) planner = plannerRegistry().create(name, context, where, "planner.name");
   return planner;
 }
 
@@ -91,8 +101,8 @@ int plan(const PlanArgs& args) {
   try {
     result = planner->plan({start, goal, args.radius}, StopCondition::after(args.timeLimit));
   } catch (const GeometryError& e) {
-    // Only some planners plan for a point robot (geodesic does): a radius the planner refuses is
-    // bad input, located at the option.
+    // Every built-in planner plans for a point robot; one that refuses radius 0 (a plug-in) makes
+    // it bad input, located at the option.
     if (args.radius > 0.0) throw;
     throw ConfigError(cli, "--radius", std::string("0 is not accepted by this planner (") + e.what() + ")");
   }

@@ -110,6 +110,28 @@ TEST(PlanCli, EveryPlannerReportsAnEnclosedGoalUnsolvedAndExitsZero) {
   }
 }
 
+// A single query runs until solved or until its limit: rrtstar is not stopped by the missions'
+// iteration cap (500 iterations end on this zig-zag map with an approximate solution), and an
+// explicit --param iterations=N still caps it.
+TEST(PlanCli, ASingleQueryUsesItsTimeLimitNotTheMissionIterationCap) {
+  const fs::path map = scratch() / "zigzag.yaml";
+  std::ofstream(map) << "bounds: {min: [0, 0], max: [1000, 1000]}\n"
+                        "obstacles:\n"
+                        "  - rect: {min: [150, 0], max: [170, 900]}\n"
+                        "  - rect: {min: [330, 100], max: [350, 1000]}\n"
+                        "  - rect: {min: [510, 0], max: [530, 900]}\n"
+                        "  - rect: {min: [690, 100], max: [710, 1000]}\n"
+                        "  - rect: {min: [850, 0], max: [870, 900]}\n";
+  const std::string query =
+      "plan --map '" + map.string() + "' --start 50,50 --goal 950,50 --planner rrtstar ";
+  const Outcome full = rbsoCli(query + "--time-limit 5 --json");
+  ASSERT_EQ(full.code, 0) << full.err;
+  EXPECT_EQ(json::parse(full.out)["status"], "exact_solution");
+  const Outcome capped = rbsoCli(query + "--time-limit 5 --param iterations=50 --json");
+  ASSERT_EQ(capped.code, 0) << capped.err;
+  EXPECT_NE(json::parse(capped.out)["status"], "exact_solution");
+}
+
 TEST(PlannersCli, ListsEveryPlannerWithItsParameters) {
   const Outcome o = rbsoCli("planners --json");
   ASSERT_EQ(o.code, 0);
