@@ -10,7 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -18,6 +20,10 @@
 
 namespace rbso::cli {
 namespace {
+
+// Set by SIGINT during a query: the query stops at its next poll (StopCondition::cancel).
+std::atomic<bool> interrupted{false};
+extern "C" void onInterrupt(int) { interrupted.store(true); }
 
 struct PlanArgs {
   std::string map;
@@ -98,13 +104,22 @@ int plan(const PlanArgs& args) {
   std::unique_ptr<Planner> planner = makePlanner(args.planner, collision, entries, args.timeLimit, args.seed);
   const auto begin = std::chrono::steady_clock::now();
   PlanResult result;
+  StopCondition stop = StopCondition::after(args.timeLimit);
+  stop.cancel = &interrupted;
+  const auto previousHandler = std::signal(SIGINT, onInterrupt);
   try {
-    result = planner->plan({start, goal, args.radius}, StopCondition::after(args.timeLimit));
+    result = planner->plan({start, goal, args.radius}, stop);
   } catch (const GeometryError& e) {
+    std::signal(SIGINT, previousHandler);
     // Every built-in planner plans for a point robot; one that refuses radius 0 (a plug-in) makes
     // it bad input, located at the option.
     if (args.radius > 0.0) throw;
     throw ConfigError(cli, "--radius", std::string("0 is not accepted by this planner (") + e.what() + ")");
+  }
+  std::signal(SIGINT, previousHandler);
+  if (interrupted.load()) {
+    std::cerr << "rbso plan: interrupted\n";
+    return 130;  // the shell's code for SIGINT
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   if (args.json) {

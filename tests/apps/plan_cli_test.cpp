@@ -10,6 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <csignal>
+#include <chrono>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -130,6 +133,36 @@ TEST(PlanCli, ASingleQueryUsesItsTimeLimitNotTheMissionIterationCap) {
   const Outcome capped = rbsoCli(query + "--time-limit 5 --param iterations=50 --json");
   ASSERT_EQ(capped.code, 0) << capped.err;
   EXPECT_NE(json::parse(capped.out)["status"], "exact_solution");
+}
+
+// SIGINT during a query stops it at once: exit 130 and one line, not the end of the 600 s limit.
+TEST(PlanCli, SigintStopsAQuery) {
+  const fs::path dir = scratch() / "sigint";
+  fs::create_directories(dir);
+  const std::string pidFile = (dir / "pid").string(), rcFile = (dir / "rc").string(),
+                    err = (dir / "err").string();
+  fs::remove(rcFile);
+  fs::remove(pidFile);
+  const std::string command =
+      "sh -c \"'" + std::string(RBSO_BINARY) + "' plan --map '" + kMap +
+      "' --start 20,20 --goal 980,980 --planner rrtstar --time-limit 600 >/dev/null 2>'" + err +
+      "' & echo \\$! >'" + pidFile + "'; wait \\$!; echo \\$? >'" + rcFile + "'\" &";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  pid_t pid = 0;
+  for (int i = 0; i < 1000 && pid == 0; ++i) {
+    std::ifstream(pidFile) >> pid;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_GT(pid, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the query is under way
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  int rc = -1;
+  for (int i = 0; i < 3000 && rc < 0; ++i) {  // up to 30 s, far below the 600 s limit
+    std::ifstream(rcFile) >> rc;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_EQ(rc, 130);
+  EXPECT_EQ(slurp(err), "rbso plan: interrupted\n");
 }
 
 TEST(PlannersCli, ListsEveryPlannerWithItsParameters) {
