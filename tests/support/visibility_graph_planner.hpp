@@ -5,8 +5,8 @@
 /// the same conservative free space (FreeSpace polygons), so both must give equal shortest lengths.
 /// Not registered, not installed. Its documentation as it was follows.
 ///
-/// Exact shortest paths for a disc robot among the static obstacles (docs/algorithm.md §6-§7, `geodesic`): the
-/// optimum every other planner and cost model is measured against.
+/// Exact shortest paths for a disc robot among the static obstacles (docs/algorithm.md §6-§7, `geodesic`):
+/// the optimum every other planner and cost model is measured against.
 ///
 /// Method: the visibility graph of the configuration space (Lozano-Pérez & Wesley, "An algorithm for
 /// planning collision-free paths among polyhedral obstacles", CACM 22(10), 1979; de Berg, Cheong, van

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// The Bug family of reactive planners (docs/algorithm.md §7, `bug`): Bug0, Bug1 and Bug2 (Lumelsky & Stepanov,
-/// "Path-planning strategies for a point mobile automaton moving amidst unknown obstacles of
+/// The Bug family of reactive planners (docs/algorithm.md §7, `bug`): Bug0, Bug1 and Bug2 (Lumelsky &
+/// Stepanov, "Path-planning strategies for a point mobile automaton moving amidst unknown obstacles of
 /// arbitrary shape", Algorithmica 2, 1987) and TangentBug (Kamon, Rivlin & Rimon, "TangentBug: a
 /// range-sensor-based navigation algorithm", IJRR 17(9), 1998), in the form given by Choset et al.,
 /// "Principles of Robot Motion" (MIT Press 2005), chapter 2.

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Exact shortest paths for a disc robot among the static obstacles (docs/algorithm.md §6-§7, `geodesic`): the
-/// optimum every other planner and cost model is measured against.
+/// Exact shortest paths for a disc robot among the static obstacles (docs/algorithm.md §6-§7, `geodesic`):
+/// the optimum every other planner and cost model is measured against.
 ///
 /// Method: Polyanya (Cui, Harabor & Grastien, "Compromise-free pathfinding on a navigation mesh",
 /// IJCAI 2017) on a navigation mesh of the configuration space. The C-space is the FreeSpace of

@@ -1,9 +1,9 @@
 #pragma once
 /// @file
 /// The geometric planners of OMPL 1.5 (I. A. Sucan, M. Moll and L. E. Kavraki, "The Open Motion
-/// Planning Library", IEEE Robotics & Automation Magazine 19(4), 2012) behind rbso::Planner (docs/algorithm.md §7):
-/// one adapter, OmplPlanner, parameterised by the OMPL planner's lowercase name (omplPlannerNames()).
-/// OMPL types stay in planning/src; this header names none of them.
+/// Planning Library", IEEE Robotics & Automation Magazine 19(4), 2012) behind rbso::Planner
+/// (docs/algorithm.md §7): one adapter, OmplPlanner, parameterised by the OMPL planner's lowercase name
+/// (omplPlannerNames()). OMPL types stay in planning/src; this header names none of them.
 ///
 /// The problem: the centre of a disc robot of radius r in the plane (RealVectorStateSpace(2), bounds
 /// the map's shrunk by r). A state is valid when CollisionChecker::discFree(p, r); a motion when

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// BSO new-position generation (Y. Shi, "Brain Storm Optimization Algorithm", ICSI 2011; paper
-/// §3.2; docs/algorithm.md §5), with every draw exposed as a GoalDraw so that the mission trace and the tests can
-/// see which base each goal came from.
+/// §3.2; docs/algorithm.md §5), with every draw exposed as a GoalDraw so that the mission trace and the tests
+/// can see which base each goal came from.
 ///
 /// The random draws of one goal, in this order, all from the Rng passed in:
 ///  1. u = uniform(): one group when u < p_one, else two groups. With a single group the two-group

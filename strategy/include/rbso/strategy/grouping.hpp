@@ -25,8 +25,8 @@
 
 namespace rbso {
 
-/// When the split loop stops (docs/algorithm.md §4). Both rules make at least 2 groups when N >= 2 and stop at
-/// `maxGroups` groups.
+/// When the split loop stops (docs/algorithm.md §4). Both rules make at least 2 groups when N >= 2 and stop
+/// at `maxGroups` groups.
 enum class StopRule {
   /// Stop as soon as the newest split's mean between-group distance D (paper eq. 3) exceeds
   /// `groupDistance` (the split that exceeded it is kept). The literal text; the default.
@@ -83,8 +83,8 @@ struct Grouping {
 /// @throws rbso::Error when a point is not finite.
 Grouping groupDiana(const std::vector<Vec2>& points, const GroupingParams& params);
 
-/// The paper's Alg. 2 as printed, with the stop rules of docs/algorithm.md §4: split the selected group at its
-/// most distant pair (i, j), i < j, every other member joining the nearer of i and j (i on equal
+/// The paper's Alg. 2 as printed, with the stop rules of docs/algorithm.md §4: split the selected group at
+/// its most distant pair (i, j), i < j, every other member joining the nearer of i and j (i on equal
 /// distance); then select the group of largest mean internal distance among those with >= 2 members
 /// (the first selected group is the whole swarm).
 ///

@@ -71,8 +71,8 @@ class RbsoStrategy : public Strategy {
   RbsoStrategy(const RbsoStrategy&) = delete;
   RbsoStrategy& operator=(const RbsoStrategy&) = delete;
 
-  /// Groups, centres and N goals (docs/algorithm.md §4-5). Every goal is inside the bounds and free for the robot
-  /// radius. N = 0 gives an empty decision; N = 1 a single group, and every goal a one-group base.
+  /// Groups, centres and N goals (docs/algorithm.md §4-5). Every goal is inside the bounds and free for the
+  /// robot radius. N = 0 gives an empty decision; N = 1 a single group, and every goal a one-group base.
   /// @throws rbso::Error when view.pbestFitness and view.pbestPositions differ in size, or the map
   /// has no free point for the radius.
   StrategyDecision decide(const SwarmView& view, Rng& rng) override;
