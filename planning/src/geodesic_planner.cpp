@@ -179,6 +179,8 @@ std::vector<PlanResult> GeodesicPlanner::row(Structure& s, const Vec2& start, co
     s.give(std::move(search));
   }
   const bool startInBand = s.space->blocked(start);
+  std::vector<char> endInBand(ends.size());  // asked once per goal, used by both stages
+  for (std::size_t i = 0; i < ends.size(); ++i) endInBand[i] = s.space->blocked(ends[i]) ? 1 : 0;
   std::vector<std::size_t> again;  // indices into `asked` for the second stage
   for (std::size_t i = 0; i < asked.size(); ++i) {
     planning_detail::MeshRoute& route = routes[i];
@@ -186,7 +188,7 @@ std::vector<PlanResult> GeodesicPlanner::row(Structure& s, const Vec2& start, co
         !checker_->sweptDiscFree(route.path[0], route.path[1], r)) {
       route = planning_detail::MeshRoute{false, std::numeric_limits<double>::infinity(), {start}};
     }
-    if (!route.reached && completed && (startInBand || s.space->blocked(ends[i]))) again.push_back(i);
+    if (!route.reached && completed && (startInBand || endInBand[i])) again.push_back(i);
   }
   // 2. Band points the first stage could not join: through their nearest free boundary point.
   Vec2 from = start;
@@ -232,7 +234,7 @@ std::vector<PlanResult> GeodesicPlanner::row(Structure& s, const Vec2& start, co
     // The direct segment, judged by the exact test alone, when it may be shorter: always for a band
     // point (two points in the band along one wall see each other only through it), otherwise when
     // the mesh path is not straight but within the slack of it.
-    const bool band = startInBand || s.space->blocked(goal);
+    const bool band = startInBand || endInBand[i] != 0;
     const bool tryDirect =
         !route.reached || (length > direct * (1.0 + 1e-12) && (band || length <= direct + slack));
     if (tryDirect && checker_->sweptDiscFree(start, goal, r)) {
