@@ -39,28 +39,23 @@ function(rbso_add_library module)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()
 
-add_subdirectory(core)
-add_subdirectory(collision)
-add_subdirectory(planning)
-add_subdirectory(allocation)
-add_subdirectory(strategy)
+# One folder = one module = one target rbso_<module>, each linking only the modules below it
+# (cmake/layers.cmake lists the order; the Layering test checks every #include against it).
+include(layers)
+foreach(module IN LISTS RBSO_MODULES)
+  add_subdirectory(${module})
+endforeach()
 
 # Umbrella target: everything a user of the library needs, with <rbso/rbso.hpp>.
-# The facade (scenario -> components by registry) lives here, above every module.
-add_library(rbso_rbso src/mission_setup.cpp src/experiment/bench_runner.cpp src/experiment/bench_report.cpp
-                      src/experiment/ompl_log.cpp src/experiment/bench_plots.cpp)
+add_library(rbso_rbso INTERFACE)
 add_library(rbso::rbso ALIAS rbso_rbso)
-set_target_properties(rbso_rbso PROPERTIES EXPORT_NAME rbso OUTPUT_NAME rbso)
-target_compile_features(rbso_rbso PUBLIC cxx_std_17)
-target_include_directories(rbso_rbso PUBLIC
+set_target_properties(rbso_rbso PROPERTIES EXPORT_NAME rbso)
+target_include_directories(rbso_rbso INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(rbso_rbso PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(rbso_rbso PUBLIC rbso_core rbso_collision rbso_planning rbso_allocation rbso_strategy
-                      PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:rbso_warnings>)
-target_compile_definitions(rbso_rbso PRIVATE RBSO_VERSION="${PROJECT_VERSION}")
-install(TARGETS rbso_rbso EXPORT rbsoTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES include/rbso/rbso.hpp include/rbso/mission_setup.hpp include/rbso/bench.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rbso)
+target_link_libraries(rbso_rbso INTERFACE rbso_experiments)
+install(TARGETS rbso_rbso EXPORT rbsoTargets)
+install(FILES include/rbso/rbso.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rbso)
 
 add_subdirectory(apps)
 

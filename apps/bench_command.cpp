@@ -1,7 +1,7 @@
 // rbso bench EXPERIMENT.yaml [-j N] [--out DIR] [--shard K/N]   and   rbso bench merge DIR... --out DIR
 #include "commands.hpp"
 
-#include "rbso/bench.hpp"
+#include "rbso/experiments/bench.hpp"
 #include "rbso/core/error.hpp"
 
 #include <unistd.h>

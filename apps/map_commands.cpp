@@ -1,13 +1,13 @@
 #include "commands.hpp"
 
 #include "rbso/core/error.hpp"
-#include "rbso/core/file_io.hpp"
-#include "rbso/core/grid_formats.hpp"
-#include "rbso/core/map_generator.hpp"
-#include "rbso/core/map_io.hpp"
-#include "rbso/core/placement.hpp"
-#include "rbso/core/scenario.hpp"
-#include "rbso/core/svg.hpp"
+#include "rbso/formats/file_io.hpp"
+#include "rbso/formats/grid_formats.hpp"
+#include "rbso/formats/map_generator.hpp"
+#include "rbso/formats/map_io.hpp"
+#include "rbso/engine/placement.hpp"
+#include "rbso/formats/scenario.hpp"
+#include "rbso/reports/svg.hpp"
 
 #include <nlohmann/json.hpp>
 

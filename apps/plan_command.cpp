@@ -2,11 +2,11 @@
 
 #include "rbso/collision/collision_world.hpp"
 #include "rbso/core/error.hpp"
-#include "rbso/core/map_io.hpp"
+#include "rbso/formats/map_io.hpp"
 #include "rbso/core/params.hpp"
 #include "rbso/core/planner.hpp"
-#include "rbso/core/scenario.hpp"
-#include "rbso/mission_setup.hpp"
+#include "rbso/formats/scenario.hpp"
+#include "rbso/setup/mission_setup.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,10 +1,10 @@
 #include "commands.hpp"
 
 #include "rbso/core/error.hpp"
-#include "rbso/core/file_io.hpp"
-#include "rbso/core/run_output.hpp"
-#include "rbso/core/run_render.hpp"
-#include "rbso/mission_setup.hpp"
+#include "rbso/formats/file_io.hpp"
+#include "rbso/reports/run_output.hpp"
+#include "rbso/reports/run_render.hpp"
+#include "rbso/setup/mission_setup.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -14,7 +14,7 @@
 //   extrapolated from them (matrix_s; the full matrix takes minutes, too long for a benchmark run).
 #include "paper_world.hpp"
 #include "rbso/collision/collision_world.hpp"
-#include "rbso/core/map_generator.hpp"
+#include "rbso/formats/map_generator.hpp"
 #include "rbso/core/planner.hpp"
 #include "rbso/core/rng.hpp"
 #include "rbso/core/world.hpp"

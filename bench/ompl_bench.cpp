@@ -11,7 +11,7 @@
 // --benchmark_filter (e.g. 'lazyprm/|spars').
 #include "paper_world.hpp"
 #include "rbso/collision/collision_world.hpp"
-#include "rbso/core/map_generator.hpp"
+#include "rbso/formats/map_generator.hpp"
 #include "rbso/core/planner.hpp"
 #include "rbso/core/rng.hpp"
 #include "rbso/core/world.hpp"

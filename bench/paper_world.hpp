@@ -2,8 +2,8 @@
 // The map every planning benchmark runs on: maps/paper-map.yaml (1000 x 1000, 20 rectangles), else a
 // map of the same kind generated with a fixed seed (when the benchmarks run outside the tree).
 
-#include "rbso/core/map_generator.hpp"
-#include "rbso/core/map_io.hpp"
+#include "rbso/formats/map_generator.hpp"
+#include "rbso/formats/map_io.hpp"
 #include "rbso/core/rng.hpp"
 #include "rbso/core/world.hpp"
 

@@ -4,7 +4,7 @@
 // free space already built (the mission keeps one planner), and separately the free-space build.
 #include "paper_world.hpp"
 #include "rbso/collision/collision_world.hpp"
-#include "rbso/core/map_generator.hpp"
+#include "rbso/formats/map_generator.hpp"
 #include "rbso/core/planner.hpp"
 #include "rbso/core/rng.hpp"
 #include "rbso/core/world.hpp"

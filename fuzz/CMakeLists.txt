@@ -1,4 +1,4 @@
-# libFuzzer targets, one per grid map reader, built from the core sources they need (no OMPL, FCL
+# libFuzzer targets, one per grid map reader, built from the core and formats sources they need (no OMPL, FCL
 # or the rest of rbso): clang with -fsanitize=fuzzer,address,undefined.
 #   standalone (what scripts/fuzz.sh does):  cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++
 #   inside the project:                       cmake -S . -B build -DRBSO_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++
@@ -14,20 +14,22 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(RBSO_CORE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../core)
+set(RBSO_FORMATS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../formats)
 set(RBSO_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
 
 add_library(rbso_fuzz_core STATIC
   ${RBSO_CORE_DIR}/src/error.cpp
   ${RBSO_CORE_DIR}/src/geometry.cpp
   ${RBSO_CORE_DIR}/src/world.cpp
-  ${RBSO_CORE_DIR}/src/file_io.cpp
-  ${RBSO_CORE_DIR}/src/grid_map.cpp
-  ${RBSO_CORE_DIR}/src/grid_formats.cpp
-  ${RBSO_CORE_DIR}/src/pnm_image.cpp
-  ${RBSO_CORE_DIR}/src/ros_map.cpp
-  ${RBSO_CORE_DIR}/src/movingai_map.cpp)
+  ${RBSO_CORE_DIR}/src/format.cpp
+  ${RBSO_FORMATS_DIR}/src/file_io.cpp
+  ${RBSO_FORMATS_DIR}/src/grid_map.cpp
+  ${RBSO_FORMATS_DIR}/src/grid_formats.cpp
+  ${RBSO_FORMATS_DIR}/src/pnm_image.cpp
+  ${RBSO_FORMATS_DIR}/src/ros_map.cpp
+  ${RBSO_FORMATS_DIR}/src/movingai_map.cpp)
 target_compile_features(rbso_fuzz_core PUBLIC cxx_std_17)
-target_include_directories(rbso_fuzz_core PUBLIC ${RBSO_CORE_DIR}/include)
+target_include_directories(rbso_fuzz_core PUBLIC ${RBSO_CORE_DIR}/include ${RBSO_FORMATS_DIR}/include)
 target_compile_options(rbso_fuzz_core PUBLIC ${RBSO_FUZZ_FLAGS} PRIVATE -fsanitize=fuzzer-no-link)
 target_link_options(rbso_fuzz_core PUBLIC -fsanitize=address,undefined)
 target_link_libraries(rbso_fuzz_core PUBLIC Eigen3::Eigen yaml-cpp Boost::headers)

@@ -1,7 +1,7 @@
 #pragma once
 // Invariants every fuzz target checks on what a reader accepted: a violation aborts (a finding).
 
-#include "rbso/core/grid_formats.hpp"
+#include "rbso/formats/grid_formats.hpp"
 
 #include <cstdio>
 #include <cstdlib>

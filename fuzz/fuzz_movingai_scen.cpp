@@ -1,6 +1,6 @@
 // libFuzzer target: the MovingAI .scen reader.
 #include "rbso/core/error.hpp"
-#include "rbso/core/grid_formats.hpp"
+#include "rbso/formats/grid_formats.hpp"
 
 #include <cmath>
 #include <cstdlib>

@@ -1,6 +1,6 @@
 // libFuzzer target: the ROS map_server YAML reader (the image is fuzzed by fuzz_ros_pgm).
 #include "rbso/core/error.hpp"
-#include "rbso/core/grid_formats.hpp"
+#include "rbso/formats/grid_formats.hpp"
 
 #include <cmath>
 #include <cstdlib>

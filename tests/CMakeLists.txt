@@ -23,8 +23,8 @@ add_executable(rbso_unit_tests
   experiment/experiment_test.cpp
   experiment/ompl_log_test.cpp
   experiment/bench_plots_test.cpp)
-# The bench writers are internal to the library (src/experiment, in the static rbso::rbso).
-target_include_directories(rbso_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# The bench writers are internal to the experiments module (experiments/src).
+target_include_directories(rbso_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/experiments/src)
 target_link_libraries(rbso_unit_tests PRIVATE rbso::rbso rbso_test_support GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json
                       rbso_warnings)
 target_compile_definitions(rbso_unit_tests PRIVATE ${RBSO_TEST_DEFINITIONS})
@@ -36,10 +36,22 @@ gtest_discover_tests(rbso_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60
 # Integration tests: the CLI as a user runs it.
 add_executable(rbso_integration_tests apps/cli_test.cpp apps/plan_cli_test.cpp apps/trace_test.cpp
   apps/grid_maps_cli_test.cpp apps/bench_cli_test.cpp)
-target_link_libraries(rbso_integration_tests PRIVATE rbso::core GTest::gtest_main nlohmann_json::nlohmann_json rbso_warnings)
+target_link_libraries(rbso_integration_tests PRIVATE rbso::formats GTest::gtest_main nlohmann_json::nlohmann_json rbso_warnings)
 target_compile_definitions(rbso_integration_tests PRIVATE ${RBSO_TEST_DEFINITIONS} RBSO_BINARY="$<TARGET_FILE:rbso>")
 add_dependencies(rbso_integration_tests rbso)
 gtest_discover_tests(rbso_integration_tests PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+
+# The layering check (cmake/layers.cmake): passes on the tree, and fails on a deliberate upward
+# include (a core file including the engine).
+add_test(NAME Layering.IncludesGoOnlyDown
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.cmake)
+add_test(NAME Layering.CatchesAnUpwardInclude
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DEXTRA_FILE=${CMAKE_CURRENT_SOURCE_DIR}/layering/upward_include.hpp:core
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.cmake)
+set_tests_properties(Layering.IncludesGoOnlyDown Layering.CatchesAnUpwardInclude PROPERTIES LABELS unit)
+set_tests_properties(Layering.CatchesAnUpwardInclude PROPERTIES
+                     PASS_REGULAR_EXPRESSION "upward_include[.]hpp: module core includes[\r\n ]+rbso/engine/")
 
 # The installed package works from outside projects: install into a temporary prefix, then
 # configure, build and run tests/consumer and examples/custom_planner against it.

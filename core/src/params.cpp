@@ -1,23 +1,19 @@
 #include "rbso/core/params.hpp"
 
-#include <yaml-cpp/yaml.h>
+#include "rbso/core/format.hpp"
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace rbso {
 namespace {
 
-// Shortest text that reads back as the same double ("0.3", not "0.29999999999999999").
-std::string fmt(double v) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
+std::string fmt(double v) { return shortestText(v); }
 
 std::string fmt(const Vec2& v) { return "[" + fmt(v.x()) + ", " + fmt(v.y()) + "]"; }
 
@@ -36,22 +32,66 @@ double parseReal(const ParamEntry& e, const std::string& key, const std::string&
   return v;
 }
 
-Vec2 parsePoint(const ParamEntry& e, const std::string& key, const YAML::Node& node) {
-  if (!node.IsSequence() || node.size() != 2) fail(e, key, "expected a point [x, y]");
-  Vec2 p;
-  for (int i = 0; i < 2; ++i) {
-    if (!node[i].IsScalar()) fail(e, key, "expected a point [x, y]");
-    p[i] = parseReal(e, key, node[i].Scalar());
-  }
-  return p;
+// A value in flow form, as scenario files and --set give lists: "[1, 2]", "[[1, 2], [3, 4]]".
+// Parsed here (lists of scalars, nested a few deep) so that the core needs no YAML library.
+struct FlowValue {
+  bool isList = false;
+  std::string scalar;
+  std::vector<FlowValue> items;
+};
+
+void skipSpace(const std::string& s, std::size_t& i) {
+  while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
 }
 
-YAML::Node loadFlow(const ParamEntry& e, const std::string& key) {
-  try {
-    return YAML::Load(e.value);
-  } catch (const YAML::Exception&) {
-    fail(e, key, "cannot parse '" + e.value + "'");
+bool parseFlow(const std::string& s, std::size_t& i, FlowValue& out, int depth) {
+  skipSpace(s, i);
+  if (i < s.size() && s[i] == '[') {
+    if (depth > 8) return false;
+    out.isList = true;
+    ++i;
+    skipSpace(s, i);
+    if (i < s.size() && s[i] == ']') return ++i, true;
+    for (;;) {
+      out.items.emplace_back();
+      if (!parseFlow(s, i, out.items.back(), depth + 1)) return false;
+      skipSpace(s, i);
+      if (i >= s.size()) return false;
+      if (s[i] == ']') return ++i, true;
+      if (s[i] != ',') return false;
+      ++i;
+    }
   }
+  const std::size_t begin = i;
+  while (i < s.size() && s[i] != ',' && s[i] != '[' && s[i] != ']') ++i;
+  std::size_t end = i;
+  while (end > begin && (s[end - 1] == ' ' || s[end - 1] == '\t')) --end;
+  out.scalar = s.substr(begin, end - begin);
+  const std::size_t n = out.scalar.size();
+  if (n >= 2 && (out.scalar[0] == '"' || out.scalar[0] == '\'') && out.scalar[n - 1] == out.scalar[0]) {
+    out.scalar = out.scalar.substr(1, n - 2);
+  }
+  return true;
+}
+
+FlowValue loadFlow(const ParamEntry& e, const std::string& key) {
+  FlowValue value;
+  std::size_t i = 0;
+  const bool ok = parseFlow(e.value, i, value, 0);
+  skipSpace(e.value, i);
+  if (!ok || i != e.value.size()) fail(e, key, "cannot parse '" + e.value + "'");
+  return value;
+}
+
+Vec2 parsePoint(const ParamEntry& e, const std::string& key, const FlowValue& node) {
+  if (!node.isList || node.items.size() != 2) fail(e, key, "expected a point [x, y]");
+  Vec2 p;
+  for (int i = 0; i < 2; ++i) {
+    const FlowValue& c = node.items[static_cast<std::size_t>(i)];
+    if (c.isList) fail(e, key, "expected a point [x, y]");
+    p[i] = parseReal(e, key, c.scalar);
+  }
+  return p;
 }
 
 }  // namespace
@@ -147,10 +187,10 @@ ParamSet& ParamSet::add(const std::string& key, Vec2& ref, std::string doc) {
 ParamSet& ParamSet::add(const std::string& key, std::vector<Vec2>& ref, std::string doc) {
   return addSlot({{key, "points", "", "", std::move(doc)},
                   [&ref](const ParamEntry& e, const std::string& full) {
-                    const YAML::Node node = loadFlow(e, full);
-                    if (!node.IsSequence()) fail(e, full, "expected a list of points [[x, y], ...]");
+                    const FlowValue node = loadFlow(e, full);
+                    if (!node.isList) fail(e, full, "expected a list of points [[x, y], ...]");
                     std::vector<Vec2> points;
-                    for (const YAML::Node& p : node) points.push_back(parsePoint(e, full, p));
+                    for (const FlowValue& p : node.items) points.push_back(parsePoint(e, full, p));
                     ref = std::move(points);
                   },
                   [&ref] {

@@ -3,7 +3,7 @@
 #include "rbso/allocation/builtin_allocation.hpp"
 #include "rbso/collision/collision_world.hpp"
 #include "rbso/core/error.hpp"
-#include "rbso/core/map_generator.hpp"
+#include "rbso/formats/map_generator.hpp"
 #include "rbso/core/rng.hpp"
 #include "rbso/planning/geodesic_planner.hpp"
 

@@ -5,7 +5,7 @@
 // marked exact and straight-line distances (the documented bound) elsewhere.
 
 #include "rbso/allocation/hungarian.hpp"
-#include "rbso/mission_setup.hpp"
+#include "rbso/setup/mission_setup.hpp"
 
 #include <gtest/gtest.h>
 

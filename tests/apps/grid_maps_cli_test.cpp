@@ -1,7 +1,7 @@
 // Grid maps (ROS map_server, MovingAI, OMPL PPM) through the CLI: `rbso map info|validate|convert|
 // render`, `rbso plan` and `rbso run` with a grid map, and the bad-map corpus (exit 2, one located line).
 
-#include "rbso/core/grid_formats.hpp"
+#include "rbso/formats/grid_formats.hpp"
 
 #include "cli_helpers.hpp"
 

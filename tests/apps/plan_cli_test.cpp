@@ -1,7 +1,7 @@
 // `rbso plan`, `rbso planners` and `rbso run --planner` for every registered planner, as a user runs them.
 
 #include "rbso/core/geometry.hpp"
-#include "rbso/core/map_io.hpp"
+#include "rbso/formats/map_io.hpp"
 
 #include "cli_helpers.hpp"
 

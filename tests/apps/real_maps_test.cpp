@@ -13,9 +13,9 @@
 // number of entries below 0.90 is printed, not asserted.
 
 #include "rbso/collision/collision_world.hpp"
-#include "rbso/core/grid_formats.hpp"
+#include "rbso/formats/grid_formats.hpp"
 #include "rbso/core/planner.hpp"
-#include "rbso/mission_setup.hpp"
+#include "rbso/setup/mission_setup.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // (expected.txt there), and nothing in the folder is left unchecked.
 
 #include "rbso/core/error.hpp"
-#include "rbso/core/map_io.hpp"
+#include "rbso/formats/map_io.hpp"
 
 #include <gtest/gtest.h>
 

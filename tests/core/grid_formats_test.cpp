@@ -1,6 +1,6 @@
-#include "rbso/core/grid_formats.hpp"
+#include "rbso/formats/grid_formats.hpp"
 #include "rbso/core/error.hpp"
-#include "rbso/core/map_io.hpp"
+#include "rbso/formats/map_io.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "rbso/core/grid_map.hpp"
+#include "rbso/formats/grid_map.hpp"
 #include "rbso/core/error.hpp"
 #include "rbso/core/rng.hpp"
 

@@ -1,7 +1,7 @@
-#include "rbso/core/map_generator.hpp"
+#include "rbso/formats/map_generator.hpp"
 
 #include "rbso/core/error.hpp"
-#include "rbso/core/map_io.hpp"
+#include "rbso/formats/map_io.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #include "rbso/core/error.hpp"
-#include "rbso/core/map_generator.hpp"
-#include "rbso/core/map_io.hpp"
+#include "rbso/formats/map_generator.hpp"
+#include "rbso/formats/map_io.hpp"
 
 #include <gtest/gtest.h>
 

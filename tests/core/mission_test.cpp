@@ -1,8 +1,8 @@
 // The mission engine with small scripted components, so every expectation can be hand-derived.
 
 #include "rbso/collision/collision_world.hpp"
-#include "rbso/core/mission.hpp"
-#include "rbso/core/scenario.hpp"
+#include "rbso/engine/mission.hpp"
+#include "rbso/formats/scenario.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // this test counts itself from the raw files, exactly as obstacles (cell by cell), and through every format.
 
 #include "rbso/core/error.hpp"
-#include "rbso/core/grid_formats.hpp"
-#include "rbso/core/map_io.hpp"
+#include "rbso/formats/grid_formats.hpp"
+#include "rbso/formats/map_io.hpp"
 
 #include <gtest/gtest.h>
 

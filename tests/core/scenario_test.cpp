@@ -1,5 +1,5 @@
 #include "rbso/core/error.hpp"
-#include "rbso/core/scenario.hpp"
+#include "rbso/formats/scenario.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "rbso/core/svg.hpp"
+#include "rbso/reports/svg.hpp"
 
 #include "rbso/core/error.hpp"
 

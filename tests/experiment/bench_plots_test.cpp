@@ -1,8 +1,8 @@
 // The charts of `rbso bench`: the numbers behind them (progress series, box statistics) against
 // hand-computed values, and the SVG documents' structure (well-formed, legend, bands, escaping).
 
-#include "experiment/bench_plots.hpp"
-#include "experiment/bench_data.hpp"
+#include "bench_plots.hpp"
+#include "bench_data.hpp"
 
 #include <gtest/gtest.h>
 

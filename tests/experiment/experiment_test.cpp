@@ -1,7 +1,7 @@
 // The experiment file of rbso bench, and the summary rows derived from run records.
-#include "experiment/bench_report.hpp"
+#include "bench_report.hpp"
 #include "rbso/core/error.hpp"
-#include "rbso/core/experiment.hpp"
+#include "rbso/formats/experiment.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The OMPL benchmark log of `rbso bench`: its text has the shape of docs/algorithm.md §9, and
 // ompl_benchmark_statistics (the judge) reads it into the right rows of its SQLite database.
 
-#include "experiment/bench_data.hpp"
-#include "experiment/ompl_log.hpp"
+#include "bench_data.hpp"
+#include "ompl_log.hpp"
 
 #include <gtest/gtest.h>
 

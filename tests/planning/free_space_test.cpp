@@ -2,7 +2,7 @@
 
 #include "rbso/core/error.hpp"
 #include "rbso/core/geometry.hpp"
-#include "rbso/core/map_generator.hpp"
+#include "rbso/formats/map_generator.hpp"
 #include "rbso/core/rng.hpp"
 #include "rbso/core/world.hpp"
 

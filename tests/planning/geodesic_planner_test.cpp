@@ -4,7 +4,7 @@
 #include "visibility_graph_planner.hpp"
 #include "rbso/collision/collision_world.hpp"
 #include "rbso/core/error.hpp"
-#include "rbso/core/map_generator.hpp"
+#include "rbso/formats/map_generator.hpp"
 #include "rbso/core/planner.hpp"
 #include "rbso/core/rng.hpp"
 #include "rbso/planning/builtin_planners.hpp"

@@ -7,8 +7,8 @@
 #include "visibility_graph_planner.hpp"
 
 #include "rbso/collision/collision_world.hpp"
-#include "rbso/core/map_generator.hpp"
-#include "rbso/core/map_io.hpp"
+#include "rbso/formats/map_generator.hpp"
+#include "rbso/formats/map_io.hpp"
 #include "rbso/core/rng.hpp"
 #include "rbso/planning/geodesic_planner.hpp"
 

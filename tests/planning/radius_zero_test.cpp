@@ -5,7 +5,7 @@
 #include "exact_checker.hpp"
 
 #include "rbso/collision/collision_world.hpp"
-#include "rbso/core/map_io.hpp"
+#include "rbso/formats/map_io.hpp"
 #include "rbso/core/planner.hpp"
 #include "rbso/planning/builtin_planners.hpp"
 

@@ -4,7 +4,7 @@
 
 #include "rbso/core/error.hpp"
 #include "rbso/core/rng.hpp"
-#include "rbso/core/scenario.hpp"
+#include "rbso/formats/scenario.hpp"
 #include "rbso/core/strategy.hpp"
 #include "rbso/strategy/builtin_strategies.hpp"
 #include "rbso/strategy/random_walk_strategy.hpp"

@@ -1,0 +1,423 @@
+#include "rbso/engine/mission.hpp"
+
+#include "rbso/core/error.hpp"
+#include "rbso/engine/placement.hpp"
+#include "rbso/core/signal_field.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+
+namespace rbso {
+namespace {
+
+// Stream identifiers: each random part of a mission draws from its own generator.
+constexpr std::uint64_t kStrategyStream = 0x737472617465677aULL;
+
+struct Robot {
+  Vec2 pos{0.0, 0.0};
+  std::vector<Vec2> path;  // waypoints still to reach, path[next] first
+  std::size_t next = 0;
+  bool arrived = false;
+  bool stuck = false;
+  int handling = -1;  // target being handled, -1: none
+  int idleSteps = 0;
+  Vec2 pbestPos{0.0, 0.0};
+  SignalReading pbest;
+  bool busy() const { return arrived || stuck || handling >= 0; }
+};
+
+// The point `distance` further along the robot's remaining path, and the waypoints passed.
+struct Advance {
+  Vec2 pos;
+  std::size_t next;
+  std::vector<Vec2> corners;  // waypoints passed on the way (for the swept check)
+  double travelled = 0.0;     // along the path
+};
+
+Advance advanceAlong(const Robot& robot, double distance) {
+  Advance a{robot.pos, robot.next, {}, 0.0};
+  const double wanted = distance;
+  while (a.next < robot.path.size()) {
+    const Vec2& wp = robot.path[a.next];
+    const double gap = (wp - a.pos).norm();
+    if (gap > distance) {
+      a.pos += (wp - a.pos) * (distance / gap);
+      a.travelled = wanted;
+      return a;
+    }
+    distance -= gap;
+    a.pos = wp;
+    a.corners.push_back(wp);
+    ++a.next;
+  }
+  a.travelled = wanted - distance;
+  return a;
+}
+
+// Robot centres in a uniform grid of cells of side >= 2r (at most ~4M cells), so that every robot
+// closer than 2r to a point lies in the 3 x 3 cells around it. Doubly linked lists per cell: a
+// move is O(1).
+class RobotGrid {
+ public:
+  RobotGrid(const Rect& bounds, double r, int robots)
+      : origin_(bounds.min),
+        // A hair over 2r, so that rounding in the cell index can never put two discs closer than
+        // 2r two cells apart.
+        cell_(std::max({2.0 * r, bounds.width() / 2000.0, bounds.height() / 2000.0}) * (1.0 + 1e-9)),
+        cellsX_(static_cast<long>(std::floor(bounds.width() / cell_)) + 1),
+        cellsY_(static_cast<long>(std::floor(bounds.height() / cell_)) + 1),
+        head_(static_cast<std::size_t>(cellsX_ * cellsY_), -1),
+        next_(static_cast<std::size_t>(robots), -1),
+        prev_(static_cast<std::size_t>(robots), -1),
+        cellOf_(static_cast<std::size_t>(robots), 0) {}
+
+  void insert(int i, const Vec2& p) {
+    const long c = cellIndex(p);
+    cellOf_[i] = c;
+    prev_[i] = -1;
+    next_[i] = head_[c];
+    if (head_[c] >= 0) prev_[head_[c]] = i;
+    head_[c] = i;
+  }
+  void move(int i, const Vec2& to) {
+    if (cellIndex(to) == cellOf_[i]) return;
+    if (prev_[i] >= 0)
+      next_[prev_[i]] = next_[i];
+    else
+      head_[cellOf_[i]] = next_[i];
+    if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
+    insert(i, to);
+  }
+  // Calls f(j) for the robots in the 3 x 3 cells around p until f returns true; returns whether it did.
+  template <class F>
+  bool anyNear(const Vec2& p, F&& f) const {
+    const long cx = axis(p.x() - origin_.x(), cellsX_), cy = axis(p.y() - origin_.y(), cellsY_);
+    for (long y = std::max(0L, cy - 1); y <= std::min(cellsY_ - 1, cy + 1); ++y) {
+      for (long x = std::max(0L, cx - 1); x <= std::min(cellsX_ - 1, cx + 1); ++x) {
+        for (int j = head_[static_cast<std::size_t>(y * cellsX_ + x)]; j >= 0; j = next_[j]) {
+          if (f(j)) return true;
+        }
+      }
+    }
+    return false;
+  }
+
+ private:
+  long axis(double offset, long cells) const {
+    return static_cast<long>(std::clamp(std::floor(offset / cell_), 0.0, static_cast<double>(cells - 1)));
+  }
+  long cellIndex(const Vec2& p) const {
+    return axis(p.y() - origin_.y(), cellsY_) * cellsX_ + axis(p.x() - origin_.x(), cellsX_);
+  }
+
+  Vec2 origin_;
+  double cell_;
+  long cellsX_, cellsY_;
+  std::vector<int> head_, next_, prev_;
+  std::vector<long> cellOf_;
+};
+
+// Per robot, a disc known to be free of obstacles and inside the bounds (centre and clearance from
+// one distance query). A move whose swept disc stays inside it needs no collision query: a
+// conservative shortcut (the exact test runs whenever the ball does not settle it), so outcomes are
+// those of the exact tests. The margin keeps the shortcut away from the last digits of FCL's
+// distance.
+class FreeBalls {
+ public:
+  FreeBalls(const CollisionChecker& checker, int robots, double r, double stepLength)
+      : checker_(checker),
+        bounds_(checker.world().bounds),
+        r_(r),
+        step_(stepLength),
+        balls_(static_cast<std::size_t>(robots)) {}
+
+  bool discFree(int i, const Vec2& p) {
+    if (inside(i, p)) return true;
+    return checker_.discFree(p, r_);
+  }
+  // The robot's swept disc from `from` along `corners` to `to`.
+  bool sweptFree(int i, const Vec2& from, const std::vector<Vec2>& corners, const Vec2& to) {
+    if (inside(i, from) && inside(i, to) &&
+        std::all_of(corners.begin(), corners.end(), [&](const Vec2& v) { return inside(i, v); })) {
+      return true;
+    }
+    Vec2 at = from;
+    for (const Vec2& corner : corners) {
+      if (!checker_.sweptDiscFree(at, corner, r_)) return false;
+      at = corner;
+    }
+    return checker_.sweptDiscFree(at, to, r_);
+  }
+  // Re-centres robot i's ball at p when it has moved far enough for a new one to pay off.
+  void refresh(int i, const Vec2& p) {
+    Ball& b = balls_[static_cast<std::size_t>(i)];
+    const double slack = b.radius - r_;
+    const double moved = (p - b.center).norm();
+    // A useful ball is renewed when the robot is half-way to its rim; near obstacles, where balls
+    // are too small to carry a step, only every 8 steps of travel (bounded distance queries).
+    if (b.valid && moved < (slack > 4.0 * step_ ? 0.5 * slack : 8.0 * step_)) return;
+    const double toBounds = std::min(
+        {p.x() - bounds_.min.x(), bounds_.max.x() - p.x(), p.y() - bounds_.min.y(), bounds_.max.y() - p.y()});
+    b.center = p;
+    b.radius = std::min(checker_.obstacleDistance(p), toBounds);
+    b.radius -= 1e-3 * r_ + 1e-6 * std::abs(b.radius);  // margin
+    b.valid = true;
+  }
+
+ private:
+  struct Ball {
+    Vec2 center{0.0, 0.0};
+    double radius = -1.0;
+    bool valid = false;
+  };
+  bool inside(int i, const Vec2& p) const {
+    const Ball& b = balls_[static_cast<std::size_t>(i)];
+    return b.valid && (p - b.center).norm() + r_ <= b.radius;
+  }
+
+  const CollisionChecker& checker_;
+  Rect bounds_;
+  double r_, step_;
+  std::vector<Ball> balls_;
+};
+
+// An allocator's answer must fit the iteration (a plug-in allocator could get this wrong).
+void checkAllocation(const Allocation& a, int robots, int goals) {
+  const std::size_t cells = static_cast<std::size_t>(robots) * static_cast<std::size_t>(goals);
+  if (static_cast<int>(a.assignment.size()) != robots || static_cast<int>(a.plans.size()) != robots ||
+      a.exact.size() != cells || a.costs.rows != robots || a.costs.cols != goals ||
+      a.costs.values.size() != cells) {
+    throw Error("mission: the allocator's answer does not fit " + std::to_string(robots) + " robots and " +
+                std::to_string(goals) + " goals");
+  }
+  for (int goal : a.assignment) {
+    if (goal < -1 || goal >= goals)
+      throw Error("mission: the allocator assigned goal " + std::to_string(goal));
+  }
+}
+
+}  // namespace
+
+std::optional<int> RunRecord::stepOfCapture(int k) const {
+  if (k < 1 || k > static_cast<int>(captures.size())) return std::nullopt;
+  return captures[static_cast<std::size_t>(k - 1)].step;
+}
+
+RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const MissionOptions& options) {
+  const Placement placement = placeEntities(scenario);
+  const int n = scenario.swarm.robots;
+  const double r = scenario.swarm.radius;
+  const double stepLength = scenario.swarm.speed * scenario.mission.dt;
+  const int maxSteps = scenario.mission.maxSteps;
+  const int stepsPerIteration = scenario.mission.maxStepsPerIteration;
+
+  RunRecord record;
+  record.targets = placement.targets;
+  record.robotStarts = placement.robotStarts;
+  SignalField field(scenario.signal, placement.targets);
+  std::vector<bool> captured(placement.targets.size(), false);
+  Rng rng(mixSeed(scenario.seed, kStrategyStream));
+
+  std::vector<Robot> robots(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    Robot& robot = robots[i];
+    robot.pos = placement.robotStarts[i];
+    robot.pbestPos = robot.pos;
+    robot.pbest = field.read(robot.pos);
+  }
+  auto recordPositions = [&] {
+    if (!options.recordTrajectory) return;
+    for (const Robot& robot : robots) record.trajectory.push_back(robot.pos);
+  };
+  auto allFound = [&] { return record.targetsFound() == static_cast<int>(placement.targets.size()); };
+
+  // Reads the signal at a robot's position, updates its pbest and captures a target in reach.
+  auto sense = [&](int i, int step) {
+    Robot& robot = robots[i];
+    const SignalReading reading = field.read(robot.pos);
+    if (reading.value > robot.pbest.value) {
+      robot.pbest = reading;
+      robot.pbestPos = robot.pos;
+    }
+    if (robot.handling >= 0) return;
+    // The first target in index order within epsilon (<= R, so among the field's candidates).
+    const double eps = scenario.signal.captureDistance;
+    int hit = -1;
+    field.forEachCandidate(robot.pos, [&](int t) {
+      if (hit >= 0 || captured[static_cast<std::size_t>(t)] || !field.active(t)) return;
+      if ((robot.pos - placement.targets[static_cast<std::size_t>(t)]).norm() <= eps) hit = t;
+    });
+    if (hit >= 0) {
+      captured[static_cast<std::size_t>(hit)] = true;
+      robot.handling = hit;
+      record.captures.push_back({step, hit, i, robot.pos});
+    }
+  };
+
+  // Indexed execution: robot-robot checks through the robot grid, obstacle checks through each
+  // robot's free ball, sensing through the field's target grid. Each answers exactly what the
+  // all-pairs loops and per-move collision queries answer, so trajectories are unchanged.
+  RobotGrid grid(scenario.world.bounds, r, n);
+  for (int i = 0; i < n; ++i) grid.insert(i, robots[i].pos);
+  FreeBalls balls(*c.collision, n, r, stepLength);  // refreshed after every step's moves
+  for (int i = 0; i < n; ++i) balls.refresh(i, robots[i].pos);
+  auto overlapsOtherRobot = [&](int i, const Vec2& p) {
+    return grid.anyNear(p, [&](int j) { return j != i && (robots[j].pos - p).squaredNorm() < 4.0 * r * r; });
+  };
+  auto obstacleFree = [&](int i, const Vec2& from, const Advance& a) {
+    return balls.sweptFree(i, from, a.corners, a.pos);
+  };
+  std::unique_ptr<FullAllocator> fullAllocator;
+  if (c.allocator == nullptr) fullAllocator = std::make_unique<FullAllocator>(*c.costModel, *c.assigner);
+  Allocator& allocator = c.allocator != nullptr ? *c.allocator : *fullAllocator;
+
+  int step = 0;
+  recordPositions();
+  for (int i = 0; i < n; ++i) sense(i, 0);
+  const int iterationBudget = std::max(1, maxSteps / stepsPerIteration);
+
+  while (!allFound() && step < maxSteps) {
+    // Decide.
+    SwarmView view;
+    for (const Robot& robot : robots) {
+      view.pbestPositions.push_back(robot.pbestPos);
+      view.pbestFitness.push_back(robot.pbest.value);
+      view.positions.push_back(robot.pos);
+    }
+    view.iteration = record.iterations;
+    view.iterationBudget = iterationBudget;
+    StrategyDecision decision = c.strategy->decide(view, rng);
+
+    // Allocate.
+    Allocation allocation = allocator.allocate(view.positions, decision.goals, r);
+    checkAllocation(allocation, n, static_cast<int>(decision.goals.size()));
+    const std::vector<int>& assignment = allocation.assignment;
+    record.planningQueries += allocation.queries;
+    record.planningFailures += allocation.failures;
+    record.planningTime += allocation.planningTime;
+    AllocationStats stats{allocation.queries, allocation.rounds, allocation.assignmentTime};
+
+    // The iteration's record is assembled only for a listener (the trace): no copies otherwise.
+    IterationRecord it;
+    if (options.onIteration) {
+      it.iteration = record.iterations;
+      it.step = step;
+      it.positions = view.positions;
+      it.pbest = view.pbestPositions;
+      it.fitness = view.pbestFitness;
+      it.groups = decision.groups;
+      it.centers = decision.centers;
+      it.goals = decision.goals;
+      it.costs = std::move(allocation.costs);
+      it.exact = std::move(allocation.exact);
+      it.assignment = assignment;
+      it.rounds = allocation.rounds;
+    }
+
+    // Hand every robot the path behind its cost, planning only where the cost model did not.
+    for (int i = 0; i < n; ++i) {
+      Robot& robot = robots[i];
+      robot.path.clear();
+      robot.next = 0;
+      robot.arrived = robot.stuck = false;
+      robot.idleSteps = 0;
+      const int goal = assignment[i];
+      if (goal < 0) {
+        robot.arrived = true;  // more robots than goals: this one stays
+        continue;
+      }
+      PlanResult planned;
+      if (allocation.plans[static_cast<std::size_t>(i)]) {
+        planned = std::move(*allocation.plans[static_cast<std::size_t>(i)]);
+      } else {
+        planned = c.planner->plan({robot.pos, decision.goals[goal], r}, StopCondition{});
+        ++record.planningQueries;
+        ++stats.queries;
+        record.planningFailures += planned.solved() ? 0 : 1;
+        record.planningTime += planned.planningTime;
+      }
+      // An unsolved query still drives to where its path ends (closest point reached).
+      robot.path = planned.path;
+      if (robot.path.size() < 2) robot.arrived = true;
+    }
+
+    // Execute.
+    const int iterationStart = step;
+    int stuckThisIteration = 0;
+    while (step < maxSteps && step - iterationStart < stepsPerIteration) {
+      ++step;
+      for (int i = 0; i < n; ++i) {
+        Robot& robot = robots[i];
+        if (robot.busy()) continue;
+        Advance a = advanceAlong(robot, stepLength);
+        bool moved = false;
+        if (!overlapsOtherRobot(i, a.pos) && obstacleFree(i, robot.pos, a)) {
+          moved = true;
+        } else {
+          // Go as far as is safe along the path (bisection on the distance), else wait.
+          double lo = 0.0, hi = stepLength;
+          for (int k = 0; k < 12; ++k) {
+            const double mid = 0.5 * (lo + hi);
+            const Advance b = advanceAlong(robot, mid);
+            if (!overlapsOtherRobot(i, b.pos) && obstacleFree(i, robot.pos, b))
+              lo = mid;
+            else
+              hi = mid;
+          }
+          if (lo > 1e-6) {
+            a = advanceAlong(robot, lo);
+            moved = true;
+          }
+        }
+        if (moved) {
+          record.pathLengthTotal += a.travelled;
+          grid.move(i, a.pos);
+          robot.pos = a.pos;
+          robot.next = a.next;
+          robot.idleSteps = 0;
+          if (robot.next >= robot.path.size()) robot.arrived = true;
+        } else if (++robot.idleSteps >= options.stuckSteps) {
+          robot.stuck = true;
+          ++stuckThisIteration;
+        }
+        sense(i, step);
+      }
+      // Independent count of constraint violations (paper eq. 2); zero by construction.
+      for (int i = 0; i < n; ++i) {
+        balls.refresh(i, robots[i].pos);
+        if (!balls.discFree(i, robots[i].pos)) ++record.robotObstacleCollisions;
+        grid.anyNear(robots[i].pos, [&](int j) {
+          if (j > i && (robots[i].pos - robots[j].pos).norm() < 2.0 * r - 1e-9) ++record.robotRobotCollisions;
+          return false;
+        });
+      }
+      recordPositions();
+      if (allFound()) break;
+      if (std::all_of(robots.begin(), robots.end(), [](const Robot& rb) { return rb.busy(); })) break;
+    }
+
+    // End of iteration: handled targets stop broadcasting; pbest entries they produced reset.
+    for (std::size_t t = 0; t < captured.size(); ++t) {
+      if (captured[t]) field.setActive(static_cast<int>(t), false);
+    }
+    for (Robot& robot : robots) {
+      robot.handling = -1;
+      if (robot.pbest.source >= 0 && captured[static_cast<std::size_t>(robot.pbest.source)]) {
+        robot.pbestPos = robot.pos;
+        robot.pbest = field.read(robot.pos);
+      }
+    }
+    record.stuckEvents += stuckThisIteration;
+    record.allocations.push_back(stats);
+    it.stuckRobots = stuckThisIteration;
+    it.queries = stats.queries;
+    if (options.onIteration) options.onIteration(it);
+    ++record.iterations;
+  }
+  record.steps = step;
+  return record;
+}
+
+}  // namespace rbso

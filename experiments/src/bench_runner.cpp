@@ -1,0 +1,458 @@
+#include "rbso/experiments/bench.hpp"
+
+#include "bench_data.hpp"
+#include "bench_report.hpp"
+#include "rbso/core/error.hpp"
+#include "rbso/formats/file_io.hpp"
+#include "rbso/reports/run_output.hpp"
+#include "rbso/formats/scenario.hpp"
+#include "rbso/setup/mission_setup.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <chrono>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <system_error>
+#include <thread>
+#include <tuple>
+
+namespace rbso {
+namespace {
+
+namespace fs = std::filesystem;
+using BenchRecord = experiment::RunRecord;  // not rbso::RunRecord, a mission's record
+using Clock = std::chrono::steady_clock;
+using Key = std::tuple<std::string, std::string, std::int64_t>;  // scenario label, config, seed
+constexpr int kMaxJobs = 1024;
+
+struct PlannedRun {
+  std::size_t scenario = 0;
+  std::size_t config = 0;
+  std::int64_t seed = 0;
+};
+
+// FNV-1a, 64 bit: a hash that is the same in every build and on every machine (std::hash is not
+// promised to be), to recognise a scenario's content in experiment.json.
+std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 14695981039346656037ull) {
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+std::string shardText(int index, int count) { return std::to_string(index) + "/" + std::to_string(count); }
+
+// `fingerprints`: per "scenario/config", a hash of the resolved scenario (map included) and
+// component settings, so a folder is not resumed after a scenario file or its map changed.
+nlohmann::json manifestOf(const Experiment& ex, int shardIndex, int shardCount,
+                          const std::map<std::string, std::string>& fingerprints) {
+  nlohmann::json m;
+  m["fingerprints"] = fingerprints;
+  m["name"] = ex.name;
+  m["scenarios"] = nlohmann::json::array();
+  for (const ExperimentScenario& s : ex.scenarios)
+    m["scenarios"].push_back({{"label", s.label}, {"path", s.path}});
+  m["configs"] = nlohmann::json::array();
+  for (const ExperimentConfig& c : ex.configs) {
+    nlohmann::json overrides = nlohmann::json::object();
+    for (const ParamEntry& e : c.overrides) overrides[e.key] = e.value;
+    m["configs"].push_back({{"name", c.name}, {"overrides", overrides}});
+  }
+  m["seeds"] = ex.seeds;
+  m["shard"] = shardText(shardIndex, shardCount);
+  m["experiment_file"] = ex.file;
+  return m;
+}
+
+// What must agree for two folders to hold the same experiment (paths may differ between machines).
+nlohmann::json identity(nlohmann::json manifest, bool withShard) {
+  for (auto& s : manifest["scenarios"]) s.erase("path");
+  manifest.erase("experiment_file");
+  if (!withShard) manifest.erase("shard");
+  return manifest;
+}
+
+nlohmann::json readManifest(const fs::path& dir) {
+  const fs::path file = dir / "experiment.json";
+  std::ifstream in(file);
+  if (!in) throw ConfigError({file.string(), 0}, "experiment", "not a bench folder (no experiment.json)");
+  nlohmann::json m;
+  try {
+    m = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw ConfigError({file.string(), 0}, "experiment", std::string("not valid JSON: ") + e.what());
+  }
+  const bool shaped = m.is_object() && m.contains("name") && m.contains("seeds") && m.contains("shard") &&
+                      m.contains("fingerprints") && m["scenarios"].is_array() && m["configs"].is_array();
+  if (!shaped) throw ConfigError({file.string(), 0}, "experiment", "not an rbso bench experiment.json");
+  return m;
+}
+
+// What a record lacks of what the reports read ("" when complete).
+std::string missingIn(const nlohmann::json& j) {
+  if (!j.is_object()) return "a JSON object";
+  if (!j.contains("scenario") || !j["scenario"].is_string()) return "scenario";
+  if (!j.contains("config") || !j["config"].is_string()) return "config";
+  if (!j.contains("seed") || !j["seed"].is_number_integer()) return "seed";
+  if (!j.contains("results") || !j["results"].is_object()) return "results";
+  const nlohmann::json& r = j["results"];
+  const std::vector<std::vector<const char*>> numbers = {{"targets_found"},
+                                                         {"targets_total"},
+                                                         {"path_length_total"},
+                                                         {"wall_time_s"},
+                                                         {"simulated_time_s"},
+                                                         {"planning", "time_s"},
+                                                         {"collisions", "robot_robot"},
+                                                         {"collisions", "robot_obstacle"},
+                                                         {"config", "mission", "max_steps"},
+                                                         {"config", "mission", "dt"}};
+  for (const auto& path : numbers) {
+    const nlohmann::json* node = &r;
+    std::string name = "results";
+    for (const char* key : path) {
+      name += std::string(".") + key;
+      if (!node->is_object() || !node->contains(key)) return name;
+      node = &(*node)[key];
+    }
+    if (!node->is_number()) return name + " (a number)";
+  }
+  if (!r.contains("steps_to_all") || !(r["steps_to_all"].is_null() || r["steps_to_all"].is_number()))
+    return "results.steps_to_all";
+  if (!r.contains("captures") || !r["captures"].is_array()) return "results.captures";
+  for (const auto& c : r["captures"]) {
+    if (!c.is_object() || !c.contains("step") || !c["step"].is_number()) return "results.captures[].step";
+  }
+  return "";
+}
+
+BenchRecord recordFromJson(const nlohmann::json& j) {
+  BenchRecord r;
+  r.scenario = j.at("scenario").get<std::string>();
+  r.config = j.at("config").get<std::string>();
+  r.seed = j.at("seed").get<std::int64_t>();
+  r.results = j.at("results");
+  return r;
+}
+
+// Reads DIR/runs.jsonl. Only a last line without its newline can be a run killed while it was
+// written: with `repair` the file is cut back to the last whole line. Any whole line that is not a
+// complete record is damage, reported with its line number; a repeated run keeps its first record.
+std::vector<BenchRecord> readRuns(const fs::path& dir, bool repair) {
+  const fs::path file = dir / "runs.jsonl";
+  std::vector<BenchRecord> runs;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return runs;
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  std::set<Key> seen;
+  std::size_t pos = 0;
+  int line = 0;
+  while (pos < text.size()) {
+    ++line;
+    const std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) break;  // torn tail
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(text.substr(pos, end - pos));
+    } catch (const nlohmann::json::exception& e) {
+      throw ConfigError({file.string(), line}, "runs",
+                        std::string("not JSON (the file is damaged): ") + e.what());
+    }
+    const std::string missing = missingIn(j);
+    if (!missing.empty()) {
+      throw ConfigError({file.string(), line}, "runs", "not a complete run record (no " + missing + ")");
+    }
+    BenchRecord record = recordFromJson(j);
+    if (seen.insert({record.scenario, record.config, record.seed}).second) runs.push_back(std::move(record));
+    pos = end + 1;
+  }
+  if (repair && pos < text.size()) {
+    std::error_code ec;
+    fs::resize_file(file, pos, ec);
+    if (ec) throw Error("cannot repair " + file.string() + ": " + ec.message());
+  }
+  return runs;
+}
+
+// Appends whole lines to runs.jsonl, each with one write() and on disk before append() returns.
+class RunsAppender {
+ public:
+  explicit RunsAppender(const fs::path& file) : path_(file.string()) {
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw Error("cannot open " + path_ + ": " + std::strerror(errno));
+  }
+  ~RunsAppender() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  RunsAppender(const RunsAppender&) = delete;
+  RunsAppender& operator=(const RunsAppender&) = delete;
+
+  /// Writes the line and flushes it; on failure cuts the file back to its size before, so that no
+  /// torn line stays in the middle of the file, and refuses every later append.
+  void append(const std::string& line) {
+    if (broken_) throw Error("cannot write " + path_ + ": an earlier write failed");
+    const off_t before = ::lseek(fd_, 0, SEEK_END);
+    std::size_t written = 0;
+    while (written < line.size()) {
+      const ssize_t n = ::write(fd_, line.data() + written, line.size() - written);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) fail("cannot write", before);
+      written += static_cast<std::size_t>(n);
+    }
+    if (::fdatasync(fd_) != 0) fail("cannot flush", before);
+  }
+
+ private:
+  [[noreturn]] void fail(const char* what, off_t before) {
+    const std::string reason = std::strerror(errno);
+    broken_ = true;
+    if (before >= 0 && ::ftruncate(fd_, before) == 0) ::fdatasync(fd_);
+    throw Error(std::string(what) + " " + path_ + ": " + reason);
+  }
+
+  std::string path_;
+  int fd_ = -1;
+  bool broken_ = false;
+};
+
+// An exclusive lock on DIR/.lock for the invocation's lifetime: two rbso bench processes writing one
+// folder would run every run twice.
+class FolderLock {
+ public:
+  explicit FolderLock(const fs::path& dir) {
+    const std::string path = (dir / ".lock").string();
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw Error("cannot open " + path + ": " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw ConfigError({dir.string(), 0}, "--out", "another rbso bench is writing to this folder");
+    }
+  }
+  ~FolderLock() { ::close(fd_); }  // closing releases the lock
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+ParamEntries overridesFor(const ExperimentConfig& config, std::int64_t seed) {
+  ParamEntries entries = config.overrides;
+  entries.push_back({"seed", std::to_string(seed), config.where});
+  return entries;
+}
+
+std::string runLine(const std::string& scenario, const std::string& config, std::int64_t seed,
+                    const std::string& resultsJsonText) {
+  nlohmann::json j;
+  j["scenario"] = scenario;
+  j["config"] = config;
+  j["seed"] = seed;
+  j["results"] = nlohmann::json::parse(resultsJsonText);
+  return j.dump() + "\n";
+}
+
+std::string hostName() {
+  char buf[256] = {0};
+  if (::gethostname(buf, sizeof(buf) - 1) != 0) return "unknown";
+  return buf;
+}
+
+std::string cpuInfo() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const std::size_t colon = line.find(':');
+      return (colon == std::string::npos ? line : line.substr(colon + 2)) + ", " +
+             std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
+    }
+  }
+  return std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
+}
+
+}  // namespace
+
+BenchOutcome runExperiment(const Experiment& ex, const BenchOptions& options) {
+  if (options.shardCount < 1 || options.shardIndex < 1 || options.shardIndex > options.shardCount) {
+    throw ConfigError(
+        {"--shard", 0}, "--shard",
+        "expected K/N with 1 <= K <= N, got " + shardText(options.shardIndex, options.shardCount));
+  }
+  if (options.jobs < 0 || options.jobs > kMaxJobs) {
+    throw ConfigError({"-j", 0}, "-j",
+                      "expected 0 <= N <= " + std::to_string(kMaxJobs) + " (0: one per core)");
+  }
+  registerBuiltins();
+  // Every (scenario, config) is built once before anything runs: bad keys, names and values fail now.
+  std::map<std::string, std::string> fingerprints;
+  for (const ExperimentScenario& sc : ex.scenarios) {
+    std::error_code missing;
+    if (!fs::is_regular_file(sc.path, missing))
+      throw ConfigError(sc.where, sc.key, "no such file: " + sc.path);
+    for (const ExperimentConfig& c : ex.configs) {
+      MissionSetup check(loadScenarioOrMap(sc.path, overridesFor(c, ex.seeds.front())));
+      std::uint64_t h = fnv1a(scenarioToYaml(check.scenario()));
+      for (const auto& [key, value] : check.resolvedConfig()) h = fnv1a(key + "=" + value + "\n", h);
+      char hex[17];
+      std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+      fingerprints[sc.label + "/" + c.name] = hex;
+    }
+  }
+
+  const fs::path dir(options.outDir);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw ConfigError({options.outDir, 0}, "--out", "cannot create the output folder: " + ec.message());
+  const FolderLock lock(dir);
+  const nlohmann::json manifest = manifestOf(ex, options.shardIndex, options.shardCount, fingerprints);
+  if (fs::exists(dir / "experiment.json")) {
+    if (identity(readManifest(dir), true) != identity(manifest, true)) {
+      throw ConfigError({(dir / "experiment.json").string(), 0}, "--out",
+                        "the folder holds another experiment, shard or scenario content; use a new --out");
+    }
+  } else {
+    writeFileAtomically((dir / "experiment.json").string(), manifest.dump(2) + "\n");
+  }
+
+  std::set<Key> finished;
+  for (const BenchRecord& r : readRuns(dir, true)) finished.insert({r.scenario, r.config, r.seed});
+
+  BenchOutcome outcome;
+  std::vector<PlannedRun> pending;
+  std::size_t index = 0;
+  for (std::size_t s = 0; s < ex.scenarios.size(); ++s) {
+    for (std::size_t c = 0; c < ex.configs.size(); ++c) {
+      for (std::int64_t seed : ex.seeds) {
+        const bool mine = static_cast<int>(index++ % options.shardCount) == options.shardIndex - 1;
+        if (!mine) continue;
+        ++outcome.inShard;
+        if (finished.count({ex.scenarios[s].label, ex.configs[c].name, seed})) {
+          ++outcome.skipped;
+        } else {
+          pending.push_back({s, c, seed});
+        }
+      }
+    }
+  }
+  outcome.total = index;
+
+  const auto t0 = Clock::now();
+  BenchProgress progress;
+  progress.pending = pending.size();
+  progress.skipped = outcome.skipped;
+  std::mutex mutex;  // guards the appender, progress and the callback
+  if (options.onProgress) options.onProgress(progress);
+  if (!pending.empty()) {
+    RunsAppender appender(dir / "runs.jsonl");
+    syncDirectory(dir.string());  // the new file's entry, before any run is counted
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> stop{false};
+    std::exception_ptr failure;
+    auto work = [&] {
+      while (!stop) {
+        const std::size_t i = next++;
+        if (i >= pending.size()) return;
+        const PlannedRun& run = pending[i];
+        const ExperimentScenario& sc = ex.scenarios[run.scenario];
+        const ExperimentConfig& config = ex.configs[run.config];
+        try {
+          const auto start = Clock::now();
+          MissionSetup setup(loadScenarioOrMap(sc.path, overridesFor(config, run.seed)));
+          MissionOptions mission;
+          mission.recordTrajectory = false;
+          const rbso::RunRecord record = setup.run(mission);
+          const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+          const std::string line = runLine(
+              sc.label, config.name, run.seed,
+              resultsJson(setup.scenario(), record, RunInfo{RBSO_VERSION, wall, setup.resolvedConfig()}));
+          std::lock_guard<std::mutex> guard(mutex);
+          if (stop) return;  // another run failed: write nothing more
+          appender.append(line);
+          ++progress.done;
+          progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+          if (options.onProgress) options.onProgress(progress);
+        } catch (...) {
+          std::lock_guard<std::mutex> guard(mutex);
+          if (!failure) failure = std::current_exception();
+          stop = true;
+        }
+      }
+    };
+    const std::size_t jobs = options.jobs > 0 ? static_cast<std::size_t>(options.jobs)
+                                              : std::max(1u, std::thread::hardware_concurrency());
+    std::vector<std::thread> threads;
+    try {
+      for (std::size_t t = 1; t < std::min(jobs, pending.size()); ++t) threads.emplace_back(work);
+    } catch (const std::system_error&) {
+      // No more threads to be had: the ones started (and this one) do the work.
+    }
+    work();
+    for (std::thread& t : threads) t.join();
+    if (failure) std::rethrow_exception(failure);
+  }
+  outcome.ran = progress.done;
+  outcome.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+
+  experiment::ReportContext report;
+  report.manifest = manifest;
+  report.experimentText = ex.text;
+  report.host = hostName();
+  report.cpuInfo = cpuInfo();
+  report.version = RBSO_VERSION;
+  outcome.summary = experiment::writeReports(dir, readRuns(dir, false), report);
+  return outcome;
+}
+
+std::size_t mergeBenchFolders(const std::vector<std::string>& folders, const std::string& outDir) {
+  if (folders.empty()) throw ConfigError({"bench merge", 0}, "folders", "no folders to merge");
+  nlohmann::json manifest;
+  std::vector<BenchRecord> runs;
+  std::set<Key> seen;
+  for (const std::string& folder : folders) {
+    const nlohmann::json m = readManifest(folder);
+    if (manifest.is_null()) {
+      manifest = m;
+    } else if (identity(m, false) != identity(manifest, false)) {
+      throw ConfigError({(fs::path(folder) / "experiment.json").string(), 0}, "experiment",
+                        "holds another experiment than " + folders.front());
+    }
+    for (BenchRecord& r : readRuns(folder, false)) {
+      if (seen.insert({r.scenario, r.config, r.seed}).second) runs.push_back(std::move(r));
+    }
+  }
+  manifest["shard"] = shardText(1, 1);
+  const fs::path dir(outDir);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw ConfigError({outDir, 0}, "--out", "cannot create the output folder: " + ec.message());
+  const FolderLock lock(dir);
+  std::string lines;
+  for (const BenchRecord& r : runs) {
+    nlohmann::json j{
+        {"scenario", r.scenario}, {"config", r.config}, {"seed", r.seed}, {"results", r.results}};
+    lines += j.dump() + "\n";
+  }
+  writeFileAtomically((dir / "runs.jsonl").string(), lines);
+  writeFileAtomically((dir / "experiment.json").string(), manifest.dump(2) + "\n");
+  experiment::ReportContext report;
+  report.manifest = manifest;
+  report.host = hostName();
+  report.cpuInfo = cpuInfo();
+  report.version = RBSO_VERSION;
+  experiment::writeReports(dir, runs, report);
+  return runs.size();
+}
+
+}  // namespace rbso

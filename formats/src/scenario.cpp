@@ -1,0 +1,289 @@
+#include "rbso/formats/scenario.hpp"
+
+#include "map_io_detail.hpp"
+#include "rbso/formats/file_io.hpp"
+#include "rbso/formats/map_io.hpp"
+#include "yaml_util.hpp"
+
+#include <filesystem>
+#include <sstream>
+
+namespace rbso {
+namespace {
+
+using E = ConfigError;
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kTopKeys = {"name",   "map",     "seed",     "swarm",   "targets",
+                                           "signal", "mission", "strategy", "planner", "allocation"};
+
+// The typed sections' parameters, declared once: used to bind, to describe and to write back.
+ParamSet swarmParams(SwarmConfig& s) {
+  ParamSet p("swarm");
+  p.add("robots", s.robots, Interval::closed(1, 100000), "number of robots N")
+      .add("radius", s.radius, Interval::positive(), "robot disc radius, units")
+      .add("speed", s.speed, Interval::positive(), "maximum speed, units/s")
+      .add("start.random", s.start.random, "start uniformly in free space")
+      .add("start.around", s.start.around, "deployment point [x, y] the robots start around")
+      .add("start.spread", s.start.spread, Interval::positive(), "radius around the deployment point, units")
+      .add("start.positions", s.start.positions, "listed start positions, one per robot");
+  return p;
+}
+
+ParamSet targetParams(TargetsConfig& t) {
+  ParamSet p("targets");
+  p.add("random", t.random, Interval::closed(0, 100000), "number of targets placed in free space")
+      .add("listed", t.listed, "listed target positions (used instead of random ones)");
+  return p;
+}
+
+std::string combineName(SignalCombine c) { return c == SignalCombine::Max ? "max" : "sum"; }
+
+ParamSet signalParams(SignalParams& s, std::string& combine) {
+  ParamSet p("signal");
+  p.add("a", s.a, Interval::positive(), "attenuation coefficient a (paper eq. 1)")
+      .add("influence_radius", s.influenceRadius, Interval::positive(),
+           "R: a target is silent beyond it, units")
+      .add("capture_distance", s.captureDistance, Interval::positive(), "epsilon: capture distance, units")
+      .add("combine", combine, {"max", "sum"}, "how several targets' signals combine");
+  return p;
+}
+
+ParamSet missionParams(MissionConfig& m) {
+  ParamSet p("mission");
+  p.add("dt", m.dt, Interval::positive(), "time step, s")
+      .add("max_steps", m.maxSteps, Interval::closed(1, 1e9), "T_g: the mission's step budget")
+      .add("max_steps_per_iteration", m.maxStepsPerIteration, Interval::closed(1, 1e9),
+           "m_s: steps per iteration at most");
+  return p;
+}
+
+std::uint64_t parseSeed(const ParamEntry& e) {
+  const char* begin = e.value.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = std::strtoull(begin, &end, 10);
+  if (e.value.empty() || e.value[0] == '-' || end != begin + e.value.size() || errno == ERANGE) {
+    throw ConfigError(e.where, "seed", "expected a non-negative integer, got '" + e.value + "'");
+  }
+  return v;
+}
+
+void bindComponent(ComponentConfig& c, const ParamEntries& entries, const std::string& nameKey) {
+  for (const ParamEntry& e : entries) {
+    if (e.key == nameKey) {
+      c.name = e.value;
+      c.nameWhere = e.where;
+    } else {
+      // A later entry for the same key (an override) replaces the earlier one.
+      auto it =
+          std::find_if(c.params.begin(), c.params.end(), [&](const ParamEntry& p) { return p.key == e.key; });
+      if (it != c.params.end())
+        *it = e;
+      else
+        c.params.push_back(e);
+    }
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// The scenario under `root`; `presetWorld` (a map file given instead of a scenario) replaces `map:`.
+Scenario parseScenarioNode(const YAML::Node& root, const std::string& file,
+                           const std::vector<ParamEntry>& overrides, const World* presetWorld) {
+  detail::checkKeys<E>(root, file, "", kTopKeys);
+  Scenario sc;
+  sc.file = file;
+  for (ComponentConfig* c : {&sc.strategy, &sc.planner, &sc.allocation}) c->nameWhere = {file, 0};
+
+  // Map: a file relative to the scenario's folder, or embedded.
+  bool mapListsTargets = false;
+  if (const YAML::Node m = root["map"]) {
+    if (m.IsScalar()) {
+      sc.mapFile = m.Scalar();
+      const fs::path mapPath = fs::path(file).parent_path() / sc.mapFile;
+      try {
+        sc.world = loadMap(mapPath.string());
+      } catch (const MapFormatError& ex) {
+        if (ex.where().line != 0) throw;  // an error inside the map file names that file
+        throw ConfigError({file, detail::lineOf(m)}, "map", mapPath.string() + ": " + ex.what_only());
+      }
+    } else if (m.IsMap()) {
+      sc.world = detail::parseMapNode(m, file, "map", fs::path(file).stem().string());
+    } else {
+      detail::raise<E>(file, m, "map", "expected a map file name or an embedded map");
+    }
+    mapListsTargets = !sc.world.targets.empty();
+  }
+  if (presetWorld) {
+    sc.world = *presetWorld;
+    sc.mapFile = file;
+    mapListsTargets = !sc.world.targets.empty();
+  }
+
+  // Everything else as entries, so file values and --set overrides go through one binder.
+  ParamEntries entries;
+  for (const char* section : {"swarm", "signal", "mission", "strategy", "planner", "allocation"}) {
+    if (const YAML::Node n = root[section]) {
+      detail::requireMap<E>(n, file, section);
+      detail::flatten<E>(n, file, section, entries);
+    }
+  }
+  if (const YAML::Node n = root["targets"]) {
+    if (n.IsSequence())
+      entries.push_back({"targets.listed", detail::flowText(n), {file, detail::lineOf(n)}});
+    else if (n.IsMap())
+      detail::flatten<E>(n, file, "targets", entries);
+    else
+      detail::raise<E>(file, n, "targets", "expected {random: N} or a list of points");
+  }
+  if (const YAML::Node n = root["seed"]) {
+    if (!n.IsScalar()) detail::raise<E>(file, n, "seed", "expected a non-negative integer");
+    entries.push_back({"seed", n.Scalar(), {file, detail::lineOf(n)}});
+  }
+  if (const YAML::Node n = root["name"]) {
+    if (!n.IsScalar()) detail::raise<E>(file, n, "name", "expected a string");
+  }
+  for (const ParamEntry& o : overrides) {
+    const std::string section = o.key.substr(0, o.key.find('.'));
+    if (section == "map" || section == "name" ||
+        std::find(kTopKeys.begin(), kTopKeys.end(), section) == kTopKeys.end()) {
+      throw ConfigError(o.where, o.key,
+                        "cannot be set (settable: seed, swarm.*, targets.*, signal.*, "
+                        "mission.*, strategy.*, planner.*, allocation.*)");
+    }
+    entries.push_back(o);
+  }
+
+  std::string combine = combineName(sc.signal.combine);
+  swarmParams(sc.swarm).bind(entriesUnder(entries, "swarm"));
+  if (mapListsTargets) sc.targets.listed = sc.world.targets;
+  const bool randomTargetsSet = std::any_of(entries.begin(), entries.end(),
+                                            [](const ParamEntry& e) { return e.key == "targets.random"; });
+  if (randomTargetsSet) sc.targets.listed.clear();  // an explicit count replaces the map's targets
+  targetParams(sc.targets).bind(entriesUnder(entries, "targets"));
+  signalParams(sc.signal, combine).bind(entriesUnder(entries, "signal"));
+  sc.signal.combine = combine == "max" ? SignalCombine::Max : SignalCombine::Sum;
+  missionParams(sc.mission).bind(entriesUnder(entries, "mission"));
+  bindComponent(sc.strategy, entriesUnder(entries, "strategy"), "name");
+  bindComponent(sc.planner, entriesUnder(entries, "planner"), "name");
+  bindComponent(sc.allocation, entriesUnder(entries, "allocation"), "solver");
+  for (const ParamEntry& e : entries) {
+    if (e.key == "seed") sc.seed = parseSeed(e);
+    sc.sources[e.key] = e.where;
+  }
+
+  // Cross-key checks, located at the entry that set the later key.
+  auto locate = [&](const std::string& key) {
+    SourceLocation where{file, 0};
+    for (const ParamEntry& e : entries) {
+      if (e.key == key) where = e.where;
+    }
+    return where;
+  };
+  if (sc.signal.captureDistance > sc.signal.influenceRadius) {
+    throw ConfigError(locate("signal.capture_distance"), "signal.capture_distance",
+                      "must not exceed signal.influence_radius");
+  }
+  sc.swarm.start.aroundSet = std::any_of(entries.begin(), entries.end(),
+                                         [](const ParamEntry& e) { return e.key == "swarm.start.around"; });
+  if (!sc.swarm.start.positions.empty() &&
+      static_cast<int>(sc.swarm.start.positions.size()) != sc.swarm.robots) {
+    throw ConfigError(locate("swarm.start.positions"), "swarm.start.positions",
+                      "lists " + std::to_string(sc.swarm.start.positions.size()) + " positions for " +
+                          std::to_string(sc.swarm.robots) + " robots");
+  }
+  auto checkPoints = [&](const std::vector<Vec2>& pts, const std::string& key) {
+    const SourceLocation where = locate(key);
+    const YAML::Node none;
+    detail::checkPlacement(sc.world, pts, none, where.file, key, false);
+  };
+  try {
+    checkPoints(sc.targets.listed, "targets.listed");
+    checkPoints(sc.swarm.start.positions, "swarm.start.positions");
+    if (sc.swarm.start.aroundSet) checkPoints({sc.swarm.start.around}, "swarm.start.around");
+  } catch (const ConfigError& ex) {
+    // checkPlacement has no node to take a line from here: use the entry's own line.
+    const std::string base = ex.key().substr(0, ex.key().find('['));
+    throw ConfigError(locate(base), ex.key(), ex.what_only());
+  }
+  return sc;
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& yamlText, const std::string& file,
+                       const std::vector<ParamEntry>& overrides) {
+  return parseScenarioNode(detail::parseDocument<E>(yamlText, file), file, overrides, nullptr);
+}
+
+Scenario loadScenario(const std::string& path, const std::vector<ParamEntry>& overrides) {
+  return parseScenario(readTextFile(path, "scenario", false), path, overrides);
+}
+
+Scenario loadScenarioOrMap(const std::string& path, const std::vector<ParamEntry>& overrides) {
+  if (looksLikeScenario(path)) return loadScenario(path, overrides);
+  const World world = loadMap(path);  // names the map file in its errors
+  return parseScenarioNode(YAML::Node(YAML::NodeType::Map), path, overrides, &world);
+}
+
+std::vector<std::pair<std::string, std::string>> resolvedSettings(const Scenario& scenario) {
+  Scenario s = scenario;  // ParamSets bind by reference; describe a copy
+  std::vector<std::pair<std::string, std::string>> out;
+  out.emplace_back("seed", std::to_string(s.seed));
+  std::string combine = combineName(s.signal.combine);
+  for (const ParamSet& p : {swarmParams(s.swarm), targetParams(s.targets), signalParams(s.signal, combine),
+                            missionParams(s.mission)}) {
+    for (const ParamInfo& info : p.describe()) out.emplace_back(p.section() + "." + info.key, info.value);
+  }
+  auto component = [&](const std::string& section, const std::string& nameKey, const ComponentConfig& c) {
+    out.emplace_back(section + "." + nameKey, c.name);
+    for (const ParamEntry& e : c.params) out.emplace_back(section + "." + e.key, e.value);
+  };
+  component("strategy", "name", s.strategy);
+  component("planner", "name", s.planner);
+  component("allocation", "solver", s.allocation);
+  return out;
+}
+
+std::string scenarioToYaml(const Scenario& scenario) {
+  YAML::Node root;
+  root["map"] = YAML::Load(mapToYaml(scenario.world));
+  for (const auto& [key, value] : resolvedSettings(scenario)) {
+    // Listed starts/targets that are empty are the default; write nothing for them.
+    if (value == "[]") continue;
+    if (key == "swarm.start.around" && !scenario.swarm.start.aroundSet) continue;
+    YAML::Node node = root;
+    std::size_t begin = 0;
+    std::vector<std::string> parts;
+    for (std::size_t dot; (dot = key.find('.', begin)) != std::string::npos; begin = dot + 1) {
+      parts.push_back(key.substr(begin, dot - begin));
+    }
+    parts.push_back(key.substr(begin));
+    YAML::Node cursor = root;
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) cursor.reset(cursor[parts[i]]);
+    cursor[parts.back()] = YAML::Load(value);
+  }
+  YAML::Emitter out;
+  out << root;
+  return std::string(out.c_str()) + "\n";
+}
+
+bool looksLikeScenario(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return false;  // the map reader reports what is wrong
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    if (!root.IsMap()) return false;
+    for (const char* key :
+         {"map", "swarm", "mission", "seed", "signal", "strategy", "planner", "allocation"}) {
+      if (root[key]) return true;
+    }
+  } catch (const std::exception&) {  // not YAML, unreadable: not a scenario; the map reader explains
+  }
+  return false;
+}
+
+}  // namespace rbso

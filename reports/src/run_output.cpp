@@ -1,0 +1,157 @@
+#include "rbso/reports/run_output.hpp"
+
+#include "rbso/core/format.hpp"
+
+#include "rbso/formats/file_io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+
+namespace rbso {
+namespace {
+
+using nlohmann::json;
+
+json pointJson(const Vec2& p) { return json::array({p.x(), p.y()}); }
+
+json shapeJson(const Shape& shape) {
+  return std::visit(
+      [](const auto& s) -> json {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, Rect>) {
+          return {{"rect", {{"min", pointJson(s.min)}, {"max", pointJson(s.max)}}}};
+        } else if constexpr (std::is_same_v<T, Circle>) {
+          return {{"circle", {{"center", pointJson(s.center)}, {"radius", s.radius}}}};
+        } else {
+          json ring = json::array();
+          for (const Vec2& v : s.vertices()) ring.push_back(pointJson(v));
+          return {{"polygon", ring}};
+        }
+      },
+      shape);
+}
+
+// A YAML value text as JSON: numbers, booleans and flow lists of numbers keep their type.
+json valueJson(const std::string& text) {
+  if (text == "true") return true;
+  if (text == "false") return false;
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec == std::errc() && end == text.data() + text.size() && std::isfinite(v)) {
+    if (text.find_first_of(".eE") == std::string::npos && std::abs(v) < 9e15)
+      return static_cast<long long>(v);
+    return v;
+  }
+  if (!text.empty() && text.front() == '[') {
+    json parsed = json::parse(text, nullptr, /*allow_exceptions=*/false);
+    if (!parsed.is_discarded()) return parsed;
+  }
+  return text;
+}
+
+json nested(const Settings& settings) {
+  json out = json::object();
+  for (const auto& [key, value] : settings) {
+    json* node = &out;
+    std::size_t begin = 0;
+    for (std::size_t dot; (dot = key.find('.', begin)) != std::string::npos; begin = dot + 1) {
+      node = &(*node)[key.substr(begin, dot - begin)];
+    }
+    (*node)[key.substr(begin)] = valueJson(value);
+  }
+  return out;
+}
+
+json optionalStep(const std::optional<int>& step) { return step ? json(*step) : json(nullptr); }
+
+void appendNumber(std::string& out, double v) { out += shortestText(v); }
+
+}  // namespace
+
+std::string resultsJson(const Scenario& scenario, const RunRecord& record, const RunInfo& info) {
+  const int total = static_cast<int>(record.targets.size());
+  json j;
+  j["rbso_version"] = info.version;
+  j["seed"] = scenario.seed;
+  j["config"] = nested(info.config);
+  json obstacles = json::array();
+  for (const Shape& s : scenario.world.obstacles) obstacles.push_back(shapeJson(s));
+  json targets = json::array();
+  for (const Vec2& t : record.targets) targets.push_back(pointJson(t));
+  json starts = json::array();
+  for (const Vec2& s : record.robotStarts) starts.push_back(pointJson(s));
+  j["world"] = {
+      {"name", scenario.world.name},
+      {"bounds",
+       {{"min", pointJson(scenario.world.bounds.min)}, {"max", pointJson(scenario.world.bounds.max)}}},
+      {"obstacles", obstacles},
+      {"targets", targets},
+      {"robot_starts", starts}};
+  j["robot_radius"] = scenario.swarm.radius;
+  j["targets_total"] = total;
+  j["targets_found"] = record.targetsFound();
+  j["steps"] = record.steps;
+  j["simulated_time_s"] = record.steps * scenario.mission.dt;
+  j["steps_to_first"] = optionalStep(record.stepOfCapture(1));
+  j["steps_to_half"] = optionalStep(record.stepOfCapture((total + 1) / 2));
+  j["steps_to_all"] = optionalStep(total > 0 ? record.stepOfCapture(total) : std::optional<int>(0));
+  j["iterations"] = record.iterations;
+  j["path_length_total"] = record.pathLengthTotal;
+  j["collisions"] = {{"robot_robot", record.robotRobotCollisions},
+                     {"robot_obstacle", record.robotObstacleCollisions}};
+  j["planning"] = {{"queries", record.planningQueries},
+                   {"failures", record.planningFailures},
+                   {"time_s", record.planningTime}};
+  json queries = json::array(), rounds = json::array();
+  double assignmentTime = 0.0;
+  for (const AllocationStats& a : record.allocations) {
+    queries.push_back(a.queries);
+    rounds.push_back(a.rounds);
+    assignmentTime += a.assignmentTime;
+  }
+  j["allocation"] = {{"assignment_time_s", assignmentTime},
+                     {"queries_per_iteration", queries},
+                     {"rounds_per_iteration", rounds}};
+  j["stuck_events"] = record.stuckEvents;
+  j["wall_time_s"] = info.wallTime;
+  json captures = json::array();
+  for (const CaptureEvent& c : record.captures) {
+    captures.push_back(
+        {{"step", c.step}, {"target", c.target}, {"robot", c.robot}, {"position", pointJson(c.position)}});
+  }
+  j["captures"] = captures;
+  return j.dump(2) + "\n";
+}
+
+std::string trajectoryCsv(const RunRecord& record, int robots) {
+  std::string out = "step,robot,x,y\n";
+  out.reserve(record.trajectory.size() * 40 + 16);
+  for (std::size_t k = 0; k < record.trajectory.size(); ++k) {
+    out += std::to_string(k / static_cast<std::size_t>(robots));
+    out += ',';
+    out += std::to_string(k % static_cast<std::size_t>(robots));
+    out += ',';
+    appendNumber(out, record.trajectory[k].x());
+    out += ',';
+    appendNumber(out, record.trajectory[k].y());
+    out += '\n';
+  }
+  return out;
+}
+
+void writeRunFiles(const std::string& dir, const Scenario& scenario, const RunRecord& record,
+                   const RunInfo& info, bool writeTrajectory) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error(dir + ": cannot create the output folder: " + ec.message());
+  const std::filesystem::path base(dir);
+  if (writeTrajectory && !record.trajectory.empty()) {
+    writeFileAtomically((base / "trajectory.csv").string(), trajectoryCsv(record, scenario.swarm.robots));
+  }
+  writeFileAtomically((base / "results.json").string(), resultsJson(scenario, record, info));
+}
+
+}  // namespace rbso
