@@ -1,7 +1,7 @@
 // The geodesic planner (navigation mesh + Polyanya). Reported:
 // - BM_GeodesicStructure: building a radius' structure (FreeSpace and mesh) on the paper map with a
 //   fresh planner, per circle_segments; counters vertices, triangles.
-// - BM_GeodesicCostMatrix: one 20 x 20 cost matrix on the paper map (20 planMany rows) with the mesh
+// - BM_GeodesicCostMatrix: one 20 x 20 cost matrix on the paper map (20 rows) with the mesh
 //   built; new robot and goal positions every iteration (`fresh_points`) or the same (`warm`).
 // - BM_GeodesicFirstQuery/<map>: a fresh planner's first query (structure build + search) on real
 //   maps (maps/real), between two free points drawn with a fixed seed; `reference` variants run the
@@ -83,7 +83,8 @@ void costMatrix(benchmark::State& state, bool warm) {
     solved = 0;
     length = 0.0;
     for (const Vec2& r : robots) {
-      for (const rbso::PlanResult& result : planner.planMany({r, r, kRadius}, goals, rbso::StopCondition{})) {
+      for (const rbso::PlanResult& result :
+           planner.planRows({{r}, goals, kRadius}, rbso::StopCondition{}).front()) {
         solved += result.solved() ? 1 : 0;
         length += result.length;
       }
@@ -202,7 +203,7 @@ void BM_GeodesicMatrix1000(benchmark::State& state) {
   for (auto _ : state) {
     solved = 0;
     const auto t0 = std::chrono::steady_clock::now();
-    for (const auto& row : planner.planRows(robots, goals, kRadius, rbso::StopCondition{})) {
+    for (const auto& row : planner.planRows({robots, goals, kRadius}, rbso::StopCondition{})) {
       for (const rbso::PlanResult& result : row) solved += result.solved() ? 1 : 0;
     }
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -55,7 +55,7 @@ const Scene& scene() {
       auto geodesic = rbso::plannerRegistry().create("geodesic", {out.collision.get(), {}, 1}, {"bench", 0},
                                                      "planner.name");
       for (int r = 0; r < kRobots; ++r) {
-        const auto row = geodesic->planMany({out.robots[r], out.robots[r], kRadius}, out.goals, {});
+        const auto row = geodesic->planRows({{out.robots[r]}, out.goals, kRadius}, {}).front();
         for (int g = 0; g < kRobots; ++g) {
           if (row[g].solved()) out.optimum[static_cast<std::size_t>(r) * kRobots + g] = row[g].length;
         }
@@ -106,7 +106,7 @@ MatrixStats oursMatrix(rbso::Planner& planner) {
   const Scene& s = scene();
   std::vector<rbso::PlanResult> all;
   const auto t0 = Clock::now();
-  for (auto& row : planner.planRows(s.robots, s.goals, kRadius, rbso::StopCondition{})) {
+  for (auto& row : planner.planRows({s.robots, s.goals, kRadius}, rbso::StopCondition{})) {
     for (auto& x : row) all.push_back(std::move(x));
   }
   return summarise(all, std::chrono::duration<double>(Clock::now() - t0).count());

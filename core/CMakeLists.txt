@@ -10,6 +10,7 @@ rbso_add_library(core
     src/rng.cpp
     src/params.cpp
     src/components.cpp
+    src/planner.cpp
     src/allocator.cpp
     src/format.cpp
   PUBLIC_DEPS Eigen3::Eigen

@@ -8,6 +8,7 @@ set(RBSO_TEST_DEFINITIONS
 # Unit tests: one binary (the build is slow enough already).
 add_executable(rbso_unit_tests
   core/geometry_test.cpp
+  core/planner_contract_test.cpp
   core/map_io_test.cpp
   core/scenario_test.cpp
   core/signal_field_test.cpp

@@ -42,7 +42,7 @@ std::vector<std::vector<PlanResult>> PathLengthCostModel::planRows(const std::ve
                                                                    const std::vector<Vec2>& goals,
                                                                    double robotRadius) const {
   std::vector<std::vector<PlanResult>> answers =
-      planner_->planRows(starts, goals, robotRadius, StopCondition{});
+      planner_->planRows({starts, goals, robotRadius}, StopCondition{});
   if (answers.size() != starts.size()) {
     throw Error("path_length cost model: the planner answered " + std::to_string(answers.size()) + " of " +
                 std::to_string(starts.size()) + " starts");

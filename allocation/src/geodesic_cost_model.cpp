@@ -43,7 +43,7 @@ CostTable GeodesicCostModel::costs(const std::vector<Vec2>& starts, const std::v
   const int cols = static_cast<int>(goals.size());
   CostTable table;
   table.costs = CostMatrix(rows, cols);
-  const auto matrix = planner_->planRows(starts, goals, robotRadius, StopCondition{});
+  const auto matrix = planner_->planRows({starts, goals, robotRadius}, StopCondition{});
   for (int r = 0; r < rows; ++r) {
     const std::vector<PlanResult>& row = matrix[static_cast<std::size_t>(r)];
     for (int c = 0; c < cols; ++c) {

@@ -10,40 +10,6 @@
 
 namespace rbso {
 
-const char* toString(PlanStatus status) {
-  switch (status) {
-    case PlanStatus::ExactSolution:
-      return "exact_solution";
-    case PlanStatus::ApproximateSolution:
-      return "approximate_solution";
-    case PlanStatus::Trapped:
-      return "trapped";
-    case PlanStatus::Timeout:
-      return "timeout";
-    case PlanStatus::InvalidStart:
-      return "invalid_start";
-    case PlanStatus::InvalidGoal:
-      return "invalid_goal";
-  }
-  return "unknown";
-}
-
-StopCondition StopCondition::after(double seconds) {
-  StopCondition stop;
-  if (std::isfinite(seconds) && seconds < 1e9) {
-    stop.deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                               std::chrono::duration<double>(seconds));
-  }
-  return stop;
-}
-
-double pathLength(const std::vector<Vec2>& path) {
-  double length = 0.0;
-  for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
-  return length;
-}
-
 double assignmentCost(const CostMatrix& costs, const std::vector<int>& assignment) {
   double total = 0.0;
   for (int r = 0; r < costs.rows; ++r) {

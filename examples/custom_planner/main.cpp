@@ -2,7 +2,7 @@
 //
 // "straight_or_bug": drive the straight segment when the swept disc is free (one exact FCL query),
 // otherwise ask the built-in Bug2 planner. A toy, but it shows the whole extension point: a class
-// with plan() / caps() / params(), a factory in the registry, and a scenario that names it.
+// with solve() / caps() / params(), a factory in the registry, and a scenario that names it.
 
 #include <rbso/rbso.hpp>
 
@@ -14,31 +14,34 @@ namespace {
 class StraightOrBug : public rbso::Planner {
  public:
   explicit StraightOrBug(const rbso::PlannerContext& context)
-      : collision_(*context.collision),
+      : rbso::Planner(context.collision, "straight_or_bug planner"),
+        collision_(*context.collision),
         bug_(rbso::plannerRegistry().create("bug2", {context.collision, {}, context.seed}, {}, "planner")) {
     for (const rbso::ParamEntry& e : context.params) {
       throw rbso::ConfigError(e.where, "planner." + e.key, "straight_or_bug takes no parameters");
     }
   }
 
-  rbso::PlanResult plan(const rbso::PlanRequest& request, const rbso::StopCondition& stop) override {
-    if (collision_.discFree(request.start, request.robotRadius) &&
-        collision_.sweptDiscFree(request.start, request.goal, request.robotRadius)) {
-      ++straight_;
-      rbso::PlanResult result;
-      result.status = rbso::PlanStatus::ExactSolution;
-      result.path = {request.start, request.goal};
-      result.length = rbso::pathLength(result.path);
-      return result;
-    }
-    ++delegated_;
-    return bug_->plan(request, stop);
-  }
   rbso::PlannerCaps caps() const override { return bug_->caps(); }
   std::vector<rbso::ParamInfo> params() const override { return {}; }
 
   static inline int straight_ = 0;
   static inline int delegated_ = 0;
+
+ protected:
+  // Called for valid queries only: the base class (rbso::Planner::plan) has checked the radius,
+  // start and goal, and re-checks the path this returns; it also sets the length and the time.
+  rbso::PlanResult solve(const rbso::PlanRequest& request, const rbso::StopCondition& stop) override {
+    if (collision_.sweptDiscFree(request.start, request.goal, request.robotRadius)) {
+      ++straight_;
+      rbso::PlanResult result;
+      result.status = rbso::PlanStatus::ExactSolution;
+      result.path = {request.start, request.goal};
+      return result;
+    }
+    ++delegated_;
+    return bug_->plan(request, stop);
+  }
 
  private:
   const rbso::CollisionChecker& collision_;

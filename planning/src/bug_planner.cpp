@@ -29,8 +29,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // The stop condition is read every this many walked edges or motion steps.
 constexpr int kStopCheckPeriod = 32;
 
-bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
-
 // Closest point to g on segment [a, b], as its parameter in [0, 1].
 double closestParam(const Vec2& a, const Vec2& b, const Vec2& g) {
   const Vec2 e = b - a;
@@ -687,17 +685,18 @@ const std::vector<std::string>& BugPlanner::variants() {
   return names;
 }
 
-BugPlanner::BugPlanner(const PlannerContext& context) { bind(context, true); }
+BugPlanner::BugPlanner(const PlannerContext& context) : Planner(context.collision, "bug planner") {
+  bind(context, true);
+}
 
-BugPlanner::BugPlanner(const PlannerContext& context, const std::string& variant) {
+BugPlanner::BugPlanner(const PlannerContext& context, const std::string& variant)
+    : Planner(context.collision, "bug planner") {
   parseVariant(variant);
   params_.variant = variant;
   bind(context, false);
 }
 
 void BugPlanner::bind(const PlannerContext& context, bool variantSettable) {
-  if (!context.collision) throw Error("bug planner: the planner context has no collision checker");
-  checker_ = context.collision;
   if (variantSettable) {
     paramSet_.add("variant", params_.variant, variants(),
                   "bug0 | bug1 | bug2 (m-line, Lumelsky & Stepanov 1987) | tangent (Kamon et al. 1998)");
@@ -725,6 +724,7 @@ PlannerCaps BugPlanner::caps() const {
   PlannerCaps caps;
   caps.reactive = true;
   caps.deterministic = true;
+  caps.freeByConstruction = true;  // walks FreeSpace's circumscribed rings; bridges checked exactly
   return caps;
 }
 
@@ -734,58 +734,42 @@ const FreeSpace& BugPlanner::freeSpace(double robotRadius) {
   auto it = freeSpaces_.find(robotRadius);
   if (it == freeSpaces_.end()) {
     it = freeSpaces_
-             .emplace(robotRadius,
-                      std::make_unique<FreeSpace>(checker_->world(), robotRadius, params_.circleSegments))
+             .emplace(robotRadius, std::make_unique<FreeSpace>(collisionChecker().world(), robotRadius,
+                                                               params_.circleSegments))
              .first;
   }
   return *it->second;
 }
 
-std::vector<PlanResult> BugPlanner::planPairs(const std::vector<PlanRequest>& requests,
-                                              const StopCondition& stop) {
-  // The free spaces first (the only state plan() changes); then the queries only read.
-  for (const PlanRequest& request : requests) {
-    if (std::isfinite(request.robotRadius) && request.robotRadius > 0.0) freeSpace(request.robotRadius);
-  }
+std::vector<PlanResult> BugPlanner::solvePairs(const std::vector<PlanRequest>& requests,
+                                               const StopCondition& stop) {
+  // The free spaces first (the only state solve() changes); then the queries only read.
+  for (const PlanRequest& request : requests) freeSpace(request.robotRadius);
   std::vector<PlanResult> results(requests.size());
   planning_detail::parallelFor(requests.size(), planning_detail::workerCount(params_.threads),
-                               [&](std::size_t i) { results[i] = plan(requests[i], stop); });
+                               [&](std::size_t i) { results[i] = solve(requests[i], stop); });
   return results;
 }
 
-std::vector<std::vector<PlanResult>> BugPlanner::planRows(const std::vector<Vec2>& starts,
-                                                          const std::vector<Vec2>& goals, double robotRadius,
-                                                          const StopCondition& stop) {
-  if (std::isfinite(robotRadius) && robotRadius > 0.0) freeSpace(robotRadius);
-  std::vector<std::vector<PlanResult>> rows(starts.size());
-  planning_detail::parallelFor(starts.size(), planning_detail::workerCount(params_.threads),
-                               [&](std::size_t i) {
-                                 rows[i].reserve(goals.size());
-                                 for (const Vec2& goal : goals)
-                                   rows[i].push_back(plan({starts[i], goal, robotRadius}, stop));
-                               });
+std::vector<std::vector<PlanResult>> BugPlanner::solveRows(const RowsRequest& request,
+                                                           const StopCondition& stop) {
+  freeSpace(request.robotRadius);
+  std::vector<std::vector<PlanResult>> rows(request.starts.size());
+  planning_detail::parallelFor(
+      request.starts.size(), planning_detail::workerCount(params_.threads), [&](std::size_t i) {
+        rows[i].reserve(request.goals.size());
+        for (const Vec2& goal : request.goals)
+          rows[i].push_back(solve({request.starts[i], goal, request.robotRadius}, stop));
+      });
   return rows;
 }
 
-PlanResult BugPlanner::plan(const PlanRequest& request, const StopCondition& stop) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const double r = request.robotRadius;
-  if (!std::isfinite(r) || !(r >= 0.0)) {
-    throw GeometryError("bug planner: robot radius must be finite and >= 0, got " + std::to_string(r));
-  }
+PlanResult BugPlanner::solve(const PlanRequest& request, const StopCondition& stop) {
+  BugRun run(collisionChecker(), freeSpace(request.robotRadius), params_, parseVariant(params_.variant),
+             request, stop);
   PlanResult result;
-  result.path = {request.start};
-  if (!finite(request.start) || !checker_->discFree(request.start, r)) {
-    result.status = PlanStatus::InvalidStart;
-  } else if (!finite(request.goal) || !checker_->discFree(request.goal, r)) {
-    result.status = PlanStatus::InvalidGoal;
-  } else {
-    BugRun run(*checker_, freeSpace(r), params_, parseVariant(params_.variant), request, stop);
-    result.status = run.run();
-    result.path = std::move(run.path());
-  }
-  result.length = pathLength(result.path);
-  result.planningTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.status = run.run();
+  result.path = std::move(run.path());
   return result;
 }
 

@@ -21,14 +21,6 @@ constexpr double kPi = 3.14159265358979323846;
 // widths longer than it (see the file comment of the header).
 constexpr double kDirectSlackBands = 8.0;
 
-bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
-
-void checkRadius(double r) {
-  if (!std::isfinite(r) || r < 0.0) {
-    throw GeometryError("geodesic planner: robot radius must be finite and >= 0, got " + std::to_string(r));
-  }
-}
-
 double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
@@ -80,8 +72,8 @@ struct GeodesicPlanner::Structure {
   }
 };
 
-GeodesicPlanner::GeodesicPlanner(const PlannerContext& context) : checker_(context.collision) {
-  if (!checker_) throw Error("geodesic planner: the planner context has no collision checker");
+GeodesicPlanner::GeodesicPlanner(const PlannerContext& context)
+    : Planner(context.collision, "geodesic planner") {
   paramSet_
       .add("circle_segments", params_.circleSegments, Interval::closed(8, 1024),
            "segments per circle of rounded C-space corners; more: closer to the true optimum, a larger mesh")
@@ -99,7 +91,8 @@ PlannerCaps GeodesicPlanner::caps() const {
   caps.reactive = false;
   caps.optimizing = false;
   caps.deterministic = true;
-  caps.rowSearch = true;  // one search on the kept mesh answers a row
+  caps.rowSearch = true;           // one search on the kept mesh answers a row
+  caps.freeByConstruction = true;  // the mesh of FreeSpace; band segments checked exactly
   return caps;
 }
 
@@ -112,10 +105,10 @@ GeodesicPlanner::Structure& GeodesicPlanner::structure(double robotRadius) {
   const auto t0 = std::chrono::steady_clock::now();
   auto built = std::make_unique<Structure>();
   built->radius = robotRadius;
-  built->space = std::make_unique<FreeSpace>(checker_->world(), robotRadius, params_.circleSegments);
+  built->space = std::make_unique<FreeSpace>(collisionChecker().world(), robotRadius, params_.circleSegments);
   built->mesh = std::make_unique<planning_detail::NavMesh>(*built->space);
   built->bandReach = 2.0 * built->space->maxBandWidth() + built->space->tolerance();
-  built->bandTest = [checker = checker_, robotRadius](const Vec2& a, const Vec2& b) {
+  built->bandTest = [checker = &collisionChecker(), robotRadius](const Vec2& a, const Vec2& b) {
     return checker->sweptDiscFree(a, b, robotRadius);
   };
   built->stats.vertices = static_cast<int>(built->mesh->points().size());
@@ -148,23 +141,17 @@ std::vector<PlanResult> GeodesicPlanner::row(Structure& s, const Vec2& start, co
     }
     return results;
   };
-  if (!finite(start) || !checker_->discFree(start, r)) {
-    for (PlanResult& result : results) result.status = PlanStatus::InvalidStart;
-    return finish();
-  }
   if (stop.expired()) {
     for (PlanResult& result : results) result.status = PlanStatus::Timeout;
     return finish();
   }
 
-  // The goals the search answers (valid, not the start itself).
+  // The goals the search answers (all but the start itself; the base class has refused invalid ones).
   std::vector<std::size_t> asked;
   std::vector<Vec2> ends;
   for (std::size_t k = 0; k < goals.size(); ++k) {
     const Vec2& goal = goals[k];
-    if (!finite(goal) || !checker_->discFree(goal, r)) {
-      results[k].status = PlanStatus::InvalidGoal;
-    } else if (goal != start) {
+    if (goal != start) {
       asked.push_back(k);
       ends.push_back(goal);
     }
@@ -185,19 +172,19 @@ std::vector<PlanResult> GeodesicPlanner::row(Structure& s, const Vec2& start, co
   for (std::size_t i = 0; i < asked.size(); ++i) {
     planning_detail::MeshRoute& route = routes[i];
     if (route.reached && startInBand && route.path.size() >= 2 &&
-        !checker_->sweptDiscFree(route.path[0], route.path[1], r)) {
+        !collisionChecker().sweptDiscFree(route.path[0], route.path[1], r)) {
       route = planning_detail::MeshRoute{false, std::numeric_limits<double>::infinity(), {start}};
     }
     if (!route.reached && completed && (startInBand || endInBand[i])) again.push_back(i);
   }
   // 2. Band points the first stage could not join: through their nearest free boundary point.
   Vec2 from = start;
-  if (!again.empty() && s.entry(*checker_, start, from)) {
+  if (!again.empty() && s.entry(collisionChecker(), start, from)) {
     std::vector<Vec2> exits;
     std::vector<std::size_t> which;
     for (const std::size_t i : again) {
       Vec2 at = ends[i];
-      if (s.entry(*checker_, ends[i], at)) {
+      if (s.entry(collisionChecker(), ends[i], at)) {
         exits.push_back(at);
         which.push_back(i);
       }
@@ -221,10 +208,7 @@ std::vector<PlanResult> GeodesicPlanner::row(Structure& s, const Vec2& start, co
   }
 
   const double slack = kDirectSlackBands * s.space->maxBandWidth() + s.space->tolerance();
-  for (PlanResult& result : results) {
-    if (result.status != PlanStatus::InvalidGoal)
-      result.status = PlanStatus::ExactSolution;  // the start itself
-  }
+  for (PlanResult& result : results) result.status = PlanStatus::ExactSolution;  // the start itself
   for (std::size_t i = 0; i < asked.size(); ++i) {
     PlanResult& result = results[asked[i]];
     const Vec2& goal = ends[i];
@@ -237,7 +221,7 @@ std::vector<PlanResult> GeodesicPlanner::row(Structure& s, const Vec2& start, co
     const bool band = startInBand || endInBand[i] != 0;
     const bool tryDirect =
         !route.reached || (length > direct * (1.0 + 1e-12) && (band || length <= direct + slack));
-    if (tryDirect && checker_->sweptDiscFree(start, goal, r)) {
+    if (tryDirect && collisionChecker().sweptDiscFree(start, goal, r)) {
       result.status = PlanStatus::ExactSolution;
       result.path = {start, goal};
     } else if (route.reached) {
@@ -253,31 +237,22 @@ std::vector<PlanResult> GeodesicPlanner::row(Structure& s, const Vec2& start, co
   return finish();
 }
 
-PlanResult GeodesicPlanner::plan(const PlanRequest& request, const StopCondition& stop) {
-  const auto t0 = std::chrono::steady_clock::now();
-  PlanResult result = planMany(request, {request.goal}, stop).front();
-  result.planningTime = seconds(t0);
-  return result;
+PlanResult GeodesicPlanner::solve(const PlanRequest& request, const StopCondition& stop) {
+  return row(structure(request.robotRadius), request.start, {request.goal}, stop).front();
 }
 
-std::vector<PlanResult> GeodesicPlanner::planMany(const PlanRequest& request, const std::vector<Vec2>& goals,
-                                                  const StopCondition& stop) {
-  return row(structure(request.robotRadius), request.start, goals, stop);
-}
-
-std::vector<std::vector<PlanResult>> GeodesicPlanner::planRows(const std::vector<Vec2>& starts,
-                                                               const std::vector<Vec2>& goals,
-                                                               double robotRadius,
-                                                               const StopCondition& stop) {
-  Structure& s = structure(robotRadius);
-  std::vector<std::vector<PlanResult>> rows(starts.size());
-  planning_detail::parallelFor(starts.size(), planning_detail::workerCount(params_.threads),
-                               [&](std::size_t i) { rows[i] = row(s, starts[i], goals, stop); });
+std::vector<std::vector<PlanResult>> GeodesicPlanner::solveRows(const RowsRequest& request,
+                                                                const StopCondition& stop) {
+  Structure& s = structure(request.robotRadius);
+  std::vector<std::vector<PlanResult>> rows(request.starts.size());
+  planning_detail::parallelFor(
+      request.starts.size(), planning_detail::workerCount(params_.threads),
+      [&](std::size_t i) { rows[i] = row(s, request.starts[i], request.goals, stop); });
   return rows;
 }
 
-std::vector<PlanResult> GeodesicPlanner::planPairs(const std::vector<PlanRequest>& requests,
-                                                   const StopCondition& stop) {
+std::vector<PlanResult> GeodesicPlanner::solvePairs(const std::vector<PlanRequest>& requests,
+                                                    const StopCondition& stop) {
   std::vector<Structure*> of(requests.size());
   for (std::size_t i = 0; i < requests.size(); ++i) of[i] = &structure(requests[i].robotRadius);
   std::vector<PlanResult> results(requests.size());

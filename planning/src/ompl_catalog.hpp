@@ -13,7 +13,7 @@
 
 namespace rbso::ompl_detail {
 
-/// How planMany answers a row (see ompl_planner.hpp).
+/// How planRows answers a row (see ompl_planner.hpp).
 enum class RowKind { Roadmap, Tree, Pairs };
 
 /// One OMPL planner as the adapter offers it.

@@ -240,19 +240,6 @@ struct Run {
   ob::PlannerPtr planner;
 };
 
-void checkRadius(double r, const std::string& name) {
-  if (!std::isfinite(r) || !(r >= 0.0)) {
-    throw GeometryError("ompl planner " + name + ": robot radius " + std::to_string(r) + " is not >= 0");
-  }
-}
-
-PlanResult refused(PlanStatus status, const Vec2& start) {
-  PlanResult r;
-  r.status = status;
-  r.path = {start};
-  return r;
-}
-
 // Stops at `deadline` (at most the stop condition's), after `iterations` polls when > 0, or when the
 // stop condition is cancelled.
 ob::PlannerTerminationCondition makePtc(const StopCondition& stop, Clock::time_point deadline,
@@ -682,51 +669,28 @@ struct OmplPlanner::Impl {
     return results;
   }
 
-  // One row: invalid goals refused, the valid ones answered by the row strategy. Roadmap rows grow
-  // the shared roadmap, so only tree and pairs rows may run concurrently.
+  // One row of valid queries (the base class has refused invalid ones), by the row strategy.
+  // Roadmap rows grow the shared roadmap, so only tree and pairs rows may run concurrently.
   std::vector<PlanResult> row(const Vec2& start, const std::vector<Vec2>& goals, double r,
                               const StopCondition& stop, std::size_t pairThreads) {
-    std::vector<PlanResult> results(goals.size());
-    if (!start.allFinite() || !checker->discFree(start, r)) {
-      for (PlanResult& res : results) res = refused(PlanStatus::InvalidStart, start);
-      return results;
-    }
-    std::vector<Vec2> valid;
-    std::vector<std::size_t> index;
-    for (std::size_t g = 0; g < goals.size(); ++g) {
-      if (goals[g].allFinite() && checker->discFree(goals[g], r)) {
-        valid.push_back(goals[g]);
-        index.push_back(g);
-      } else {
-        results[g] = refused(PlanStatus::InvalidGoal, start);
-      }
-    }
-    if (valid.empty()) return results;
-    std::vector<PlanResult> solved;
     switch (rowKind) {
       case RowKind::Roadmap:
-        solved = roadmapRow(start, valid, r, stop);
-        break;
+        return roadmapRow(start, goals, r, stop);
       case RowKind::Tree:
-        solved = treeRow(start, valid, r, stop);
-        break;
+        return treeRow(start, goals, r, stop);
       case RowKind::Pairs:
-        solved = pairsRow(start, valid, r, stop, pairThreads);
         break;
     }
-    for (std::size_t i = 0; i < index.size(); ++i) results[index[i]] = std::move(solved[i]);
-    return results;
+    return pairsRow(start, goals, r, stop, pairThreads);
   }
 };
 
 OmplPlanner::OmplPlanner(const PlannerContext& context, const std::string& name)
-    : impl_(std::make_unique<Impl>()) {
+    : Planner(context.collision, "ompl planner " + name), impl_(std::make_unique<Impl>()) {
   silenceOmpl();
   Impl& m = *impl_;
   m.spec = findSpec(name);
   if (m.spec == nullptr) throw unknownPlanner(name);
-  if (context.collision == nullptr)
-    throw Error("ompl planner " + name + ": the planner context has no collision checker");
   m.checker = context.collision;
   m.seed = context.seed;
   const PlannerSpec& spec = *m.spec;
@@ -757,7 +721,7 @@ OmplPlanner::OmplPlanner(const PlannerContext& context, const std::string& name)
   }
   if (spec.treeCapable) {
     ps.add("row_strategy", m.params.rowStrategy, {"tree", "pairs"},
-           "planMany: one tree per row (tree) or one solve per pair (pairs)");
+           "planRows: one tree per row (tree) or one solve per pair (pairs)");
   }
   ParamEntries own, ompl;
   for (const ParamEntry& e : context.params) (ps.has(e.key) ? own : ompl).push_back(e);
@@ -831,50 +795,39 @@ std::vector<ParamInfo> OmplPlanner::params() const {
   return out;
 }
 
-PlanResult OmplPlanner::plan(const PlanRequest& request, const StopCondition& stop) {
+PlanResult OmplPlanner::solve(const PlanRequest& request, const StopCondition& stop) {
   Impl& m = *impl_;
-  checkRadius(request.robotRadius, name());
-  const double r = request.robotRadius;
-  if (!request.start.allFinite() || !m.checker->discFree(request.start, r)) {
-    return refused(PlanStatus::InvalidStart, request.start);
+  if (m.rowKind == RowKind::Roadmap) {
+    return m.roadmapRow(request.start, {request.goal}, request.robotRadius, stop).front();
   }
-  if (!request.goal.allFinite() || !m.checker->discFree(request.goal, r)) {
-    return refused(PlanStatus::InvalidGoal, request.start);
-  }
-  if (m.rowKind == RowKind::Roadmap) return m.roadmapRow(request.start, {request.goal}, r, stop).front();
-  return m.solvePair(request.start, request.goal, r, stop);
+  return m.solvePair(request.start, request.goal, request.robotRadius, stop);
 }
 
-std::vector<PlanResult> OmplPlanner::planMany(const PlanRequest& request, const std::vector<Vec2>& goals,
-                                              const StopCondition& stop) {
+std::vector<PlanResult> OmplPlanner::solvePairs(const std::vector<PlanRequest>& requests,
+                                                const StopCondition& stop) {
   Impl& m = *impl_;
-  checkRadius(request.robotRadius, name());
-  return m.row(request.start, goals, request.robotRadius, stop, m.workers());
-}
-
-std::vector<PlanResult> OmplPlanner::planPairs(const std::vector<PlanRequest>& requests,
-                                               const StopCondition& stop) {
-  Impl& m = *impl_;
-  if (m.rowKind != RowKind::Pairs) return Planner::planPairs(requests, stop);
-  // Each pair is seeded by its query, so the answers equal plan()'s whatever the thread count.
+  if (m.rowKind != RowKind::Pairs) return Planner::solvePairs(requests, stop);
+  // Each pair is seeded by its query, so the answers equal solve()'s whatever the thread count.
   std::vector<PlanResult> results(requests.size());
-  parallelFor(requests.size(), m.workers(), [&](std::size_t i) { results[i] = plan(requests[i], stop); });
+  parallelFor(requests.size(), m.workers(), [&](std::size_t i) { results[i] = solve(requests[i], stop); });
   return results;
 }
 
-std::vector<std::vector<PlanResult>> OmplPlanner::planRows(const std::vector<Vec2>& starts,
-                                                           const std::vector<Vec2>& goals, double robotRadius,
-                                                           const StopCondition& stop) {
+std::vector<std::vector<PlanResult>> OmplPlanner::solveRows(const RowsRequest& request,
+                                                            const StopCondition& stop) {
   Impl& m = *impl_;
-  checkRadius(robotRadius, name());
-  std::vector<std::vector<PlanResult>> rows(starts.size());
-  if (m.rowKind == RowKind::Roadmap) {
-    for (std::size_t i = 0; i < starts.size(); ++i) rows[i] = m.row(starts[i], goals, robotRadius, stop, 1);
-    return rows;
+  const double r = request.robotRadius;
+  std::vector<std::vector<PlanResult>> rows(request.starts.size());
+  if (request.starts.size() == 1) {  // one row: its pairs may use the workers
+    rows[0] = m.row(request.starts[0], request.goals, r, stop, m.workers());
+  } else if (m.rowKind == RowKind::Roadmap) {
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      rows[i] = m.row(request.starts[i], request.goals, r, stop, 1);
+  } else {
+    // Tree rows and pairs rows are independent and seeded by their query: one row per worker.
+    parallelFor(rows.size(), m.workers(),
+                [&](std::size_t i) { rows[i] = m.row(request.starts[i], request.goals, r, stop, 1); });
   }
-  // Tree rows and pairs rows are independent and seeded by their query: one row per worker.
-  parallelFor(starts.size(), m.workers(),
-              [&](std::size_t i) { rows[i] = m.row(starts[i], goals, robotRadius, stop, 1); });
   return rows;
 }
 

@@ -149,23 +149,26 @@ TEST(CostModelPathLength, RefusesMissingComponentsParametersAndBadInput) {
   EXPECT_THROW(model.costs(kStarts, {{1.0, INFINITY}}, 5.0), Error);
 }
 
-// A planner that claims an exact solution of undefined length.
+// A planner with a bug: its path does not start at the start. The planner contract (Planner's
+// base class) turns that into an Error, which the cost model passes on.
 class BrokenPlanner final : public Planner {
  public:
-  PlanResult plan(const PlanRequest& request, const StopCondition&) override {
-    PlanResult result;
-    result.status = PlanStatus::ExactSolution;
-    result.path = {request.start, request.goal};
-    result.length = std::nan("");
-    return result;
-  }
+  explicit BrokenPlanner(const CollisionChecker& checker) : Planner(&checker, "broken planner") {}
   PlannerCaps caps() const override { return {}; }
   std::vector<ParamInfo> params() const override { return {}; }
+
+ protected:
+  PlanResult solve(const PlanRequest& request, const StopCondition&) override {
+    PlanResult result;
+    result.status = PlanStatus::ExactSolution;
+    result.path = {request.goal};
+    return result;
+  }
 };
 
-TEST(CostModelPathLength, RefusesAnExactSolutionWithoutAFiniteLength) {
+TEST(CostModelPathLength, APlannerBugIsAnError) {
   FakeChecker checker;
-  BrokenPlanner planner;
+  BrokenPlanner planner(checker);
   PathLengthCostModel model({&planner, &checker, {}});
   EXPECT_THROW(model.costs(kStarts, kGoals, 5.0), Error);
 }

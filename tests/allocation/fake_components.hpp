@@ -30,14 +30,20 @@ class FakeChecker final : public CollisionChecker {
 };
 
 /// Plans the straight line, except for goals listed in `failures`: an approximate solution ends
-/// half way, every other failing status returns the start alone. Records every request.
+/// half way, every other failing status returns the start alone. Records every request. Plans
+/// against its own FakeChecker (everything free).
 class FakePlanner final : public Planner {
  public:
+  FakePlanner() : Planner(&checker(), "fake planner") {}
   std::vector<std::pair<Vec2, PlanStatus>> failures;
   std::vector<PlanRequest> requests;
-  double reportedTime = 0.25;  ///< s, what every result reports as its planning time
+  double reportedTime = 0.25;  ///< s, what every batch answer reports as its planning time
 
-  PlanResult plan(const PlanRequest& request, const StopCondition&) override {
+  PlannerCaps caps() const override { return {}; }
+  std::vector<ParamInfo> params() const override { return {}; }
+
+ protected:
+  PlanResult solve(const PlanRequest& request, const StopCondition&) override {
     requests.push_back(request);
     PlanResult result;
     result.status = PlanStatus::ExactSolution;
@@ -50,12 +56,15 @@ class FakePlanner final : public Planner {
           result.path.push_back((request.start + request.goal) / 2);
       }
     }
-    result.length = pathLength(result.path);
     result.planningTime = reportedTime;
     return result;
   }
-  PlannerCaps caps() const override { return {}; }
-  std::vector<ParamInfo> params() const override { return {}; }
+
+ private:
+  static const FakeChecker& checker() {
+    static const FakeChecker shared;
+    return shared;
+  }
 };
 
 }  // namespace testutil

@@ -54,7 +54,7 @@ TEST(CostModelGeodesic, MatrixEqualsTheGeodesicPlannersRowsAndPlansNothing) {
   GeodesicPlanner reference(PlannerContext{&collision, {}, 1});
   for (int r = 0; r < 8; ++r) {
     const std::vector<PlanResult> row =
-        reference.planMany({s.robots[r], s.robots[r], kRadius}, s.goals, StopCondition{});
+        reference.planRows({{s.robots[r]}, s.goals, kRadius}, StopCondition{}).front();
     for (int c = 0; c < 11; ++c) {
       ASSERT_TRUE(row[c].solved());
       EXPECT_EQ(table.costs(r, c), row[c].length) << r << ", " << c;

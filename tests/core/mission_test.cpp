@@ -14,8 +14,13 @@ namespace {
 // Straight line from start to goal when the swept disc is free; otherwise stays put.
 class StraightPlanner : public Planner {
  public:
-  explicit StraightPlanner(const CollisionChecker& c) : collision_(c) {}
-  PlanResult plan(const PlanRequest& q, const StopCondition&) override {
+  explicit StraightPlanner(const CollisionChecker& c) : Planner(&c, "straight planner"), collision_(c) {}
+  PlannerCaps caps() const override { return {}; }
+  std::vector<ParamInfo> params() const override { return {}; }
+  int queries = 0;
+
+ protected:
+  PlanResult solve(const PlanRequest& q, const StopCondition&) override {
     PlanResult r;
     ++queries;
     if (collision_.sweptDiscFree(q.start, q.goal, q.robotRadius)) {
@@ -25,12 +30,8 @@ class StraightPlanner : public Planner {
       r.status = PlanStatus::Trapped;
       r.path = {q.start};
     }
-    r.length = pathLength(r.path);
     return r;
   }
-  PlannerCaps caps() const override { return {}; }
-  std::vector<ParamInfo> params() const override { return {}; }
-  int queries = 0;
 
  private:
   const CollisionChecker& collision_;

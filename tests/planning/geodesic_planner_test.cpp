@@ -373,7 +373,8 @@ TEST(GeodesicPlanner, PaperMapPathsAreValidShortestAndSymmetric) {
     std::vector<std::vector<double>> d(n, std::vector<double>(n, 0.0));
     for (std::size_t i = 0; i < n; ++i) {
       const Vec2& s = m.points[i];
-      const std::vector<PlanResult> row = planner->planMany({s, s, kRadius}, m.points, StopCondition{});
+      const std::vector<PlanResult> row =
+          planner->planRows({{s}, m.points, kRadius}, StopCondition{}).front();
       ASSERT_EQ(row.size(), n);
       for (std::size_t j = 0; j < n; ++j) {
         const Vec2& g = m.points[j];
@@ -410,7 +411,7 @@ TEST(GeodesicPlanner, PlanManyRowEqualsPlanPerGoal) {
   goals.push_back(Vec2(-50.0, 10.0));  // invalid goals in the row stay per-goal statuses
   for (std::size_t i = 0; i < 5; ++i) {
     const Vec2& s = m.points[i * 6];
-    const std::vector<PlanResult> row = many->planMany({s, {0.0, 0.0}, kRadius}, goals, StopCondition{});
+    const std::vector<PlanResult> row = many->planRows({{s}, goals, kRadius}, StopCondition{}).front();
     ASSERT_EQ(row.size(), goals.size());
     for (std::size_t j = 0; j < goals.size(); ++j) {
       const PlanResult one = single->plan({s, goals[j], kRadius}, StopCondition{});
@@ -494,7 +495,7 @@ TEST(GeodesicPlanner, InvalidStartAndGoal) {
     EXPECT_EQ(b.path, std::vector<Vec2>{free});
   }
   const std::vector<PlanResult> row =
-      planner->planMany({inside, inside, kRadius}, {free, free}, StopCondition{});
+      planner->planRows({{inside}, {free, free}, kRadius}, StopCondition{}).front();
   ASSERT_EQ(row.size(), 2u);
   for (const PlanResult& r : row) EXPECT_EQ(r.status, PlanStatus::InvalidStart);
   // Touching the obstacle is free: the disc centred 5 below the box's bottom side.
@@ -617,7 +618,7 @@ TEST(GeodesicPlanner, RejectsBadRadius) {
   auto planner = makeGeodesic(checker);
   for (double r : {-1.0, std::nan(""), kInf}) {
     EXPECT_THROW(planner->plan({{20.0, 20.0}, {50.0, 50.0}, r}, StopCondition{}), GeometryError);
-    EXPECT_THROW(planner->planMany({{20.0, 20.0}, {50.0, 50.0}, r}, {{1.0, 1.0}}, StopCondition{}),
+    EXPECT_THROW((void)planner->planRows({{{20.0, 20.0}}, {{1.0, 1.0}}, r}, StopCondition{}).front(),
                  GeometryError);
   }
 }

@@ -92,7 +92,7 @@ INSTANTIATE_TEST_SUITE_P(Maps, AgainstTheVisibilityGraph,
                            return name.substr(0, name.find_first_of("-."));
                          });
 
-// planRows on two threads equals planMany per start, which equals plan per pair, entry for entry.
+// planRows on two threads equals planRows per start, which equals plan per pair, entry for entry.
 TEST(GeodesicRows, RowsOnThreadsEqualSingleQueries) {
   const World world = loadMap(std::string(RBSO_SOURCE_DIR) + "/maps/office.yaml");
   const CollisionWorld collision(world);
@@ -103,7 +103,7 @@ TEST(GeodesicRows, RowsOnThreadsEqualSingleQueries) {
   std::vector<Vec2> goals = sampleFreePoints(world, 25, 5.0, 0.0, rng);
   goals.push_back(starts[3]);      // a goal at a start
   goals.push_back({-10.0, 40.0});  // an invalid goal
-  const auto matrix = rows->planRows(starts, goals, 5.0, StopCondition{});
+  const auto matrix = rows->planRows({starts, goals, 5.0}, StopCondition{});
   ASSERT_EQ(matrix.size(), starts.size());
   for (std::size_t i = 0; i < starts.size(); ++i) {
     ASSERT_EQ(matrix[i].size(), goals.size());
@@ -134,7 +134,7 @@ TEST(GeodesicRows, LongRowsEqualSingleQueries) {
   const std::vector<Vec2> starts = sampleFreePoints(world, 2, 5.0, 0.0, rng);
   const std::vector<Vec2> goals = sampleFreePoints(world, 300, 5.0, 0.0, rng);
   for (const Vec2& s : starts) {
-    const std::vector<PlanResult> row = rows->planMany({s, s, 5.0}, goals, StopCondition{});
+    const std::vector<PlanResult> row = rows->planRows({{s}, goals, 5.0}, StopCondition{}).front();
     for (std::size_t j = 0; j < goals.size(); ++j) {
       const PlanResult one = single->plan({s, goals[j], 5.0}, StopCondition{});
       ASSERT_EQ(row[j].status, one.status) << j;

@@ -153,7 +153,7 @@ TEST_P(EveryPlanner, PlanManyAnswersARowHonestly) {
   auto planner = makePlanner(GetParam(), collision);
   const Vec2 start(20.0, 20.0);
   const std::vector<Vec2> goals{{180.0, 180.0}, {20.0, 180.0}, {80.0, 80.0}, {185.0, 30.0}, {25.0, 25.0}};
-  const std::vector<PlanResult> row = planner->planMany({start, start, kRadius}, goals, StopCondition{});
+  const std::vector<PlanResult> row = planner->planRows({{start}, goals, kRadius}, StopCondition{}).front();
   ASSERT_EQ(row.size(), goals.size());
   for (std::size_t g = 0; g < goals.size(); ++g) {
     if (g == 2) {  // inside a box
@@ -268,8 +268,8 @@ TEST(OmplPlanner, SameSeedSameRoadmapAndPaths) {
   for (const char* name : {"prm", "lazyprmstar"}) {
     auto a = makePlanner(name, collision, {}, 11);
     auto b = makePlanner(name, collision, {}, 11);
-    const auto rowA = a->planMany({start, start, kRadius}, goals, StopCondition{});
-    const auto rowB = b->planMany({start, start, kRadius}, goals, StopCondition{});
+    const auto rowA = a->planRows({{start}, goals, kRadius}, StopCondition{}).front();
+    const auto rowB = b->planRows({{start}, goals, kRadius}, StopCondition{}).front();
     for (std::size_t g = 0; g < goals.size(); ++g) {
       EXPECT_EQ(rowA[g].path, rowB[g].path) << name << " goal " << g;
       // A single query is the same graph search as the row's entry.
@@ -286,8 +286,8 @@ TEST(OmplPlanner, PairsDoNotDependOnTheThreadCount) {
   const std::vector<Vec2> goals{{180.0, 180.0}, {20.0, 180.0}, {185.0, 30.0}, {100.0, 20.0}};
   auto one = makePlanner("rrtconnect", collision, {{"threads", "1", {}}}, 5);
   auto two = makePlanner("rrtconnect", collision, {{"threads", "2", {}}}, 5);
-  const auto rowOne = one->planMany({start, start, kRadius}, goals, StopCondition{});
-  const auto rowTwo = two->planMany({start, start, kRadius}, goals, StopCondition{});
+  const auto rowOne = one->planRows({{start}, goals, kRadius}, StopCondition{}).front();
+  const auto rowTwo = two->planRows({{start}, goals, kRadius}, StopCondition{}).front();
   for (std::size_t g = 0; g < goals.size(); ++g) {
     ASSERT_TRUE(rowOne[g].solved());
     EXPECT_EQ(rowOne[g].path, rowTwo[g].path) << "goal " << g;
@@ -305,10 +305,10 @@ TEST(OmplPlanner, MatrixRowsEqualRowByRowAnswersWhateverTheThreadCount) {
     const bool roadmap = std::string(name) == "prm";
     auto one = makePlanner(name, collision, roadmap ? ParamEntries{} : ParamEntries{{"threads", "1", {}}}, 4);
     auto two = makePlanner(name, collision, roadmap ? ParamEntries{} : ParamEntries{{"threads", "2", {}}}, 4);
-    const auto matrix = two->planRows(starts, goals, kRadius, StopCondition{});
+    const auto matrix = two->planRows({starts, goals, kRadius}, StopCondition{});
     ASSERT_EQ(matrix.size(), starts.size()) << name;
     for (std::size_t r = 0; r < starts.size(); ++r) {
-      const auto row = one->planMany({starts[r], starts[r], kRadius}, goals, StopCondition{});
+      const auto row = one->planRows({{starts[r]}, goals, kRadius}, StopCondition{}).front();
       ASSERT_EQ(matrix[r].size(), goals.size()) << name;
       for (std::size_t g = 0; g < goals.size(); ++g) {
         EXPECT_TRUE(matrix[r][g].solved()) << name << " row " << r << " goal " << g;
@@ -326,8 +326,8 @@ TEST(OmplPlanner, IterationLimitedTreeRowsRepeat) {
   const ParamEntries params{{"iterations", "1500", {}}, {"time_limit", "5", {}}};
   auto a = makePlanner("rrtstar", collision, params, 8);
   auto b = makePlanner("rrtstar", collision, params, 8);
-  const auto rowA = a->planMany({start, start, kRadius}, goals, StopCondition{});
-  const auto rowB = b->planMany({start, start, kRadius}, goals, StopCondition{});
+  const auto rowA = a->planRows({{start}, goals, kRadius}, StopCondition{}).front();
+  const auto rowB = b->planRows({{start}, goals, kRadius}, StopCondition{}).front();
   for (std::size_t g = 0; g < goals.size(); ++g) {
     ASSERT_TRUE(rowA[g].solved());
     EXPECT_EQ(rowA[g].path, rowB[g].path) << "goal " << g;
@@ -345,8 +345,8 @@ TEST(OmplPlanner, RoadmapRowsAreNoShorterThanTheGeodesicOptimum) {
   for (const char* name : {"prm", "prmstar"}) {
     auto planner = makePlanner(name, collision);
     for (const Vec2& s : starts) {
-      const auto row = planner->planMany({s, s, kRadius}, goals, StopCondition{});
-      const auto best = geodesic->planMany({s, s, kRadius}, goals, StopCondition{});
+      const auto row = planner->planRows({{s}, goals, kRadius}, StopCondition{}).front();
+      const auto best = geodesic->planRows({{s}, goals, kRadius}, StopCondition{}).front();
       for (std::size_t g = 0; g < goals.size(); ++g) {
         expectHonest(world, row[g], s, goals[g], name);
         ASSERT_TRUE(row[g].solved()) << name << " goal " << g;
@@ -378,11 +378,11 @@ TEST(OmplPlanner, InvalidGoalsInARowAreMarked) {
   auto planner = makePlanner("rrtstar", collision);
   const Vec2 start(20.0, 20.0);
   const auto row =
-      planner->planMany({start, start, kRadius}, {{80.0, 80.0}, {180.0, 180.0}}, StopCondition{});
+      planner->planRows({{start}, {{80.0, 80.0}, {180.0, 180.0}}, kRadius}, StopCondition{}).front();
   EXPECT_EQ(row[0].status, PlanStatus::InvalidGoal);
   EXPECT_EQ(row[1].status, PlanStatus::ExactSolution);
   const auto refused =
-      planner->planMany({{80.0, 80.0}, {80.0, 80.0}, kRadius}, {{180.0, 180.0}}, StopCondition{});
+      planner->planRows({{{80.0, 80.0}}, {{180.0, 180.0}}, kRadius}, StopCondition{}).front();
   EXPECT_EQ(refused[0].status, PlanStatus::InvalidStart);
 }
 

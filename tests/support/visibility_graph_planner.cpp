@@ -49,12 +49,6 @@ using CsrGraph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
-void checkRadius(double r) {
-  if (!std::isfinite(r) || !(r > 0.0)) {
-    throw GeometryError("geodesic planner: robot radius must be finite and > 0, got " + std::to_string(r));
-  }
-}
-
 // Raster cells per axis for the early "blocked" test: half the smallest rectangle or circle across,
 // so that every such obstacle marks cells (64 to 2048 per axis; a grid map gets about its own cells).
 int rasterCells(const World& world) {
@@ -348,7 +342,7 @@ void VisibilityGraphPlanner::Graph::answer(const CollisionChecker& checker, cons
 }
 
 VisibilityGraphPlanner::VisibilityGraphPlanner(const CollisionChecker& checker, int circleSegments)
-    : checker_(&checker), circleSegments_(circleSegments) {}
+    : Planner(&checker, "visibility graph planner"), checker_(&checker), circleSegments_(circleSegments) {}
 
 VisibilityGraphPlanner::~VisibilityGraphPlanner() = default;
 
@@ -386,16 +380,21 @@ double VisibilityGraphPlanner::cornerExcess(double robotRadius) {
   return space.inflation() / std::cos(kPi / space.circleSegments()) - robotRadius;
 }
 
-PlanResult VisibilityGraphPlanner::plan(const PlanRequest& request, const StopCondition& stop) {
-  const auto t0 = std::chrono::steady_clock::now();
-  PlanResult result = planMany(request, {request.goal}, stop).front();
-  result.planningTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return result;
+PlanResult VisibilityGraphPlanner::solve(const PlanRequest& request, const StopCondition& stop) {
+  return row(request, {request.goal}, stop).front();
 }
 
-std::vector<PlanResult> VisibilityGraphPlanner::planMany(const PlanRequest& request,
-                                                         const std::vector<Vec2>& goals,
-                                                         const StopCondition& stop) {
+std::vector<std::vector<PlanResult>> VisibilityGraphPlanner::solveRows(const RowsRequest& request,
+                                                                       const StopCondition& stop) {
+  std::vector<std::vector<PlanResult>> rows;
+  for (const Vec2& start : request.starts)
+    rows.push_back(row({start, start, request.robotRadius}, request.goals, stop));
+  return rows;
+}
+
+std::vector<PlanResult> VisibilityGraphPlanner::row(const PlanRequest& request,
+                                                    const std::vector<Vec2>& goals,
+                                                    const StopCondition& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   const double r = request.robotRadius;
   checkRadius(r);

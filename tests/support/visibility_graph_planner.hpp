@@ -97,16 +97,6 @@ class VisibilityGraphPlanner : public Planner {
   explicit VisibilityGraphPlanner(const CollisionChecker& checker, int circleSegments = 128);
   ~VisibilityGraphPlanner() override;
 
-  /// One query (see the file comment for the outcomes); the same as planMany() with one goal.
-  /// @throws GeometryError when request.robotRadius is not finite and > 0 (misuse).
-  PlanResult plan(const PlanRequest& request, const StopCondition& stop) override;
-  /// One Dijkstra from the start answers every goal: each goal's distance is the minimum over its
-  /// links (vertex v: dist(v) + |v - goal|; or the direct segment). Results equal plan() per goal.
-  /// Each result's planningTime is the row's time divided by the number of goals.
-  /// @param request start and robot radius; its goal is ignored.
-  /// @throws GeometryError when request.robotRadius is not finite and > 0 (misuse).
-  std::vector<PlanResult> planMany(const PlanRequest& request, const std::vector<Vec2>& goals,
-                                   const StopCondition& stop) override;
   /// multiQuery, deterministic, neither reactive nor optimizing.
   PlannerCaps caps() const override;
   std::vector<ParamInfo> params() const override;
@@ -122,7 +112,18 @@ class VisibilityGraphPlanner : public Planner {
   /// @throws GeometryError for a radius that is not finite and > 0.
   double cornerExcess(double robotRadius);
 
+ protected:
+  /// One query (see the file comment for the outcomes): a row of one goal.
+  PlanResult solve(const PlanRequest& request, const StopCondition& stop) override;
+  /// One Dijkstra per start answers its row: each goal's distance is the minimum over its links
+  /// (vertex v: dist(v) + |v - goal|; or the direct segment). Each result's planningTime is the
+  /// row's time divided by the number of goals.
+  std::vector<std::vector<PlanResult>> solveRows(const RowsRequest& request,
+                                                 const StopCondition& stop) override;
+
  private:
+  std::vector<PlanResult> row(const PlanRequest& request, const std::vector<Vec2>& goals,
+                              const StopCondition& stop);
   struct Graph;
   // The graph of radius r, built on first use; nullptr when `stop` expired during the build.
   Graph* graph(double robotRadius, const StopCondition& stop);

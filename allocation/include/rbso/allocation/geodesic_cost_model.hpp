@@ -21,7 +21,7 @@ namespace rbso {
 /// the internal planner; more: costs closer to the true optimum, a larger graph.
 ///
 /// The internal planner keeps its visibility graph for the whole mission (one per robot radius) and
-/// answers each row with one Dijkstra (GeodesicPlanner::planMany). A pair without an exact solution
+/// answers each row with one search (GeodesicPlanner::planRows). A pair without an exact solution
 /// (goal not connected to the robot, invalid start or goal) costs `unreachablePenalty(world) + d`,
 /// d the straight distance from where its approximate path ends (the start when nothing was
 /// planned) to the goal, as in the `path_length` model: finite, above every reachable pair, and

@@ -34,7 +34,7 @@ const char* toString(PlanStatus status);
 struct PlanRequest {
   Vec2 start{0.0, 0.0};
   Vec2 goal{0.0, 0.0};
-  double robotRadius = 5.0;  ///< units, > 0
+  double robotRadius = 5.0;  ///< units, >= 0 (0: a point robot)
 };
 
 /// When a planner must stop: a wall-clock deadline (steady clock), or a cancel flag another thread
@@ -71,6 +71,12 @@ struct PlannerCaps {
   /// on a kept roadmap or graph, or one tree grown per start. Lazy allocation then asks for a
   /// robot's whole row on its first need instead of single pairs.
   bool rowSearch = false;
+  /// Every returned path lies in a conservative model of the free space (e.g. FreeSpace, whose
+  /// round parts circumscribe the true offset curve), with each bridge out of it confirmed by
+  /// CollisionChecker::sweptDiscFree: the base class then skips its own exact re-check of the path
+  /// (step 4 of the contract). Bug and geodesic set it: at 300 robots the re-check of their
+  /// many-segment paths made a mission's planning 6.7x slower (docs/architecture.md).
+  bool freeByConstruction = false;
 };
 
 /// What a planner factory is given.
@@ -80,54 +86,78 @@ struct PlannerContext {
   std::uint64_t seed = 1;                       ///< for randomised planners
 };
 
+/// Many queries at once: from every start to every goal (a cost matrix, or one row of it).
+struct RowsRequest {
+  std::vector<Vec2> starts;
+  std::vector<Vec2> goals;
+  double robotRadius = 5.0;  ///< units, >= 0
+};
+
 /// A path planner for a disc robot. Planners may keep state between queries (multi-query
 /// structures, RNG) and are not required to be thread-safe: use one instance per thread.
+///
+/// The contract is kept here, once, as OMPL's base class wraps solve(): plan(), planRows() and
+/// planPairs() are not virtual. Each
+///  1. refuses a radius that is not finite and >= 0 (GeometryError: misuse, not a query outcome);
+///  2. answers a start (goal) that is not finite or not free for the disc (CollisionChecker::discFree)
+///     with InvalidStart (InvalidGoal) and the path {start}, without asking the planner;
+///  3. hands the valid queries to the protected virtual solve() / solveRows() / solvePairs();
+///  4. checks that every returned path starts at the start (Error otherwise: a planner bug) and
+///     re-checks it with the exact collision check: a path is cut before its first segment that
+///     sweptDiscFree refuses (an exact solution then becomes approximate); skipped for planners
+///     whose caps() say freeByConstruction;
+///  5. sets length (the polyline's) and planningTime (of the call; a batch's time shared equally
+///     among its answers unless the planner reported its own).
+/// Never throws for unreachable or invalid queries: those are statuses.
 class Planner {
  public:
   virtual ~Planner() = default;
-  Planner() = default;
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;
 
-  /// Plans one query. Never throws for unreachable or invalid queries: those are statuses.
-  virtual PlanResult plan(const PlanRequest& request, const StopCondition& stop) = 0;
+  /// Plans one query (see the class comment).
+  PlanResult plan(const PlanRequest& request, const StopCondition& stop);
+  /// Plans from every start to every goal: result[i][j] answers starts[i] -> goals[j], as plan()
+  /// would (the answers must not depend on how the planner batches them, thread count included).
+  std::vector<std::vector<PlanResult>> planRows(const RowsRequest& request, const StopCondition& stop);
+  /// Plans a batch of independent queries; answers in request order, each as plan() would.
+  std::vector<PlanResult> planPairs(const std::vector<PlanRequest>& requests, const StopCondition& stop);
 
-  /// Plans from one start to every goal (one row of a cost matrix). The default asks plan() once
-  /// per goal; planners that can do better override it (a roadmap or visibility graph answers a
-  /// whole row with one graph search; single-query planners may plan the goals in parallel).
-  /// Results must not depend on how the row is computed (thread count included).
-  /// @param request start and robot radius; its goal is ignored.
-  virtual std::vector<PlanResult> planMany(const PlanRequest& request, const std::vector<Vec2>& goals,
-                                           const StopCondition& stop) {
-    std::vector<PlanResult> results;
-    results.reserve(goals.size());
-    for (const Vec2& goal : goals) results.push_back(plan({request.start, goal, request.robotRadius}, stop));
-    return results;
-  }
-  /// Plans from every start to every goal (a whole cost matrix): row i is planMany() from starts[i].
-  /// The default asks planMany() once per start; planners whose rows are independent override it to
-  /// compute rows in parallel. Results must equal the row-by-row answers (thread count included).
-  virtual std::vector<std::vector<PlanResult>> planRows(const std::vector<Vec2>& starts,
-                                                        const std::vector<Vec2>& goals, double robotRadius,
-                                                        const StopCondition& stop) {
-    std::vector<std::vector<PlanResult>> rows;
-    rows.reserve(starts.size());
-    for (const Vec2& start : starts) rows.push_back(planMany({start, start, robotRadius}, goals, stop));
-    return rows;
-  }
-  /// Plans a batch of independent queries, answers in request order. The default asks plan() once
-  /// per request; planners whose queries are independent override it to plan them in parallel.
-  /// Results must equal plan()'s for each request, whatever the thread count.
-  virtual std::vector<PlanResult> planPairs(const std::vector<PlanRequest>& requests,
-                                            const StopCondition& stop) {
-    std::vector<PlanResult> results;
-    results.reserve(requests.size());
-    for (const PlanRequest& request : requests) results.push_back(plan(request, stop));
-    return results;
-  }
   virtual PlannerCaps caps() const = 0;
   /// The planner's parameters with their current values (for listings and results).
   virtual std::vector<ParamInfo> params() const = 0;
+  /// The collision checker the planner plans against and its answers are checked with.
+  const CollisionChecker& collisionChecker() const { return *checker_; }
+
+ protected:
+  /// @param checker the exact collision check (must outlive the planner).
+  /// @param what the planner as named in messages, e.g. "bug planner".
+  /// @throws Error when checker is null.
+  Planner(const CollisionChecker* checker, std::string what);
+
+  /// Plans a valid query (finite radius >= 0, start and goal free for the disc): status and path
+  /// (from the start) are what count; the base sets length and time.
+  virtual PlanResult solve(const PlanRequest& request, const StopCondition& stop) = 0;
+  /// Valid rows (every start and goal free): one vector of goals.size() answers per start. The
+  /// default asks solve() per pair; planners that answer a row with one search, or run rows in
+  /// parallel, override it.
+  virtual std::vector<std::vector<PlanResult>> solveRows(const RowsRequest& request,
+                                                         const StopCondition& stop);
+  /// Valid pairs, answers in order. The default asks solve() per pair; planners whose queries are
+  /// independent override it to run them in parallel.
+  virtual std::vector<PlanResult> solvePairs(const std::vector<PlanRequest>& requests,
+                                             const StopCondition& stop);
+
+  /// @throws GeometryError "<what>: robot radius must be finite and >= 0, got r" (the one
+  /// message for a bad radius; planners' own accessors that take a radius use it too).
+  void checkRadius(double r) const;
+
+ private:
+  // Steps 4 and 5 of the contract for one answer.
+  void certify(PlanResult& result, const Vec2& start, double r) const;
+
+  const CollisionChecker* checker_;
+  std::string what_;
 };
 
 /// The registry of planners. Planners register themselves from their library (see

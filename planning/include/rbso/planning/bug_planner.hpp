@@ -107,18 +107,6 @@ class BugPlanner : public Planner {
   /// @throws as above, and Error for an unknown variant name.
   BugPlanner(const PlannerContext& context, const std::string& variant);
 
-  /// Plans one query (see the file comment for the outcomes). Complexity: building the FreeSpace of
-  /// a new radius, then O(B log E) for B boundary edges walked.
-  /// @throws GeometryError when request.robotRadius is not finite and > 0 (misuse).
-  PlanResult plan(const PlanRequest& request, const StopCondition& stop) override;
-  /// The queries on `threads` worker threads (after building their free spaces); each answer is
-  /// plan()'s for that request.
-  std::vector<PlanResult> planPairs(const std::vector<PlanRequest>& requests,
-                                    const StopCondition& stop) override;
-  /// A whole matrix (the full evaluation), one row per worker thread; equal to plan() per pair.
-  std::vector<std::vector<PlanResult>> planRows(const std::vector<Vec2>& starts,
-                                                const std::vector<Vec2>& goals, double robotRadius,
-                                                const StopCondition& stop) override;
   /// reactive, deterministic, single-query.
   PlannerCaps caps() const override;
   std::vector<ParamInfo> params() const override;
@@ -128,10 +116,20 @@ class BugPlanner : public Planner {
   /// The cached free space for radius r (built on first use). @throws GeometryError for bad r.
   const FreeSpace& freeSpace(double robotRadius);
 
+ protected:
+  /// One query (see the file comment for the outcomes). Complexity: building the FreeSpace of a
+  /// new radius, then O(B log E) for B boundary edges walked.
+  PlanResult solve(const PlanRequest& request, const StopCondition& stop) override;
+  /// The queries on `threads` worker threads (after building their free spaces).
+  std::vector<PlanResult> solvePairs(const std::vector<PlanRequest>& requests,
+                                     const StopCondition& stop) override;
+  /// A whole matrix (the full evaluation), one row per worker thread.
+  std::vector<std::vector<PlanResult>> solveRows(const RowsRequest& request,
+                                                 const StopCondition& stop) override;
+
  private:
   void bind(const PlannerContext& context, bool variantSettable);
 
-  const CollisionChecker* checker_ = nullptr;
   BugParams params_;
   ParamSet paramSet_{"planner"};
   std::map<double, std::unique_ptr<FreeSpace>> freeSpaces_;

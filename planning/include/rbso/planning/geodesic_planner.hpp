@@ -11,7 +11,7 @@
 /// intervals of mesh edges with the corner that sees them as root. A shortest path among polygons
 /// bends only at boundary vertices where the free angle exceeds 180 degrees, and Polyanya returns
 /// the shortest such polyline inside the mesh. One search answers a whole row (every goal of
-/// planMany/planRows), settling the goals in order of distance.
+/// planRows/planRows), settling the goals in order of distance.
 ///
 /// What "exact" means here (unchanged from the visibility graph this planner replaced, which the
 /// tests keep as a reference, tests/support/visibility_graph_planner.hpp): the path is a shortest
@@ -93,22 +93,6 @@ class GeodesicPlanner : public Planner {
   explicit GeodesicPlanner(const PlannerContext& context);
   ~GeodesicPlanner() override;
 
-  /// One query (see the file comment for the outcomes); the same as planMany() with one goal.
-  /// @throws GeometryError when request.robotRadius is not finite and >= 0 (misuse).
-  PlanResult plan(const PlanRequest& request, const StopCondition& stop) override;
-  /// One search from the start answers every goal. Results equal plan() per goal. Each result's
-  /// planningTime is the row's time divided by the number of goals.
-  /// @param request start and robot radius; its goal is ignored.
-  /// @throws GeometryError when request.robotRadius is not finite and >= 0 (misuse).
-  std::vector<PlanResult> planMany(const PlanRequest& request, const std::vector<Vec2>& goals,
-                                   const StopCondition& stop) override;
-  /// planMany() per start, on `threads` workers sharing the mesh.
-  std::vector<std::vector<PlanResult>> planRows(const std::vector<Vec2>& starts,
-                                                const std::vector<Vec2>& goals, double robotRadius,
-                                                const StopCondition& stop) override;
-  /// plan() per request, on `threads` workers.
-  std::vector<PlanResult> planPairs(const std::vector<PlanRequest>& requests,
-                                    const StopCondition& stop) override;
   /// multiQuery, deterministic, rowSearch; neither reactive nor optimizing.
   PlannerCaps caps() const override;
   std::vector<ParamInfo> params() const override;
@@ -126,6 +110,17 @@ class GeodesicPlanner : public Planner {
   /// @throws GeometryError for a radius that is not finite and >= 0.
   double cornerExcess(double robotRadius);
 
+ protected:
+  /// One query (see the file comment for the outcomes): a row of one goal.
+  PlanResult solve(const PlanRequest& request, const StopCondition& stop) override;
+  /// One search per start answers its whole row; rows on `threads` workers sharing the mesh. Each
+  /// answer's planningTime is its row's time divided by the number of goals.
+  std::vector<std::vector<PlanResult>> solveRows(const RowsRequest& request,
+                                                 const StopCondition& stop) override;
+  /// solve() per request, on `threads` workers.
+  std::vector<PlanResult> solvePairs(const std::vector<PlanRequest>& requests,
+                                     const StopCondition& stop) override;
+
  private:
   struct Structure;
   // The structure of radius r, built on first use.
@@ -134,7 +129,6 @@ class GeodesicPlanner : public Planner {
   std::vector<PlanResult> row(Structure& s, const Vec2& start, const std::vector<Vec2>& goals,
                               const StopCondition& stop);
 
-  const CollisionChecker* checker_ = nullptr;
   GeodesicParams params_;
   ParamSet paramSet_{"planner"};
   std::map<double, std::unique_ptr<Structure>> structures_;

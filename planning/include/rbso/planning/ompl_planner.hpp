@@ -16,7 +16,7 @@
 /// - roadmap (prm, prmstar, lazyprm, lazyprmstar, spars, spars2): the roadmap is grown ONCE per robot
 ///   radius, on the first query, to `roadmap_vertices` milestones (or `roadmap_time` seconds; SPARS and
 ///   SPARS2 stop earlier at their own max_failures), and kept for the planner's lifetime (obstacles
-///   are static). plan() and planMany() are graph searches on a copy of it: a goal in straight sight
+///   are static). plan() and planRows() are graph searches on a copy of it: a goal in straight sight
 ///   of the start gets the segment; otherwise the start is joined to its `connect_neighbors` nearest
 ///   milestones, ONE Dijkstra from the start serves the whole row, and each goal takes the best of
 ///   its nearest milestones it can be joined to. PRM(*) and SPARS(2) edges were checked by OMPL with
@@ -26,13 +26,13 @@
 /// - tree (default for the asymptotically (near-)optimal tree planners rrtstar, informedrrtstar,
 ///   sorrtstar, rrtsharp, rrtxstatic, lbtrrt, sst, fmt; optional for rrt, lazyrrt, trrt, est,
 ///   projest, kpiece1, stride, pdst, rlrt, prrt): plan() is the ordinary OMPL solve with the real
-///   goal; planMany() grows ONE tree from the robot's start for `iterations` (default 500 for these
+///   goal; planRows() grows ONE tree from the robot's start for `iterations` (default 500 for these
 ///   planners but fmt, which ends on its own, so missions repeat exactly) or `time_limit`, whichever
 ///   ends first, towards a goal that is
 ///   never satisfied but samples the row's goals (so goal-biased planners grow towards them), then
 ///   searches that tree like a roadmap (one Dijkstra, each goal joined to its nearest tree vertices).
 /// - pairs (all other planners; optional for the tree-capable ones above): plan() is the ordinary OMPL
-///   solve; planMany() solves each (start, goal) pair with a fresh planner and the pair's own seed, on
+///   solve; planRows() solves each (start, goal) pair with a fresh planner and the pair's own seed, on
 ///   `threads` threads. Planners that stop at their first solution (rrtconnect, ...) answer a pair in
 ///   milliseconds; anytime planners (bitstar, abitstar, aitstar, cforest, aps) use their whole
 ///   `time_limit` per pair.
@@ -65,7 +65,7 @@
 /// holds for the configuration. OMPL's console output is switched off (libraries do not print).
 ///
 /// Cost, measured with bench/ompl_bench.cpp (paper map 1000 x 1000, 20 rectangles, r = 5, 2 cores,
-/// time_limit 0.04): one 20 x 20 path-length matrix (20 planMany rows) takes 70-120 ms for prm,
+/// time_limit 0.04): one 20 x 20 path-length matrix (20 planRows rows) takes 70-120 ms for prm,
 /// prmstar and lazyprmstar once the 2000-milestone roadmap exists (the first matrix, which builds it,
 /// 0.2-0.4 s), at 1.004 x the geodesic optimum; about 0.9 s for rrtstar (20 trees of 0.04 s, 1.007-1.01
 /// x); 35-85 ms for rrtconnect (pairs on 2 threads, 1.22 x). A graph-search row costs O(E log E) for
@@ -119,14 +119,14 @@ struct OmplParams {
   /// thread. Results do not depend on it.
   /// Multi-threaded OMPL planners (prrt, psbl, cforest, aps) solve their pairs one at a time.
   int threads = 0;
-  /// Tree-capable planners: how planMany answers a row, tree | pairs (see the file comment). The
+  /// Tree-capable planners: how planRows answers a row, tree | pairs (see the file comment). The
   /// default depends on the planner: tree for the optimizing ones, pairs for the others.
   std::string rowStrategy = "pairs";
 };
 
 /// The lowercase names of the OMPL planners the adapter offers, alphabetically.
 const std::vector<std::string>& omplPlannerNames();
-/// One-line summary of an OMPL planner (algorithm, reference, what planMany does).
+/// One-line summary of an OMPL planner (algorithm, reference, what planRows does).
 /// @throws UnknownNameError for a name not in omplPlannerNames().
 std::string omplPlannerSummary(const std::string& name);
 
@@ -145,29 +145,8 @@ class OmplPlanner : public Planner {
   OmplPlanner(const PlannerContext& context, const std::string& name);
   ~OmplPlanner() override;
 
-  /// One query (see the file comment). OMPL runs get time_limit and roadmap growth roadmap_time, both
-  /// ending at `stop` at the latest; graph searches and the simplification round are not interrupted
-  /// (milliseconds).
-  /// @throws GeometryError when request.robotRadius is not finite and > 0 (misuse); Error when OMPL
-  ///         throws (e.g. a combination of its parameters that it refuses at run time).
-  PlanResult plan(const PlanRequest& request, const StopCondition& stop) override;
-  /// One row: by graph search (roadmap, tree) or per pair (pairs); see the file comment. Goals that
-  /// fail discFree are InvalidGoal, all of them InvalidStart when the start does.
-  /// @throws as plan().
-  std::vector<PlanResult> planMany(const PlanRequest& request, const std::vector<Vec2>& goals,
-                                   const StopCondition& stop) override;
   /// multiQuery for roadmaps; optimizing for asymptotically (near-)optimal planners; deterministic as
   /// explained in the file comment.
-  /// A whole matrix: roadmap rows one after the other (they share the roadmap), tree and pairs rows
-  /// one per worker thread (`threads`). The same answers as planMany() row by row.
-  /// @throws as plan().
-  std::vector<std::vector<PlanResult>> planRows(const std::vector<Vec2>& starts,
-                                                const std::vector<Vec2>& goals, double robotRadius,
-                                                const StopCondition& stop) override;
-  /// Pairs planners: the pairs on `threads` worker threads, each as plan() answers it. Roadmap and
-  /// tree planners answer rows (caps().rowSearch): plan() per request.
-  std::vector<PlanResult> planPairs(const std::vector<PlanRequest>& requests,
-                                    const StopCondition& stop) override;
   PlannerCaps caps() const override;
   /// The adapter's parameters, then the OMPL planner's (current values; OMPL's suggested ranges, whose
   /// lower end is enforced).
@@ -177,8 +156,24 @@ class OmplPlanner : public Planner {
   const std::string& name() const;
   /// The bound adapter parameters.
   const OmplParams& settings() const;
-  /// How planMany() answers a row: "roadmap", "tree" or "pairs".
+  /// How a row is answered: "roadmap", "tree" or "pairs".
   std::string rowStrategy() const;
+
+ protected:
+  /// One query (see the file comment). OMPL runs get time_limit and roadmap growth roadmap_time,
+  /// both ending at `stop` at the latest; graph searches and the simplification round are not
+  /// interrupted (milliseconds).
+  /// @throws Error when OMPL throws (e.g. a combination of its parameters it refuses at run time).
+  PlanResult solve(const PlanRequest& request, const StopCondition& stop) override;
+  /// Pairs planners: the pairs on `threads` worker threads, each as solve() answers it. Roadmap and
+  /// tree planners answer rows (caps().rowSearch): solve() per request.
+  std::vector<PlanResult> solvePairs(const std::vector<PlanRequest>& requests,
+                                     const StopCondition& stop) override;
+  /// By graph search (roadmap, tree) or per pair (pairs); see the file comment. Roadmap rows one
+  /// after the other (they share the roadmap), tree and pairs rows one per worker thread; a single
+  /// pairs row spreads its pairs over the workers. The same answers whatever the thread count.
+  std::vector<std::vector<PlanResult>> solveRows(const RowsRequest& request,
+                                                 const StopCondition& stop) override;
 
  private:
   struct Impl;

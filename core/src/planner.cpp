@@ -1,0 +1,221 @@
+// The planner contract (see planner.hpp): validation, exact re-check, length and time, once for
+// every planner.
+
+#include "rbso/core/planner.hpp"
+
+#include "rbso/core/error.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <utility>
+
+namespace rbso {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+PlanResult refused(PlanStatus status, const Vec2& start) {
+  PlanResult result;
+  result.status = status;
+  result.path = {start};
+  return result;
+}
+
+// Answers without a time of their own get an equal share of the batch's.
+template <class Results>
+void shareTime(Results& results, std::size_t count, Clock::time_point t0) {
+  const double each = secondsSince(t0) / static_cast<double>(count == 0 ? 1 : count);
+  for (auto& result : results) {
+    if (result.planningTime == 0.0) result.planningTime = each;
+  }
+}
+
+}  // namespace
+
+const char* toString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::ExactSolution:
+      return "exact_solution";
+    case PlanStatus::ApproximateSolution:
+      return "approximate_solution";
+    case PlanStatus::Trapped:
+      return "trapped";
+    case PlanStatus::Timeout:
+      return "timeout";
+    case PlanStatus::InvalidStart:
+      return "invalid_start";
+    case PlanStatus::InvalidGoal:
+      return "invalid_goal";
+  }
+  return "unknown";
+}
+
+StopCondition StopCondition::after(double seconds) {
+  StopCondition stop;
+  if (std::isfinite(seconds) && seconds < 1e9) {
+    stop.deadline =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+  }
+  return stop;
+}
+
+double pathLength(const std::vector<Vec2>& path) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+  return length;
+}
+
+Planner::Planner(const CollisionChecker* checker, std::string what)
+    : checker_(checker), what_(std::move(what)) {
+  if (!checker_) throw Error(what_ + ": the planner context has no collision checker");
+}
+
+void Planner::checkRadius(double r) const {
+  if (!std::isfinite(r) || !(r >= 0.0)) {
+    throw GeometryError(what_ + ": robot radius must be finite and >= 0, got " + std::to_string(r));
+  }
+}
+
+void Planner::certify(PlanResult& result, const Vec2& start, double r) const {
+  if (result.path.empty() || result.path.front() != start) {
+    throw Error(what_ + ": planner bug: a " + toString(result.status) + " path does not start at the start");
+  }
+  const bool check = !caps().freeByConstruction;
+  for (std::size_t i = 1; check && i < result.path.size(); ++i) {
+    if (!checker_->sweptDiscFree(result.path[i - 1], result.path[i], r)) {
+      result.path.resize(i);
+      if (result.status == PlanStatus::ExactSolution) result.status = PlanStatus::ApproximateSolution;
+      break;
+    }
+  }
+  result.length = pathLength(result.path);
+}
+
+PlanResult Planner::plan(const PlanRequest& request, const StopCondition& stop) {
+  const auto t0 = Clock::now();
+  checkRadius(request.robotRadius);
+  const double r = request.robotRadius;
+  PlanResult result;
+  if (!finite(request.start) || !checker_->discFree(request.start, r)) {
+    result = refused(PlanStatus::InvalidStart, request.start);
+  } else if (!finite(request.goal) || !checker_->discFree(request.goal, r)) {
+    result = refused(PlanStatus::InvalidGoal, request.start);
+  } else {
+    result = solve(request, stop);
+    certify(result, request.start, r);
+  }
+  result.planningTime = secondsSince(t0);
+  return result;
+}
+
+std::vector<std::vector<PlanResult>> Planner::planRows(const RowsRequest& request,
+                                                       const StopCondition& stop) {
+  const auto t0 = Clock::now();
+  checkRadius(request.robotRadius);
+  const double r = request.robotRadius;
+  RowsRequest valid;
+  valid.robotRadius = r;
+  std::vector<std::size_t> rowOf, colOf;
+  std::vector<bool> goalValid(request.goals.size());
+  for (std::size_t j = 0; j < request.goals.size(); ++j) {
+    goalValid[j] = finite(request.goals[j]) && checker_->discFree(request.goals[j], r);
+    if (goalValid[j]) {
+      valid.goals.push_back(request.goals[j]);
+      colOf.push_back(j);
+    }
+  }
+  std::vector<std::vector<PlanResult>> rows(request.starts.size());
+  for (std::size_t i = 0; i < request.starts.size(); ++i) {
+    const Vec2& start = request.starts[i];
+    const bool startValid = finite(start) && checker_->discFree(start, r);
+    rows[i].reserve(request.goals.size());
+    for (std::size_t j = 0; j < request.goals.size(); ++j) {
+      rows[i].push_back(refused(startValid ? PlanStatus::InvalidGoal : PlanStatus::InvalidStart, start));
+    }
+    if (startValid) {
+      valid.starts.push_back(start);
+      rowOf.push_back(i);
+    }
+  }
+  if (!valid.starts.empty() && !valid.goals.empty()) {
+    std::vector<std::vector<PlanResult>> solved = solveRows(valid, stop);
+    if (solved.size() != valid.starts.size())
+      throw Error(what_ + ": planner bug: solveRows answered the wrong rows");
+    for (std::size_t a = 0; a < solved.size(); ++a) {
+      if (solved[a].size() != valid.goals.size())
+        throw Error(what_ + ": planner bug: a row of the wrong length");
+      for (std::size_t b = 0; b < solved[a].size(); ++b) {
+        PlanResult& result = rows[rowOf[a]][colOf[b]];
+        result = std::move(solved[a][b]);
+        certify(result, valid.starts[a], r);
+      }
+    }
+  }
+  const std::size_t count = request.starts.size() * request.goals.size();
+  for (auto& row : rows) shareTime(row, count, t0);
+  return rows;
+}
+
+std::vector<PlanResult> Planner::planPairs(const std::vector<PlanRequest>& requests,
+                                           const StopCondition& stop) {
+  const auto t0 = Clock::now();
+  std::vector<PlanResult> results(requests.size());
+  std::vector<PlanRequest> valid;
+  std::vector<std::size_t> of;
+  for (std::size_t k = 0; k < requests.size(); ++k) {
+    const PlanRequest& q = requests[k];
+    checkRadius(q.robotRadius);
+    if (!finite(q.start) || !checker_->discFree(q.start, q.robotRadius)) {
+      results[k] = refused(PlanStatus::InvalidStart, q.start);
+    } else if (!finite(q.goal) || !checker_->discFree(q.goal, q.robotRadius)) {
+      results[k] = refused(PlanStatus::InvalidGoal, q.start);
+    } else {
+      valid.push_back(q);
+      of.push_back(k);
+    }
+  }
+  if (!valid.empty()) {
+    std::vector<PlanResult> solved = solvePairs(valid, stop);
+    if (solved.size() != valid.size())
+      throw Error(what_ + ": planner bug: solvePairs answered the wrong count");
+    for (std::size_t a = 0; a < solved.size(); ++a) {
+      results[of[a]] = std::move(solved[a]);
+      certify(results[of[a]], valid[a].start, valid[a].robotRadius);
+    }
+  }
+  shareTime(results, requests.size(), t0);
+  return results;
+}
+
+std::vector<std::vector<PlanResult>> Planner::solveRows(const RowsRequest& request,
+                                                        const StopCondition& stop) {
+  std::vector<std::vector<PlanResult>> rows(request.starts.size());
+  for (std::size_t i = 0; i < request.starts.size(); ++i) {
+    rows[i].reserve(request.goals.size());
+    for (const Vec2& goal : request.goals) {
+      const auto t0 = Clock::now();
+      rows[i].push_back(solve({request.starts[i], goal, request.robotRadius}, stop));
+      if (rows[i].back().planningTime == 0.0) rows[i].back().planningTime = secondsSince(t0);
+    }
+  }
+  return rows;
+}
+
+std::vector<PlanResult> Planner::solvePairs(const std::vector<PlanRequest>& requests,
+                                            const StopCondition& stop) {
+  std::vector<PlanResult> results;
+  results.reserve(requests.size());
+  for (const PlanRequest& request : requests) {
+    const auto t0 = Clock::now();
+    results.push_back(solve(request, stop));
+    if (results.back().planningTime == 0.0) results.back().planningTime = secondsSince(t0);
+  }
+  return results;
+}
+
+}  // namespace rbso
