@@ -1,5 +1,7 @@
 #include "commands.hpp"
 
+#include "rbso/core/format.hpp"
+
 #include "rbso/collision/collision_world.hpp"
 #include "rbso/core/error.hpp"
 #include "rbso/formats/map_io.hpp"
@@ -49,8 +51,9 @@ bool declares(const Planner& planner, const std::string& key) {
 }
 
 /// A planner from the registry, with `--param` entries, the time limit where it takes one, and no
-/// iteration cap unless one is given: a single query runs until solved or until its limit, and an
-/// anytime planner (rrtstar, ...) uses the whole limit. (Missions keep their reproducible iteration
+/// iteration cap unless one is given: a single query runs until solved or until its limit, a
+/// roadmap planner grows its roadmap until the query is solved (grow_until_solved), and an anytime
+/// planner (rrtstar, ...) uses the whole limit. (Missions keep their reproducible iteration
 /// cap, `planner.iterations`, from the scenario.)
 std::unique_ptr<Planner> makePlanner(const std::string& name, const CollisionChecker& collision,
                                      ParamEntries entries, double timeLimit, std::uint64_t seed) {
@@ -62,13 +65,15 @@ std::unique_ptr<Planner> makePlanner(const std::string& name, const CollisionChe
   };
   bool again = false;
   if (!given("time_limit") && declares(*planner, "time_limit")) {
-    std::ostringstream value;
-    value << timeLimit;
-    context.params.push_back({"time_limit", value.str(), {"--time-limit", 0}});
+    context.params.push_back({"time_limit", shortestText(timeLimit), {"--time-limit", 0}});
     again = true;
   }
   if (!given("iterations") && declares(*planner, "iterations")) {
     context.params.push_back({"iterations", "0", {"--time-limit", 0}});
+    again = true;
+  }
+  if (!given("grow_until_solved") && declares(*planner, "grow_until_solved")) {  // roadmaps, as OMPL's PRM
+    context.params.push_back({"grow_until_solved", "true", {"--time-limit", 0}});
     again = true;
   }
   if (again) planner = plannerRegistry().create(name, context, where, "planner.name");

@@ -627,6 +627,36 @@ struct OmplPlanner::Impl {
     return rm;
   }
 
+  // A single query with grow_until_solved: as OMPL's PRM::solve does, the roadmap keeps growing
+  // (its milestone target doubling each round) until the query is solved, time_limit has passed,
+  // the stop condition ends it, or the planner stops adding milestones.
+  PlanResult roadmapQuery(const Vec2& start, const Vec2& goal, double r, const StopCondition& stop) {
+    const auto t0 = Clock::now();
+    PlanResult result = roadmapRow(start, {goal}, r, stop).front();
+    if (!params.growUntilSolved) return result;
+    const Clock::time_point deadline = std::min(stop.deadline, t0 + toDuration(params.timeLimit));
+    Roadmap& rm = roadmaps.at(r);
+    ob::Planner& planner = *rm.run.planner;
+    while (!result.solved() && !stop.cancelled() && Clock::now() < deadline) {
+      const std::size_t before = spec->milestones(planner);
+      const std::size_t target = 2 * std::max<std::size_t>(before, 1);
+      const ob::PlannerTerminationCondition ptc([&] {
+        return spec->milestones(planner) >= target || stop.cancelled() || Clock::now() >= deadline;
+      });
+      const auto grown = Clock::now();
+      try {
+        spec->grow(planner, ptc);
+      } catch (const ompl::Exception& e) {
+        throw Error("ompl planner " + spec->name + ": " + e.what());
+      }
+      rm.buildSeconds += seconds(grown);
+      if (spec->milestones(planner) == before) break;  // nothing added (e.g. SPARS gave up)
+      rm.graph = std::make_unique<LazyGraph>(exportGraph(planner, rm.run.si, nullptr, nullptr));
+      result = roadmapRow(start, {goal}, r, stop).front();
+    }
+    return result;
+  }
+
   std::vector<PlanResult> roadmapRow(const Vec2& start, const std::vector<Vec2>& goals, double r,
                                      const StopCondition& stop) {
     const auto t0 = Clock::now();
@@ -699,7 +729,8 @@ OmplPlanner::OmplPlanner(const PlannerContext& context, const std::string& name)
   m.params.iterations = spec.defaultIterations;
   ParamSet& ps = m.paramSet;
   ps.add("time_limit", m.params.timeLimit, Interval::positive(),
-         roadmap ? "s per query; unused by roadmap planners (graph searches take milliseconds)"
+         roadmap ? "s per query: the most a grow_until_solved query grows the roadmap (graph searches take "
+                   "milliseconds)"
                  : "s per query: one solve, one pair of a pairs row, or the tree of a tree row")
       .add("simplify", m.params.simplify, "run one round of OMPL's PathSimplifier on every path")
       .add("objective", m.params.objective, {"path_length"}, "optimisation objective");
@@ -707,7 +738,10 @@ OmplPlanner::OmplPlanner(const PlannerContext& context, const std::string& name)
     ps.add("roadmap_vertices", m.params.roadmapVertices, Interval::closed(1, 1e8),
            "milestones the roadmap is grown to, once per robot radius (deterministic)")
         .add("roadmap_time", m.params.roadmapTime, Interval::positive(),
-             "s, most time spent growing the roadmap, over all queries");
+             "s, most time spent growing the roadmap, over all queries")
+        .add("grow_until_solved", m.params.growUntilSolved,
+             "single queries: keep growing the roadmap (doubling it) until solved or time_limit, as OMPL's "
+             "PRM::solve; off in missions (a fixed roadmap is reproducible); rbso plan turns it on");
   } else {
     ps.add("iterations", m.params.iterations, Interval::closed(0, 2e9),
            "stop a run after this many termination checks (~iterations), 0: time_limit only; deterministic")
@@ -797,9 +831,8 @@ std::vector<ParamInfo> OmplPlanner::params() const {
 
 PlanResult OmplPlanner::solve(const PlanRequest& request, const StopCondition& stop) {
   Impl& m = *impl_;
-  if (m.rowKind == RowKind::Roadmap) {
-    return m.roadmapRow(request.start, {request.goal}, request.robotRadius, stop).front();
-  }
+  if (m.rowKind == RowKind::Roadmap)
+    return m.roadmapQuery(request.start, request.goal, request.robotRadius, stop);
   return m.solvePair(request.start, request.goal, request.robotRadius, stop);
 }
 

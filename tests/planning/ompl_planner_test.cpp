@@ -4,6 +4,7 @@
 #include "rbso/collision/collision_world.hpp"
 #include "rbso/core/error.hpp"
 #include "rbso/core/planner.hpp"
+#include "rbso/formats/map_io.hpp"
 #include "rbso/planning/builtin_planners.hpp"
 
 #include <gtest/gtest.h>
@@ -384,6 +385,38 @@ TEST(OmplPlanner, InvalidGoalsInARowAreMarked) {
   const auto refused =
       planner->planRows({{{80.0, 80.0}}, {{180.0, 180.0}}, kRadius}, StopCondition{}).front();
   EXPECT_EQ(refused[0].status, PlanStatus::InvalidStart);
+}
+
+}  // namespace
+}  // namespace rbso
+
+namespace rbso {
+namespace {
+
+// A single query across a MovingAI room map, where PRM's fixed roadmap (2,000 milestones, the
+// default) does not join the corners: with grow_until_solved (what `rbso plan` sets) PRM keeps
+// growing until the query is solved, as OMPL's PRM::solve does; without it (missions) the answer
+// stays approximate. Either way the path is clear by the exact check.
+TEST(OmplPlanner, PrmGrowsItsRoadmapUntilASingleQueryIsSolved) {
+  const World world = loadMap(std::string(RBSO_REAL_MAPS_DIR) + "/movingai/room-64-64-8.map");
+  CollisionWorld collision(world);
+  registerBuiltinPlanners();
+  const Vec2 start{1.5, 1.5}, goal{62.5, 62.5};
+  const double r = 0.3;
+  for (std::uint64_t seed : {1u, 2u}) {
+    auto make = [&](const char* grow) {
+      PlannerContext context{&collision, {{"time_limit", "30", {}}, {"grow_until_solved", grow, {}}}, seed};
+      return plannerRegistry().create("prm", context, {"test", 0}, "planner.name");
+    };
+    const PlanResult fixed = make("false")->plan({start, goal, r}, {});
+    EXPECT_FALSE(fixed.solved()) << "seed " << seed
+                                 << ": the fixed roadmap joins the corners; pick a harder query";
+    const PlanResult grown = make("true")->plan({start, goal, r}, {});
+    EXPECT_TRUE(grown.solved()) << "seed " << seed << ": " << toString(grown.status);
+    EXPECT_GE(grown.length, (goal - start).norm());
+    EXPECT_TRUE(pathClear(world, grown.path, r));
+    EXPECT_TRUE(pathClear(world, fixed.path, r));
+  }
 }
 
 }  // namespace

@@ -112,6 +112,11 @@ struct OmplParams {
   /// by this cap (or by a query's stop condition) depends on timing. SPARS/SPARS2 usually stop on
   /// their own max_failures before either limit.
   double roadmapTime = 2.0;
+  /// Roadmap planners, single queries (plan()): keep growing the roadmap, its milestones doubling
+  /// each round, until the query is solved or timeLimit (or the stop condition) ends it, as OMPL's
+  /// PRM::solve does. Off by default (missions keep a fixed, reproducible roadmap); `rbso plan`
+  /// turns it on unless given. Rows (planRows) never grow past roadmapVertices.
+  bool growUntilSolved = false;
   /// Roadmap and tree rows: nearest graph vertices a start or goal is joined to, >= 1 (when none of
   /// them can be joined, up to 8 times as many are tried). More: slightly shorter paths, more checks.
   int connectNeighbors = 10;
