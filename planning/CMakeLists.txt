@@ -8,6 +8,7 @@ rbso_add_library(planning
     src/builtin_planners.cpp
     src/ompl_catalog.cpp
     src/ompl_graph.cpp
+    src/ompl_params.cpp
     src/ompl_planner.cpp
   PUBLIC_DEPS rbso_core
   PRIVATE_DEPS Boost::headers rbso::ompl_deps CGAL::CGAL)

@@ -1,6 +1,7 @@
 #include "rbso/planning/ompl_planner.hpp"
 
 #include "ompl_catalog.hpp"
+#include "ompl_params.hpp"
 #include "ompl_graph.hpp"
 #include "parallel_for.hpp"
 #include "rbso/core/error.hpp"
@@ -39,7 +40,12 @@
 namespace rbso {
 namespace {
 
+using planning_detail::displayValue;
+using planning_detail::inferType;
+using planning_detail::normalise;
+using planning_detail::OmplParamType;
 using planning_detail::parallelFor;
+using planning_detail::rangeText;
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -249,118 +255,6 @@ ob::PlannerTerminationCondition makePtc(const StopCondition& stop, Clock::time_p
     if (iterations > 0 && count->fetch_add(1) >= iterations) return true;
     return stop.cancelled() || Clock::now() >= deadline;
   });
-}
-
-// ---------------------------------------------------------------------------------------------
-// OMPL parameters: types inferred from OMPL's range suggestions ("0,1" boolean, "lo:hi" or
-// "lo:step:hi" numbers, "a,b,c" choices), values checked strictly before OMPL sees them.
-
-struct OmplParamType {
-  std::string type = "string";
-  std::vector<std::string> choices;
-  bool hasLo = false;
-  double lo = 0.0;
-};
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string cur;
-  std::istringstream in(s);
-  while (std::getline(in, cur, sep)) out.push_back(cur);
-  return out;
-}
-
-bool parseNumber(const std::string& s, double& out) {
-  if (s.empty()) return false;
-  const char* begin = s.c_str();
-  char* end = nullptr;
-  out = std::strtod(begin, &end);
-  return end == begin + s.size() && std::isfinite(out);
-}
-
-OmplParamType inferType(const std::string& range, const std::string& value) {
-  OmplParamType t;
-  if (range == "0,1") {
-    t.type = "boolean";
-  } else if (range.find(':') != std::string::npos) {
-    const std::vector<std::string> parts = split(range, ':');
-    double lo = 0.0;
-    if (!parts.empty() && parseNumber(parts.front(), lo)) {
-      t.hasLo = true;
-      t.lo = lo;
-    }
-    t.type =
-        (range.find('.') == std::string::npos && value.find('.') == std::string::npos) ? "integer" : "real";
-  } else if (range.find(',') != std::string::npos) {
-    t.choices = split(range, ',');
-  } else {
-    double v = 0.0;
-    if (parseNumber(value, v)) t.type = "real";
-  }
-  return t;
-}
-
-std::string displayValue(const OmplParamType& t, const std::string& value) {
-  if (t.type == "boolean") return value == "0" ? "false" : (value == "1" ? "true" : value);
-  return value;
-}
-
-// The value as OMPL should get it, or an error message.
-bool normalise(const OmplParamType& t, const std::string& value, std::string& out, std::string& why) {
-  if (t.type == "boolean") {
-    if (value == "true" || value == "1")
-      out = "1";
-    else if (value == "false" || value == "0")
-      out = "0";
-    else {
-      why = "expected true or false, got '" + value + "'";
-      return false;
-    }
-    return true;
-  }
-  if (t.type == "integer" || t.type == "real") {
-    double v = 0.0;
-    if (!parseNumber(value, v)) {
-      why = "expected a number, got '" + value + "'";
-      return false;
-    }
-    if (t.type == "integer") {
-      if (v != std::floor(v) || std::abs(v) > 2e9) {
-        why = "expected an integer, got '" + value + "'";
-        return false;
-      }
-      out = std::to_string(static_cast<long long>(v));
-    } else {
-      out = value;
-    }
-    if (t.hasLo && v < t.lo) {
-      std::ostringstream s;
-      s << "must be >= " << t.lo << " (OMPL's suggested range), got " << value;
-      why = s.str();
-      return false;
-    }
-    return true;
-  }
-  if (!t.choices.empty() && std::find(t.choices.begin(), t.choices.end(), value) == t.choices.end()) {
-    std::string list;
-    for (const std::string& c : t.choices) list += (list.empty() ? "" : " | ") + c;
-    why = "expected one of " + list + ", got '" + value + "'";
-    return false;
-  }
-  out = value;
-  return true;
-}
-
-std::string rangeText(const OmplParamType& t, const std::string& range) {
-  if (t.type == "boolean" || range.empty()) return "";
-  if (!t.choices.empty()) {
-    std::string list;
-    for (const std::string& c : t.choices) list += (list.empty() ? "" : " | ") + c;
-    return list;
-  }
-  const std::vector<std::string> parts = split(range, ':');
-  if (parts.size() >= 2) return "[" + parts.front() + ", " + parts.back() + "] suggested";
-  return range;
 }
 
 }  // namespace
