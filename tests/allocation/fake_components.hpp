@@ -21,9 +21,6 @@ class FakeChecker final : public CollisionChecker {
   bool discFree(const Vec2&, double) const override { return true; }
   bool sweptDiscFree(const Vec2&, const Vec2&, double) const override { return true; }
   double obstacleDistance(const Vec2&) const override { return std::numeric_limits<double>::infinity(); }
-  std::optional<RayHit> rayCast(const Vec2&, const Vec2&, double) const override { return std::nullopt; }
-  void setRobots(const std::vector<Vec2>&, double) override {}
-  std::vector<int> robotsOverlapping(const Vec2&, double, int) const override { return {}; }
 
  private:
   World world_;

@@ -54,38 +54,6 @@ class ExactChecker : public CollisionChecker {
     return best;
   }
 
-  std::optional<RayHit> rayCast(const Vec2& origin, const Vec2& direction, double range) const override {
-    const Vec2 u = direction.normalized();
-    std::optional<RayHit> best;
-    for (std::size_t i = 0; i < world_.obstacles.size(); ++i) {
-      const auto t = rayHit(world_.obstacles[i], origin, u, best ? best->distance : range);
-      if (t && (!best || *t < best->distance)) best = RayHit{*t, origin + *t * u, static_cast<int>(i)};
-    }
-    if (best) return best;
-    double toEdge = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < 2; ++i) {
-      if (u[i] > 0.0) toEdge = std::min(toEdge, (world_.bounds.max[i] - origin[i]) / u[i]);
-      if (u[i] < 0.0) toEdge = std::min(toEdge, (world_.bounds.min[i] - origin[i]) / u[i]);
-    }
-    if (toEdge <= range) return RayHit{std::max(toEdge, 0.0), origin + std::max(toEdge, 0.0) * u, -1};
-    return std::nullopt;
-  }
-
-  void setRobots(const std::vector<Vec2>& centers, double r) override {
-    robots_ = centers;
-    robotRadius_ = r;
-  }
-
-  std::vector<int> robotsOverlapping(const Vec2& center, double r, int ignore) const override {
-    std::vector<int> out;
-    for (std::size_t i = 0; i < robots_.size(); ++i) {
-      if (static_cast<int>(i) != ignore && (robots_[i] - center).norm() < r + robotRadius_) {
-        out.push_back(static_cast<int>(i));
-      }
-    }
-    return out;
-  }
-
   mutable long discQueries = 0;  ///< number of discFree() calls
 
  private:
@@ -97,8 +65,6 @@ class ExactChecker : public CollisionChecker {
 
   World world_;
   double slack_ = 0.0;
-  std::vector<Vec2> robots_;
-  double robotRadius_ = 0.0;
 };
 
 /// An obstacle-free square map [0, side]^2.

@@ -25,6 +25,13 @@
 
 namespace rbso {
 
+/// Result of a range-sensor ray cast.
+struct RayHit {
+  double distance = 0.0;  ///< distance from the ray origin to the hit, units
+  Vec2 point{0.0, 0.0};   ///< the hit point
+  int obstacle = -1;      ///< index into World::obstacles; -1 for the map bounds
+};
+
 /// Collision queries against the static obstacles of one World and a set of robot discs.
 class CollisionWorld final : public CollisionChecker {
  public:
@@ -48,14 +55,14 @@ class CollisionWorld final : public CollisionChecker {
 
   /// First obstacle or bounds edge hit by the ray from `origin` along `direction` (any non-zero
   /// length) within `range`; nullopt when nothing is hit. Distance 0 when origin is blocked.
-  std::optional<RayHit> rayCast(const Vec2& origin, const Vec2& direction, double range) const override;
+  std::optional<RayHit> rayCast(const Vec2& origin, const Vec2& direction, double range) const;
 
   /// Replaces the robot discs (centres, common radius r > 0).
-  void setRobots(const std::vector<Vec2>& centers, double r) override;
+  void setRobots(const std::vector<Vec2>& centers, double r);
 
   /// Indices (ascending) of the robots whose disc overlaps the disc of radius r at `center`
   /// (touching does not count), excluding robot `ignore` (-1: none).
-  std::vector<int> robotsOverlapping(const Vec2& center, double r, int ignore = -1) const override;
+  std::vector<int> robotsOverlapping(const Vec2& center, double r, int ignore = -1) const;
 
   /// Number of FCL collision objects built for the obstacles.
   std::size_t objectCount() const;

@@ -19,7 +19,7 @@
 ///   every sensing point of TangentBug's boundary following), sweptDiscFree(x, goal, r) decides
 ///   whether the robot drives straight to the goal. This is also what lets a goal lying in the thin
 ///   band that FreeSpace blocks around rounded corners (see free_space.hpp) be reached exactly.
-///   rayCast and obstacleDistance are not used: the free extent of a disc along a direction is a
+///   Ray casts and obstacleDistance are not used: the free extent of a disc along a direction is a
 ///   swept-disc question, which a centre ray or a point clearance answers only approximately.
 /// - geometric (FreeSpace, exact on the conservative polygons): where a motion-to-goal segment makes
 ///   contact (firstEntry), the boundary being followed, the m-line crossings, the local direction
