@@ -11,6 +11,7 @@ rbso_add_library(core
     src/params.cpp
     src/components.cpp
     src/planner.cpp
+    src/parallel.cpp
     src/allocator.cpp
     src/format.cpp
   PUBLIC_DEPS Eigen3::Eigen

@@ -9,6 +9,7 @@ set(RBSO_TEST_DEFINITIONS
 add_executable(rbso_unit_tests
   core/geometry_test.cpp
   core/planner_contract_test.cpp
+  core/parallel_test.cpp
   core/map_io_test.cpp
   core/scenario_test.cpp
   core/signal_field_test.cpp

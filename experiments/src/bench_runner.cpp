@@ -3,6 +3,7 @@
 #include "bench_data.hpp"
 #include "bench_report.hpp"
 #include "rbso/core/error.hpp"
+#include "rbso/core/parallel.hpp"
 #include "rbso/formats/file_io.hpp"
 #include "rbso/reports/run_output.hpp"
 #include "rbso/formats/scenario.hpp"
@@ -357,49 +358,46 @@ BenchOutcome runExperiment(const Experiment& ex, const BenchOptions& options) {
   if (!pending.empty()) {
     RunsAppender appender(dir / "runs.jsonl");
     syncDirectory(dir.string());  // the new file's entry, before any run is counted
-    std::atomic<std::size_t> next{0};
     std::atomic<bool> stop{false};
     std::exception_ptr failure;
-    auto work = [&] {
-      while (!stop) {
-        const std::size_t i = next++;
-        if (i >= pending.size()) return;
-        const PlannedRun& run = pending[i];
-        const ExperimentScenario& sc = ex.scenarios[run.scenario];
-        const ExperimentConfig& config = ex.configs[run.config];
-        try {
-          const auto start = Clock::now();
-          MissionSetup setup(loadScenarioOrMap(sc.path, overridesFor(config, run.seed)));
-          MissionOptions mission;
-          mission.recordTrajectory = false;
-          const rbso::RunRecord record = setup.run(mission);
-          const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-          const std::string line = runLine(
-              sc.label, config.name, run.seed,
-              resultsJson(setup.scenario(), record, RunInfo{RBSO_VERSION, wall, setup.resolvedConfig()}));
-          std::lock_guard<std::mutex> guard(mutex);
-          if (stop) return;  // another run failed: write nothing more
-          appender.append(line);
-          ++progress.done;
-          progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
-          if (options.onProgress) options.onProgress(progress);
-        } catch (...) {
-          std::lock_guard<std::mutex> guard(mutex);
-          if (!failure) failure = std::current_exception();
-          stop = true;
-        }
+    // One job per run on rbso's parallel loop: the jobs share the thread budget, so the planner
+    // threads inside each job get an equal share of it (rbso/core/parallel.hpp).
+    auto work = [&](std::size_t i) {
+      if (stop) return;
+      const PlannedRun& run = pending[i];
+      const ExperimentScenario& sc = ex.scenarios[run.scenario];
+      const ExperimentConfig& config = ex.configs[run.config];
+      try {
+        const auto start = Clock::now();
+        MissionSetup setup(loadScenarioOrMap(sc.path, overridesFor(config, run.seed)));
+        MissionOptions mission;
+        mission.recordTrajectory = false;
+        const rbso::RunRecord record = setup.run(mission);
+        const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+        const std::string line = runLine(
+            sc.label, config.name, run.seed,
+            resultsJson(setup.scenario(), record, RunInfo{RBSO_VERSION, wall, setup.resolvedConfig()}));
+        std::lock_guard<std::mutex> guard(mutex);
+        if (stop) return;  // another run failed: write nothing more
+        appender.append(line);
+        ++progress.done;
+        progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+        if (options.onProgress) options.onProgress(progress);
+      } catch (...) {
+        std::lock_guard<std::mutex> guard(mutex);
+        if (!failure) failure = std::current_exception();
+        stop = true;
       }
     };
-    const std::size_t jobs = options.jobs > 0 ? static_cast<std::size_t>(options.jobs)
-                                              : std::max(1u, std::thread::hardware_concurrency());
-    std::vector<std::thread> threads;
-    try {
-      for (std::size_t t = 1; t < std::min(jobs, pending.size()); ++t) threads.emplace_back(work);
-    } catch (const std::system_error&) {
-      // No more threads to be had: the ones started (and this one) do the work.
+    const std::size_t jobs = options.jobs > 0 ? static_cast<std::size_t>(options.jobs) : threadBudget();
+    {
+      // -j asks for that many jobs even above the hardware threads (runs are often I/O- or
+      // time-limit-bound); the planners inside then get one thread each.
+      const std::size_t budget = threadBudget();
+      setThreadBudget(std::max(budget, jobs));
+      parallelFor(pending.size(), jobs, work);
+      setThreadBudget(budget);
     }
-    work();
-    for (std::thread& t : threads) t.join();
     if (failure) std::rethrow_exception(failure);
   }
   outcome.ran = progress.done;

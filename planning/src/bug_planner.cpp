@@ -2,7 +2,7 @@
 
 #include "rbso/core/error.hpp"
 
-#include "parallel_for.hpp"
+#include "rbso/core/parallel.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -746,8 +746,8 @@ std::vector<PlanResult> BugPlanner::solvePairs(const std::vector<PlanRequest>& r
   // The free spaces first (the only state solve() changes); then the queries only read.
   for (const PlanRequest& request : requests) freeSpace(request.robotRadius);
   std::vector<PlanResult> results(requests.size());
-  planning_detail::parallelFor(requests.size(), planning_detail::workerCount(params_.threads),
-                               [&](std::size_t i) { results[i] = solve(requests[i], stop); });
+  parallelFor(requests.size(), workerCount(params_.threads),
+              [&](std::size_t i) { results[i] = solve(requests[i], stop); });
   return results;
 }
 
@@ -755,12 +755,11 @@ std::vector<std::vector<PlanResult>> BugPlanner::solveRows(const RowsRequest& re
                                                            const StopCondition& stop) {
   freeSpace(request.robotRadius);
   std::vector<std::vector<PlanResult>> rows(request.starts.size());
-  planning_detail::parallelFor(
-      request.starts.size(), planning_detail::workerCount(params_.threads), [&](std::size_t i) {
-        rows[i].reserve(request.goals.size());
-        for (const Vec2& goal : request.goals)
-          rows[i].push_back(solve({request.starts[i], goal, request.robotRadius}, stop));
-      });
+  parallelFor(request.starts.size(), workerCount(params_.threads), [&](std::size_t i) {
+    rows[i].reserve(request.goals.size());
+    for (const Vec2& goal : request.goals)
+      rows[i].push_back(solve({request.starts[i], goal, request.robotRadius}, stop));
+  });
   return rows;
 }
 

@@ -1,7 +1,7 @@
 #include "rbso/planning/geodesic_planner.hpp"
 
 #include "nav_mesh.hpp"
-#include "parallel_for.hpp"
+#include "rbso/core/parallel.hpp"
 #include "polyanya.hpp"
 
 #include "rbso/core/error.hpp"
@@ -245,9 +245,8 @@ std::vector<std::vector<PlanResult>> GeodesicPlanner::solveRows(const RowsReques
                                                                 const StopCondition& stop) {
   Structure& s = structure(request.robotRadius);
   std::vector<std::vector<PlanResult>> rows(request.starts.size());
-  planning_detail::parallelFor(
-      request.starts.size(), planning_detail::workerCount(params_.threads),
-      [&](std::size_t i) { rows[i] = row(s, request.starts[i], request.goals, stop); });
+  parallelFor(request.starts.size(), workerCount(params_.threads),
+              [&](std::size_t i) { rows[i] = row(s, request.starts[i], request.goals, stop); });
   return rows;
 }
 
@@ -256,12 +255,11 @@ std::vector<PlanResult> GeodesicPlanner::solvePairs(const std::vector<PlanReques
   std::vector<Structure*> of(requests.size());
   for (std::size_t i = 0; i < requests.size(); ++i) of[i] = &structure(requests[i].robotRadius);
   std::vector<PlanResult> results(requests.size());
-  planning_detail::parallelFor(
-      requests.size(), planning_detail::workerCount(params_.threads), [&](std::size_t i) {
-        const auto t0 = std::chrono::steady_clock::now();
-        results[i] = row(*of[i], requests[i].start, {requests[i].goal}, stop).front();
-        results[i].planningTime = seconds(t0);
-      });
+  parallelFor(requests.size(), workerCount(params_.threads), [&](std::size_t i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    results[i] = row(*of[i], requests[i].start, {requests[i].goal}, stop).front();
+    results[i].planningTime = seconds(t0);
+  });
   return results;
 }
 

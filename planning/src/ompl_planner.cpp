@@ -3,7 +3,7 @@
 #include "ompl_catalog.hpp"
 #include "ompl_params.hpp"
 #include "ompl_graph.hpp"
-#include "parallel_for.hpp"
+#include "rbso/core/parallel.hpp"
 #include "rbso/core/error.hpp"
 #include "rbso/core/rng.hpp"
 
@@ -44,7 +44,6 @@ using planning_detail::displayValue;
 using planning_detail::inferType;
 using planning_detail::normalise;
 using planning_detail::OmplParamType;
-using planning_detail::parallelFor;
 using planning_detail::rangeText;
 
 namespace ob = ompl::base;
@@ -577,13 +576,9 @@ struct OmplPlanner::Impl {
     return fromRoutes(routes, run.si, start, goals, r, seedBase, t0);
   }
 
-  // Worker threads for pairs and rows: `threads`, or one per hardware thread; multi-threaded OMPL
-  // planners run alone.
-  std::size_t workers() const {
-    if (spec->multiThreaded) return 1;
-    return params.threads > 0 ? static_cast<std::size_t>(params.threads)
-                              : std::max(1u, std::thread::hardware_concurrency());
-  }
+  // Worker threads for pairs and rows: `threads` within the thread budget (rbso/core/parallel.hpp);
+  // multi-threaded OMPL planners run alone.
+  std::size_t workers() const { return spec->multiThreaded ? 1 : workerCount(params.threads); }
 
   std::vector<PlanResult> pairsRow(const Vec2& start, const std::vector<Vec2>& goals, double r,
                                    const StopCondition& stop, std::size_t threads) const {
