@@ -1,5 +1,7 @@
 #include "commands.hpp"
 
+#include "rbso/reports/json.hpp"
+
 #include "rbso/core/error.hpp"
 #include "rbso/formats/file_io.hpp"
 #include "rbso/formats/grid_formats.hpp"
@@ -8,8 +10,6 @@
 #include "rbso/engine/placement.hpp"
 #include "rbso/formats/scenario.hpp"
 #include "rbso/reports/svg.hpp"
-
-#include <nlohmann/json.hpp>
 
 #include <cctype>
 #include <chrono>
@@ -83,8 +83,6 @@ LoadedMap loadMapOrScenario(const std::string& path) {
   return m;
 }
 
-nlohmann::json pointJson(const Vec2& p) { return {p.x(), p.y()}; }
-
 int info(const MapArgs& args) {
   const LoadedMap m = loadMapOrScenario(args.file);
   const World& w = m.world;
@@ -103,7 +101,7 @@ int info(const MapArgs& args) {
     j["kind"] = m.fromScenario ? "scenario" : "map";
     j["format"] = format;
     j["name"] = w.name;
-    j["bounds"] = {{"min", pointJson(w.bounds.min)}, {"max", pointJson(w.bounds.max)}};
+    j["bounds"] = w.bounds;
     j["obstacles"] = w.obstacles.size();
     j["obstacle_kinds"] = kinds;
     j["free_area"] = freeArea;
@@ -114,7 +112,7 @@ int info(const MapArgs& args) {
       j["width"] = g->width();
       j["height"] = g->height();
       j["resolution"] = g->resolution();
-      j["origin"] = pointJson(g->origin());
+      j["origin"] = g->origin();
       j["cells"] = static_cast<std::int64_t>(g->width()) * g->height();
       j["free_cells"] = g->freeCells();
       j["occupied_cells"] = g->count(CellState::Occupied);

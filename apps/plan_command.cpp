@@ -1,5 +1,7 @@
 #include "commands.hpp"
 
+#include "rbso/reports/json.hpp"
+
 #include "rbso/core/format.hpp"
 
 #include "rbso/collision/collision_world.hpp"
@@ -9,8 +11,6 @@
 #include "rbso/core/planner.hpp"
 #include "rbso/formats/scenario.hpp"
 #include "rbso/setup/mission_setup.hpp"
-
-#include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -134,9 +134,7 @@ int plan(const PlanArgs& args) {
     j["length"] = result.length;
     j["time_s"] = seconds;
     j["planner"] = args.planner;
-    nlohmann::json path = nlohmann::json::array();
-    for (const Vec2& p : result.path) path.push_back({p.x(), p.y()});
-    j["path"] = path;
+    j["path"] = result.path;
     std::cout << j.dump() << "\n";
   } else {
     std::cout << args.planner << ": " << toString(result.status) << ", length " << result.length << ", "
@@ -159,18 +157,10 @@ int planners(const PlannersArgs& args) {
     nlohmann::json j;
     j["name"] = name;
     j["summary"] = plannerRegistry().summary(name);
-    j["multi_query"] = caps.multiQuery;
-    j["reactive"] = caps.reactive;
-    j["optimizing"] = caps.optimizing;
-    j["deterministic"] = caps.deterministic;
-    nlohmann::json params = nlohmann::json::array();
+    j.update(nlohmann::json(caps));
+    const std::vector<ParamInfo> params = planner->params();
     text << name << "  " << plannerRegistry().summary(name) << "\n";
-    for (const ParamInfo& info : planner->params()) {
-      params.push_back({{"key", info.key},
-                        {"type", info.type},
-                        {"range", info.range},
-                        {"default", info.value},
-                        {"doc", info.doc}});
+    for (const ParamInfo& info : params) {
       text << "    " << std::left << std::setw(26) << info.key << std::setw(9) << info.type << std::setw(22)
            << (info.range.empty() ? "-" : info.range) << " default " << info.value << "\n";
     }

@@ -1,12 +1,12 @@
 #include "commands.hpp"
 
+#include "rbso/reports/json.hpp"
+
 #include "rbso/core/error.hpp"
 #include "rbso/formats/file_io.hpp"
 #include "rbso/reports/run_output.hpp"
 #include "rbso/reports/run_render.hpp"
 #include "rbso/setup/mission_setup.hpp"
-
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -35,43 +35,8 @@ struct RunArgs {
   bool noTrajectory = false;
 };
 
-nlohmann::json points(const std::vector<Vec2>& ps) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const Vec2& p : ps) a.push_back({p.x(), p.y()});
-  return a;
-}
-
 /// One line of iterations.jsonl (docs/algorithm.md §8).
-std::string traceLine(const IterationRecord& it) {
-  nlohmann::json j;
-  j["iteration"] = it.iteration;
-  j["step"] = it.step;
-  j["positions"] = points(it.positions);
-  j["pbest"] = points(it.pbest);
-  j["fitness"] = it.fitness;
-  j["groups"] = it.groups;
-  j["centers"] = it.centers;
-  j["goals"] = points(it.goals);
-  nlohmann::json costs = nlohmann::json::array();
-  nlohmann::json exact = nlohmann::json::array();
-  for (int r = 0; r < it.costs.rows; ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    nlohmann::json exactRow = nlohmann::json::array();
-    for (int c = 0; c < it.costs.cols; ++c) {
-      row.push_back(it.costs(r, c));
-      exactRow.push_back(it.exact[static_cast<std::size_t>(r) * it.costs.cols + c] != 0);
-    }
-    costs.push_back(row);
-    exact.push_back(exactRow);
-  }
-  j["costs"] = costs;
-  j["exact"] = exact;
-  j["assignment"] = it.assignment;
-  j["queries"] = it.queries;
-  j["allocation_rounds"] = it.rounds;
-  j["stuck_robots"] = it.stuckRobots;
-  return j.dump() + "\n";
-}
+std::string traceLine(const IterationRecord& it) { return nlohmann::json(it).dump() + "\n"; }
 
 std::string stepText(const std::optional<int>& s) { return s ? std::to_string(*s) : "-"; }
 

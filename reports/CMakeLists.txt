@@ -5,5 +5,5 @@ rbso_add_library(reports
     src/svg.cpp
     src/run_output.cpp
     src/run_render.cpp
-  PUBLIC_DEPS rbso_engine
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+    src/json.cpp
+  PUBLIC_DEPS rbso_engine nlohmann_json::nlohmann_json)

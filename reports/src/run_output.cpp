@@ -4,7 +4,7 @@
 
 #include "rbso/formats/file_io.hpp"
 
-#include <nlohmann/json.hpp>
+#include "rbso/reports/json.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -14,25 +14,6 @@ namespace rbso {
 namespace {
 
 using nlohmann::json;
-
-json pointJson(const Vec2& p) { return json::array({p.x(), p.y()}); }
-
-json shapeJson(const Shape& shape) {
-  return std::visit(
-      [](const auto& s) -> json {
-        using T = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<T, Rect>) {
-          return {{"rect", {{"min", pointJson(s.min)}, {"max", pointJson(s.max)}}}};
-        } else if constexpr (std::is_same_v<T, Circle>) {
-          return {{"circle", {{"center", pointJson(s.center)}, {"radius", s.radius}}}};
-        } else {
-          json ring = json::array();
-          for (const Vec2& v : s.vertices()) ring.push_back(pointJson(v));
-          return {{"polygon", ring}};
-        }
-      },
-      shape);
-}
 
 // A YAML value text as JSON: numbers, booleans and flow lists of numbers keep their type.
 json valueJson(const std::string& text) {
@@ -77,19 +58,11 @@ std::string resultsJson(const Scenario& scenario, const RunRecord& record, const
   j["rbso_version"] = info.version;
   j["seed"] = scenario.seed;
   j["config"] = nested(info.config);
-  json obstacles = json::array();
-  for (const Shape& s : scenario.world.obstacles) obstacles.push_back(shapeJson(s));
-  json targets = json::array();
-  for (const Vec2& t : record.targets) targets.push_back(pointJson(t));
-  json starts = json::array();
-  for (const Vec2& s : record.robotStarts) starts.push_back(pointJson(s));
-  j["world"] = {
-      {"name", scenario.world.name},
-      {"bounds",
-       {{"min", pointJson(scenario.world.bounds.min)}, {"max", pointJson(scenario.world.bounds.max)}}},
-      {"obstacles", obstacles},
-      {"targets", targets},
-      {"robot_starts", starts}};
+  j["world"] = {{"name", scenario.world.name},
+                {"bounds", scenario.world.bounds},
+                {"obstacles", json(scenario.world.obstacles)},
+                {"targets", json(record.targets)},
+                {"robot_starts", json(record.robotStarts)}};
   j["robot_radius"] = scenario.swarm.radius;
   j["targets_total"] = total;
   j["targets_found"] = record.targetsFound();
@@ -120,7 +93,7 @@ std::string resultsJson(const Scenario& scenario, const RunRecord& record, const
   json captures = json::array();
   for (const CaptureEvent& c : record.captures) {
     captures.push_back(
-        {{"step", c.step}, {"target", c.target}, {"robot", c.robot}, {"position", pointJson(c.position)}});
+        {{"step", c.step}, {"target", c.target}, {"robot", c.robot}, {"position", c.position}});
   }
   j["captures"] = captures;
   return j.dump(2) + "\n";
