@@ -2,6 +2,8 @@ rbso_add_library(planning
   SOURCES
     src/free_space.cpp
     src/bug_planner.cpp
+    src/bug_run.cpp
+    src/tangent_bug.cpp
     src/geodesic_planner.cpp
     src/nav_mesh.cpp
     src/polyanya.cpp
