@@ -184,89 +184,107 @@ Frame layout(const Scale& y, const std::vector<LegendEntry>& legend, double xLab
 }
 
 std::string document(const Frame& f, const std::string& title, const std::string& subtitle,
-                     const std::string& body) {
-  std::ostringstream out;
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << px(f.width) << "\" height=\"" << px(f.height)
-      << "\" viewBox=\"0 0 " << px(f.width) << " " << px(f.height) << "\" font-family=\"" << kFontFamily
-      << "\" font-size=\"" << px(kFontSize) << "\">\n"
-      << "<title>" << xmlEscape(title) << "</title>\n"
-      << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n"
-      << "<text x=\"16\" y=\"26\" font-size=\"" << px(kTitleSize) << "\" font-weight=\"bold\">"
-      << xmlEscape(title) << "</text>\n"
-      << "<text x=\"16\" y=\"46\" fill=\"#555555\">" << xmlEscape(subtitle) << "</text>\n"
-      << body << "</svg>\n";
-  return out.str();
+                     const SvgWriter& body) {
+  SvgWriter page;
+  page.element("title", {}, title)
+      .element("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "#ffffff"}})
+      .element("text", {{"x", "16"}, {"y", "26"}, {"font-size", px(kTitleSize)}, {"font-weight", "bold"}},
+               title)
+      .element("text", {{"x", "16"}, {"y", "46"}, {"fill", "#555555"}}, subtitle)
+      .append(body);
+  return page.document({{"width", px(f.width)},
+                        {"height", px(f.height)},
+                        {"viewBox", "0 0 " + px(f.width) + " " + px(f.height)},
+                        {"font-family", kFontFamily},
+                        {"font-size", px(kFontSize)}},
+                       true);
+}
+
+/// A line segment on the page.
+void line(SvgWriter& out, const std::string& x1, const std::string& y1, const std::string& x2,
+          const std::string& y2, SvgWriter::Attributes more) {
+  SvgWriter::Attributes a{{"x1", x1}, {"y1", y1}, {"x2", x2}, {"y2", y2}};
+  a.insert(a.end(), more.begin(), more.end());
+  out.element("line", a);
 }
 
 /// Grid lines, ticks and labels of the y axis, and its title along it.
-void yAxis(std::ostream& out, const Frame& f, const Scale& s, const std::string& title) {
-  out << "<g class=\"y-axis\" shape-rendering=\"crispEdges\">\n";
+void yAxis(SvgWriter& out, const Frame& f, const Scale& s, const std::string& title) {
+  out.open("g", {{"class", "y-axis"}, {"shape-rendering", "crispEdges"}});
   for (double t : s.ticks()) {
     const std::string y = px(s.map(t, f.y1, f.y0));
-    out << "<line x1=\"" << px(f.x0) << "\" y1=\"" << y << "\" x2=\"" << px(f.x1) << "\" y2=\"" << y
-        << "\" stroke=\"#e6e6e6\"/>\n"
-        << "<line x1=\"" << px(f.x0 - 5) << "\" y1=\"" << y << "\" x2=\"" << px(f.x0) << "\" y2=\"" << y
-        << "\" stroke=\"#000000\"/>\n";
+    line(out, px(f.x0), y, px(f.x1), y, {{"stroke", "#e6e6e6"}});
+    line(out, px(f.x0 - 5), y, px(f.x0), y, {{"stroke", "#000000"}});
   }
-  out << "</g>\n";
+  out.close("g");
   double labels = 0.0;
   for (double t : s.ticks()) {
-    out << "<text x=\"" << px(f.x0 - 8) << "\" y=\"" << px(s.map(t, f.y1, f.y0) + 4)
-        << "\" text-anchor=\"end\">" << s.label(t) << "</text>\n";
+    out.element("text", {{"x", px(f.x0 - 8)}, {"y", px(s.map(t, f.y1, f.y0) + 4)}, {"text-anchor", "end"}},
+                s.label(t));
     labels = std::max(labels, textWidth(s.label(t), kFontSize));
   }
   // The title keeps close to the labels when the plot starts further right (see layout's minLeft).
   const std::string x = px(f.x0 - 18 - labels), mid = px((f.y0 + f.y1) / 2);
-  out << "<text x=\"" << x << "\" y=\"" << mid << "\" transform=\"rotate(-90 " << x << " " << mid
-      << ")\" text-anchor=\"middle\">" << xmlEscape(title) << "</text>\n";
+  out.element(
+      "text",
+      {{"x", x}, {"y", mid}, {"transform", "rotate(-90 " + x + " " + mid + ")"}, {"text-anchor", "middle"}},
+      title);
 }
 
 /// Grid lines, ticks and labels of a numeric x axis, and its title below.
-void xAxis(std::ostream& out, const Frame& f, const Scale& s, const std::string& title) {
-  out << "<g class=\"x-axis\" shape-rendering=\"crispEdges\">\n";
+void xAxis(SvgWriter& out, const Frame& f, const Scale& s, const std::string& title) {
+  out.open("g", {{"class", "x-axis"}, {"shape-rendering", "crispEdges"}});
   for (double t : s.ticks()) {
     const std::string x = px(s.map(t, f.x0, f.x1));
-    out << "<line x1=\"" << x << "\" y1=\"" << px(f.y0) << "\" x2=\"" << x << "\" y2=\"" << px(f.y1)
-        << "\" stroke=\"#e6e6e6\"/>\n"
-        << "<line x1=\"" << x << "\" y1=\"" << px(f.y1) << "\" x2=\"" << x << "\" y2=\"" << px(f.y1 + 5)
-        << "\" stroke=\"#000000\"/>\n";
+    line(out, x, px(f.y0), x, px(f.y1), {{"stroke", "#e6e6e6"}});
+    line(out, x, px(f.y1), x, px(f.y1 + 5), {{"stroke", "#000000"}});
   }
-  out << "</g>\n";
+  out.close("g");
   for (double t : s.ticks())
-    out << "<text x=\"" << px(s.map(t, f.x0, f.x1)) << "\" y=\"" << px(f.y1 + 20)
-        << "\" text-anchor=\"middle\">" << s.label(t) << "</text>\n";
-  out << "<text x=\"" << px((f.x0 + f.x1) / 2) << "\" y=\"" << px(f.height - 12)
-      << "\" text-anchor=\"middle\">" << xmlEscape(title) << "</text>\n";
+    out.element("text", {{"x", px(s.map(t, f.x0, f.x1))}, {"y", px(f.y1 + 20)}, {"text-anchor", "middle"}},
+                s.label(t));
+  out.element("text", {{"x", px((f.x0 + f.x1) / 2)}, {"y", px(f.height - 12)}, {"text-anchor", "middle"}},
+              title);
 }
 
 /// The left and bottom axis lines, drawn over the data.
-void axisLines(std::ostream& out, const Frame& f) {
-  out << "<path d=\"M" << px(f.x0) << " " << px(f.y0) << "V" << px(f.y1) << "H" << px(f.x1)
-      << "\" fill=\"none\" stroke=\"#000000\" shape-rendering=\"crispEdges\"/>\n";
+void axisLines(SvgWriter& out, const Frame& f) {
+  out.element("path", {{"d", "M" + px(f.x0) + " " + px(f.y0) + "V" + px(f.y1) + "H" + px(f.x1)},
+                       {"fill", "none"},
+                       {"stroke", "#000000"},
+                       {"shape-rendering", "crispEdges"}});
 }
 
 /// The legend column right of the plot; `lines` picks line-and-band swatches over box swatches.
-void legend(std::ostream& out, const Frame& f, const std::vector<LegendEntry>& entries, bool lines) {
+void legend(SvgWriter& out, const Frame& f, const std::vector<LegendEntry>& entries, bool lines) {
   const double x = f.x1 + 20.0;
-  out << "<g class=\"legend\">\n";
+  out.open("g", {{"class", "legend"}});
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const LegendEntry& e = entries[i];
     const double y = f.y0 + 4.0 + (static_cast<double>(i) + 0.5) * kLegendRow;  // row middle
     if (lines) {
-      out << "<rect x=\"" << px(x) << "\" y=\"" << px(y - 5) << "\" width=\"24\" height=\"10\" fill=\""
-          << e.colour << "\" fill-opacity=\"0.2\"/>\n"
-          << "<line x1=\"" << px(x) << "\" y1=\"" << px(y) << "\" x2=\"" << px(x + 24) << "\" y2=\"" << px(y)
-          << "\" stroke=\"" << e.colour << "\" stroke-width=\"2\"";
-      if (!e.dash.empty()) out << " stroke-dasharray=\"" << e.dash << "\"";
-      out << "/>\n";
+      out.element("rect", {{"x", px(x)},
+                           {"y", px(y - 5)},
+                           {"width", "24"},
+                           {"height", "10"},
+                           {"fill", e.colour},
+                           {"fill-opacity", "0.2"}});
+      SvgWriter::Attributes stroke{{"stroke", e.colour}, {"stroke-width", "2"}};
+      if (!e.dash.empty()) stroke.emplace_back("stroke-dasharray", e.dash);
+      line(out, px(x), px(y), px(x + 24), px(y), stroke);
     } else {
-      out << "<rect x=\"" << px(x + 5) << "\" y=\"" << px(y - 6) << "\" width=\"14\" height=\"12\" fill=\""
-          << e.colour << "\" fill-opacity=\"0.25\" stroke=\"" << e.colour << "\" stroke-width=\"1.5\"/>\n";
+      out.element("rect", {{"x", px(x + 5)},
+                           {"y", px(y - 6)},
+                           {"width", "14"},
+                           {"height", "12"},
+                           {"fill", e.colour},
+                           {"fill-opacity", "0.25"},
+                           {"stroke", e.colour},
+                           {"stroke-width", "1.5"}});
     }
-    out << "<text x=\"" << px(x + 30) << "\" y=\"" << px(y + 4) << "\">" << xmlEscape(e.label) << "</text>\n";
+    out.element("text", {{"x", px(x + 30)}, {"y", px(y + 4)}}, e.label);
   }
-  out << "</g>\n";
+  out.close("g");
 }
 
 std::string progressChart(const std::string& scenario, const std::vector<ProgressSeries>& series,
@@ -279,7 +297,7 @@ std::string progressChart(const std::string& scenario, const std::vector<Progres
     entries.push_back({series[i].config + note, colourOf(i), dashOf(i)});
   }
   const Frame f = layout(y, entries, kFontSize);
-  std::ostringstream body;
+  SvgWriter body;
   yAxis(body, f, y, y.title("targets found", ""));
   xAxis(body, f, x, x.title("simulated time", "s"));
   const auto points = [&](const std::vector<double>& times, const std::vector<double>& values) {
@@ -296,22 +314,25 @@ std::string progressChart(const std::string& scenario, const std::vector<Progres
     std::vector<double> times(s.time), values(s.q3);
     times.insert(times.end(), s.time.rbegin(), s.time.rend());
     values.insert(values.end(), s.q1.rbegin(), s.q1.rend());
-    body << "<polygon class=\"band\" points=\"" << points(times, values) << "\" fill=\"" << colourOf(i)
-         << "\" fill-opacity=\"0.2\" stroke=\"none\"/>\n";
+    body.element("polygon", {{"class", "band"},
+                             {"points", points(times, values)},
+                             {"fill", colourOf(i)},
+                             {"fill-opacity", "0.2"},
+                             {"stroke", "none"}});
   }
   for (std::size_t i = 0; i < series.size(); ++i) {
     if (series[i].runs == 0) continue;
-    body << "<polyline class=\"median\" points=\"" << points(series[i].time, series[i].median)
-         << "\" fill=\"none\" stroke=\"" << colourOf(i) << "\" stroke-width=\"2\" stroke-linejoin=\"round\"";
-    if (!dashOf(i).empty()) body << " stroke-dasharray=\"" << dashOf(i) << "\"";
-    body << "/>\n";
+    SvgWriter::Attributes a{{"class", "median"},   {"points", points(series[i].time, series[i].median)},
+                            {"fill", "none"},      {"stroke", colourOf(i)},
+                            {"stroke-width", "2"}, {"stroke-linejoin", "round"}};
+    if (!dashOf(i).empty()) a.emplace_back("stroke-dasharray", dashOf(i));
+    body.element("polyline", a);
   }
   axisLines(body, f);
   legend(body, f, entries, true);
   return document(
       f, scenario + ": targets found over simulated time",
-      "Median (line) and interquartile range (band) over runs; a run that ended keeps its final count",
-      body.str());
+      "Median (line) and interquartile range (band) over runs; a run that ended keeps its final count", body);
 }
 
 /// One config's place in a box plot.
@@ -355,56 +376,70 @@ std::string boxChart(const std::string& title, const std::string& subtitle, cons
     f = layout(y, entries, widest * kSin + kFontSize * kCos, 8.0 + textWidth(labels[0], kFontSize) * kCos);
   const double slot = slotWidth();
 
-  std::ostringstream body;
+  SvgWriter body;
   yAxis(body, f, y, y.title(quantity, unit));
   for (std::size_t i = 0; i < slots.size(); ++i) {
     const BoxStats& b = slots[i].stats;
     const double cx = f.x0 + (static_cast<double>(i) + 0.5) * slot;
-    const std::string label = xmlEscape(labels[i]);
-    body << "<line x1=\"" << px(cx) << "\" y1=\"" << px(f.y1) << "\" x2=\"" << px(cx) << "\" y2=\""
-         << px(f.y1 + 5) << "\" stroke=\"#000000\"/>\n";
+    const std::string& label = labels[i];
+    line(body, px(cx), px(f.y1), px(cx), px(f.y1 + 5), {{"stroke", "#000000"}});
     if (rotate) {
-      body << "<text x=\"" << px(cx) << "\" y=\"" << px(f.y1 + 16) << "\" transform=\"rotate(-35 " << px(cx)
-           << " " << px(f.y1 + 16) << ")\" text-anchor=\"end\">" << label << "</text>\n";
+      body.element("text",
+                   {{"x", px(cx)},
+                    {"y", px(f.y1 + 16)},
+                    {"transform", "rotate(-35 " + px(cx) + " " + px(f.y1 + 16) + ")"},
+                    {"text-anchor", "end"}},
+                   label);
     } else {
-      body << "<text x=\"" << px(cx) << "\" y=\"" << px(f.y1 + 20) << "\" text-anchor=\"middle\">" << label
-           << "</text>\n";
+      body.element("text", {{"x", px(cx)}, {"y", px(f.y1 + 20)}, {"text-anchor", "middle"}}, label);
     }
     if (b.count == 0) {
-      body << "<text class=\"no-data\" x=\"" << px(cx) << "\" y=\"" << px((f.y0 + f.y1) / 2)
-           << "\" text-anchor=\"middle\" fill=\"#777777\">" << xmlEscape(slots[i].emptyNote) << "</text>\n";
+      body.element("text",
+                   {{"class", "no-data"},
+                    {"x", px(cx)},
+                    {"y", px((f.y0 + f.y1) / 2)},
+                    {"text-anchor", "middle"},
+                    {"fill", "#777777"}},
+                   slots[i].emptyNote);
       continue;
     }
     const std::string colour = slots[i].legend.colour;
     const double w = std::min(56.0, 0.5 * slot);
     const auto at = [&](double v) { return px(y.map(v, f.y1, f.y0)); };
     const auto hline = [&](double v, double halfWidth, double width) {
-      body << "<line x1=\"" << px(cx - halfWidth) << "\" y1=\"" << at(v) << "\" x2=\"" << px(cx + halfWidth)
-           << "\" y2=\"" << at(v) << "\" stroke=\"" << colour << "\" stroke-width=\"" << px(width)
-           << "\"/>\n";
+      line(body, px(cx - halfWidth), at(v), px(cx + halfWidth), at(v),
+           {{"stroke", colour}, {"stroke-width", px(width)}});
     };
-    body << "<g class=\"box\">\n"
-         << "<line x1=\"" << px(cx) << "\" y1=\"" << at(b.whiskerLo) << "\" x2=\"" << px(cx) << "\" y2=\""
-         << at(b.whiskerHi) << "\" stroke=\"" << colour << "\" stroke-width=\"1.5\"/>\n";
+    body.open("g", {{"class", "box"}});
+    line(body, px(cx), at(b.whiskerLo), px(cx), at(b.whiskerHi),
+         {{"stroke", colour}, {"stroke-width", "1.5"}});
     hline(b.whiskerLo, w / 4, 1.5);
     hline(b.whiskerHi, w / 4, 1.5);
     // A white box under the tinted one keeps grid lines out of it.
-    const std::string box = "<rect x=\"" + px(cx - w / 2) + "\" y=\"" + at(b.q3) + "\" width=\"" + px(w) +
-                            "\" height=\"" + px(y.map(b.q1, f.y1, f.y0) - y.map(b.q3, f.y1, f.y0)) +
-                            "\" fill=\"";
-    body << box << "#ffffff\"/>\n"
-         << box << colour << "\" fill-opacity=\"0.25\" stroke=\"" << colour << "\" stroke-width=\"1.5\"/>\n";
+    const SvgWriter::Attributes box{{"x", px(cx - w / 2)},
+                                    {"y", at(b.q3)},
+                                    {"width", px(w)},
+                                    {"height", px(y.map(b.q1, f.y1, f.y0) - y.map(b.q3, f.y1, f.y0))}};
+    SvgWriter::Attributes white = box, tinted = box;
+    white.emplace_back("fill", "#ffffff");
+    tinted.insert(tinted.end(),
+                  {{"fill", colour}, {"fill-opacity", "0.25"}, {"stroke", colour}, {"stroke-width", "1.5"}});
+    body.element("rect", white).element("rect", tinted);
     hline(b.median, w / 2, 2.5);
     for (double v : b.outliers)
-      body << "<circle cx=\"" << px(cx) << "\" cy=\"" << at(v) << "\" r=\"3\" fill=\"#ffffff\" stroke=\""
-           << colour << "\" stroke-width=\"1.5\"/>\n";
-    body << "</g>\n";
+      body.element("circle", {{"cx", px(cx)},
+                              {"cy", at(v)},
+                              {"r", "3"},
+                              {"fill", "#ffffff"},
+                              {"stroke", colour},
+                              {"stroke-width", "1.5"}});
+    body.close("g");
   }
-  body << "<text x=\"" << px((f.x0 + f.x1) / 2) << "\" y=\"" << px(f.height - 12)
-       << "\" text-anchor=\"middle\">config</text>\n";
+  body.element("text", {{"x", px((f.x0 + f.x1) / 2)}, {"y", px(f.height - 12)}, {"text-anchor", "middle"}},
+               "config");
   axisLines(body, f);
   legend(body, f, entries, false);
-  return document(f, title, subtitle, body.str());
+  return document(f, title, subtitle, body);
 }
 
 BoxStats boxOf(const std::string& config, std::vector<double> values) {

@@ -38,8 +38,9 @@ double roundLength(double atMost) {
   return p;
 }
 
-std::string styleAttr(const std::string& style) {
-  return style.empty() ? std::string() : " style=\"" + xmlEscape(style) + "\"";
+// The style attribute, when there is one.
+void addStyle(SvgWriter::Attributes& a, const std::string& style) {
+  if (!style.empty()) a.emplace_back("style", style);
 }
 
 }  // namespace
@@ -71,6 +72,49 @@ std::string xmlEscape(const std::string& text) {
   return out;
 }
 
+void SvgWriter::start(const std::string& tag, const Attributes& attributes) {
+  body_ += '<';
+  body_ += tag;
+  for (const auto& [key, value] : attributes) body_ += ' ' + key + "=\"" + xmlEscape(value) + '"';
+}
+
+SvgWriter& SvgWriter::element(const std::string& tag, const Attributes& attributes) {
+  start(tag, attributes);
+  body_ += "/>\n";
+  return *this;
+}
+
+SvgWriter& SvgWriter::element(const std::string& tag, const Attributes& attributes, const std::string& text) {
+  start(tag, attributes);
+  body_ += '>' + xmlEscape(text) + "</" + tag + ">\n";
+  return *this;
+}
+
+SvgWriter& SvgWriter::open(const std::string& tag, const Attributes& attributes) {
+  start(tag, attributes);
+  body_ += ">\n";
+  return *this;
+}
+
+SvgWriter& SvgWriter::close(const std::string& tag) {
+  body_ += "</" + tag + ">\n";
+  return *this;
+}
+
+SvgWriter& SvgWriter::append(const SvgWriter& other) {
+  body_ += other.body_;
+  return *this;
+}
+
+std::string SvgWriter::document(const Attributes& root, bool xmlDeclaration) const {
+  SvgWriter head;
+  Attributes attributes{{"xmlns", "http://www.w3.org/2000/svg"}};
+  attributes.insert(attributes.end(), root.begin(), root.end());
+  head.open("svg", attributes);
+  return std::string(xmlDeclaration ? "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" : "") + head.body() +
+         body_ + "</svg>\n";
+}
+
 SvgCanvas::SvgCanvas(const Rect& view, double widthPx) : view_(view), widthPx_(widthPx) {
   validate(view);
   if (!std::isfinite(widthPx) || !(widthPx > 0.0)) {
@@ -80,7 +124,6 @@ SvgCanvas::SvgCanvas(const Rect& view, double widthPx) : view_(view), widthPx_(w
   scale_ = (widthPx - 2.0 * marginPx_) / view.width();
   scale_inv_ = 1.0 / scale_;
   heightPx_ = view.height() * scale_ + 2.0 * marginPx_;
-  body_.imbue(std::locale::classic());
 }
 
 double SvgCanvas::x(double wx) const { return wx; }
@@ -88,47 +131,61 @@ double SvgCanvas::y(double wy) const { return view_.min.y() + view_.max.y() - wy
 
 void SvgCanvas::rect(const Rect& r, const std::string& style) {
   const int d = decimalsFor(scale_inv_);
-  body_ << "<rect x=\"" << fmt(x(r.min.x()), d) << "\" y=\"" << fmt(y(r.max.y()), d) << "\" width=\""
-        << fmt(r.width(), d) << "\" height=\"" << fmt(r.height(), d) << "\"" << styleAttr(style) << "/>\n";
+  SvgWriter::Attributes a{{"x", fmt(x(r.min.x()), d)},
+                          {"y", fmt(y(r.max.y()), d)},
+                          {"width", fmt(r.width(), d)},
+                          {"height", fmt(r.height(), d)}};
+  addStyle(a, style);
+  out_.element("rect", a);
 }
 
 void SvgCanvas::circle(const Vec2& center, double radius, const std::string& style) {
   const int d = decimalsFor(scale_inv_);
-  body_ << "<circle cx=\"" << fmt(x(center.x()), d) << "\" cy=\"" << fmt(y(center.y()), d) << "\" r=\""
-        << fmt(radius, d) << "\"" << styleAttr(style) << "/>\n";
+  SvgWriter::Attributes a{
+      {"cx", fmt(x(center.x()), d)}, {"cy", fmt(y(center.y()), d)}, {"r", fmt(radius, d)}};
+  addStyle(a, style);
+  out_.element("circle", a);
 }
 
 void SvgCanvas::polygon(const std::vector<Vec2>& ring, const std::string& style) {
   if (ring.empty()) return;
-  const int d = decimalsFor(scale_inv_);
-  body_ << "<polygon points=\"";
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    body_ << (i ? " " : "") << fmt(x(ring[i].x()), d) << ',' << fmt(y(ring[i].y()), d);
-  }
-  body_ << "\"" << styleAttr(style) << "/>\n";
+  SvgWriter::Attributes a{{"points", points(ring)}};
+  addStyle(a, style);
+  out_.element("polygon", a);
 }
 
-void SvgCanvas::polyline(const std::vector<Vec2>& points, const std::string& style) {
-  if (points.empty()) return;
+void SvgCanvas::polyline(const std::vector<Vec2>& pts, const std::string& style) {
+  if (pts.empty()) return;
+  SvgWriter::Attributes a{{"points", points(pts)}};
+  addStyle(a, style);
+  out_.element("polyline", a);
+}
+
+std::string SvgCanvas::points(const std::vector<Vec2>& pts) const {
   const int d = decimalsFor(scale_inv_);
-  body_ << "<polyline points=\"";
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    body_ << (i ? " " : "") << fmt(x(points[i].x()), d) << ',' << fmt(y(points[i].y()), d);
+  std::string out;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    out += (i ? " " : "") + fmt(x(pts[i].x()), d) + ',' + fmt(y(pts[i].y()), d);
   }
-  body_ << "\"" << styleAttr(style) << "/>\n";
+  return out;
 }
 
 void SvgCanvas::line(const Vec2& a, const Vec2& b, const std::string& style) {
   const int d = decimalsFor(scale_inv_);
-  body_ << "<line x1=\"" << fmt(x(a.x()), d) << "\" y1=\"" << fmt(y(a.y()), d) << "\" x2=\""
-        << fmt(x(b.x()), d) << "\" y2=\"" << fmt(y(b.y()), d) << "\"" << styleAttr(style) << "/>\n";
+  SvgWriter::Attributes at{
+      {"x1", fmt(x(a.x()), d)}, {"y1", fmt(y(a.y()), d)}, {"x2", fmt(x(b.x()), d)}, {"y2", fmt(y(b.y()), d)}};
+  addStyle(at, style);
+  out_.element("line", at);
 }
 
 void SvgCanvas::text(const Vec2& at, const std::string& content, double sizePx, const std::string& style) {
   const int d = decimalsFor(scale_inv_);
-  body_ << "<text x=\"" << fmt(x(at.x()), d) << "\" y=\"" << fmt(y(at.y()), d) << "\" font-size=\""
-        << fmt(sizePx * scale_inv_, d) << "\" font-family=\"sans-serif\"" << styleAttr(style) << ">"
-        << xmlEscape(content) << "</text>\n";
+  SvgWriter::Attributes a{{"x", fmt(x(at.x()), d)},
+                          {"y", fmt(y(at.y()), d)},
+                          {"font-size", fmt(sizePx * scale_inv_, d)},
+                          {"font-family", "sans-serif"}};
+  addStyle(a, style);
+  out_.element("text", a, content);
 }
 
 void SvgCanvas::shape(const Shape& s, const std::string& style) {
@@ -149,18 +206,14 @@ void SvgCanvas::shape(const Shape& s, const std::string& style) {
 std::string SvgCanvas::str() const {
   const int d = decimalsFor(scale_inv_);
   const double m = marginPx_ * scale_inv_;
-  std::ostringstream out;
-  out.imbue(std::locale::classic());
   const std::string vx = fmt(view_.min.x() - m, d), vy = fmt(view_.min.y() - m, d);
   const std::string vw = fmt(view_.width() + 2.0 * m, d), vh = fmt(view_.height() + 2.0 * m, d);
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << fmt(widthPx_, 2)
-      << "\" height=\"" << fmt(heightPx_, 2) << "\" viewBox=\"" << vx << ' ' << vy << ' ' << vw << ' ' << vh
-      << "\">\n";
-  out << "<rect x=\"" << vx << "\" y=\"" << vy << "\" width=\"" << vw << "\" height=\"" << vh
-      << "\" fill=\"white\"/>\n";
-  out << body_.str();
-  out << "</svg>\n";
-  return out.str();
+  SvgWriter page;
+  page.element("rect", {{"x", vx}, {"y", vy}, {"width", vw}, {"height", vh}, {"fill", "white"}});
+  return SvgWriter(page).append(out_).document({{"version", "1.1"},
+                                                {"width", fmt(widthPx_, 2)},
+                                                {"height", fmt(heightPx_, 2)},
+                                                {"viewBox", vx + ' ' + vy + ' ' + vw + ' ' + vh}});
 }
 
 SvgCanvas worldCanvas(const World& world, const std::string& title) {

@@ -44,6 +44,29 @@ World sampleWorld() {
   return w;
 }
 
+// The one writer under SvgCanvas and the bench charts: attributes in order, values and text escaped.
+TEST(SvgWriter, WritesElementsInOrderAndEscapesEverything) {
+  SvgWriter w;
+  w.open("g", {{"class", "a&b"}})
+      .element("line", {{"x1", "1"}, {"y1", "2"}, {"stroke", "\"red\""}})
+      .element("text", {{"x", "3"}}, "a < b & 'c'")
+      .close("g");
+  EXPECT_EQ(w.body(),
+            "<g class=\"a&amp;b\">\n<line x1=\"1\" y1=\"2\" stroke=\"&quot;red&quot;\"/>\n"
+            "<text x=\"3\">a &lt; b &amp; &apos;c&apos;</text>\n</g>\n");
+  SvgWriter outer;
+  outer.element("rect", {{"width", "1"}}).append(w);
+  const std::string doc = outer.document({{"width", "10"}}, true);
+  EXPECT_EQ(doc.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
+                      "width=\"10\">\n"
+                      "<rect width=\"1\"/>\n<g ",
+                      0),
+            0u)
+      << doc;
+  EXPECT_EQ(doc.substr(doc.size() - 12), "</g>\n</svg>\n");
+  EXPECT_EQ(SvgWriter().document({}).rfind("<svg xmlns=", 0), 0u);
+}
+
 TEST(SvgCanvas, DocumentHasSizeViewBoxAndNamespace) {
   SvgCanvas canvas(Rect{{0.0, 0.0}, {100.0, 50.0}}, 400.0);
   const std::string svg = canvas.str();

@@ -5,11 +5,38 @@
 
 #include "rbso/core/world.hpp"
 
-#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rbso {
+
+/// The one SVG writer under rbso's pictures: elements with their attributes in the order given,
+/// attribute values and text XML-escaped. Numbers come formatted by the caller (each drawing picks
+/// its precision). SvgCanvas (world coordinates: run pictures, maps) and the bench charts (page
+/// pixels) both write through it.
+class SvgWriter {
+ public:
+  using Attributes = std::vector<std::pair<std::string, std::string>>;
+  /// <tag a="v" .../>
+  SvgWriter& element(const std::string& tag, const Attributes& attributes);
+  /// <tag a="v" ...>text</tag>
+  SvgWriter& element(const std::string& tag, const Attributes& attributes, const std::string& text);
+  /// <tag a="v" ...> (close it with close())
+  SvgWriter& open(const std::string& tag, const Attributes& attributes = {});
+  /// </tag>
+  SvgWriter& close(const std::string& tag);
+  /// Another writer's elements, after these.
+  SvgWriter& append(const SvgWriter& other);
+  /// What was written so far.
+  const std::string& body() const { return body_; }
+  /// A whole document: an XML declaration when asked, <svg xmlns=... root...>, the body, </svg>.
+  std::string document(const Attributes& root, bool xmlDeclaration = false) const;
+
+ private:
+  void start(const std::string& tag, const Attributes& attributes);
+  std::string body_;
+};
 
 /// An SVG document whose drawing calls take world coordinates. Sizes given to the calls are in
 /// world units unless named `px` (pixels on the page, independent of zoom).
@@ -37,9 +64,10 @@ class SvgCanvas {
  private:
   double x(double wx) const;
   double y(double wy) const;
+  std::string points(const std::vector<Vec2>& pts) const;  // "x,y x,y ..." on the page
   Rect view_;
   double widthPx_, heightPx_, scale_, scale_inv_, marginPx_;
-  std::ostringstream body_;
+  SvgWriter out_;
 };
 
 /// `text` with & < > " ' as XML entities (safe in element text and in attribute values).
