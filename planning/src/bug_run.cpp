@@ -168,19 +168,24 @@ PlanStatus BugRun::run() {
   return variant_ == Variant::Tangent ? runTangent() : runBug();
 }
 
+std::optional<PlanStatus> BugRun::arrivedOrStopped(const Vec2& x) {
+  if ((x - target_).norm() <= goalTol_) return finish();
+  if (wayToGoalOpen(x)) {
+    append(goal_);
+    return PlanStatus::ExactSolution;
+  }
+  if (stopNow()) {
+    cutAtClosest();
+    return PlanStatus::Timeout;
+  }
+  return std::nullopt;
+}
+
 // Bug0, Bug1 and Bug2: alternate motion-to-goal along a straight line and boundary following.
 PlanStatus BugRun::runBug() {
   for (;;) {
     const Vec2 x = path_.back();
-    if ((x - target_).norm() <= goalTol_) return finish();
-    if (wayToGoalOpen(x)) {
-      append(goal_);
-      return PlanStatus::ExactSolution;
-    }
-    if (stopNow()) {
-      cutAtClosest();
-      return PlanStatus::Timeout;
-    }
+    if (const auto status = arrivedOrStopped(x)) return *status;
     const std::optional<BoundaryHit> hit = space_.firstEntry(x, target_);
     if (!hit) {
       append(target_);

@@ -86,6 +86,9 @@ class BugRun {
 
   // ---- the algorithms ----
   PlanStatus runBug();
+  // The checks every motion-to-goal step starts with at x: at the goal, the way to it open, or
+  // the stop condition; the query's status when one of them ends it.
+  std::optional<PlanStatus> arrivedOrStopped(const Vec2& x);
   PlanStatus runTangent();
   std::optional<PlanStatus> conclude(Outcome outcome);
   Outcome follow(const BoundaryPoint& hit, int dir);

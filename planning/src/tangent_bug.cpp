@@ -86,16 +86,8 @@ PlanStatus BugRun::runTangent() {
   Vec2 lastMove(0.0, 0.0);  // zero: none yet
   for (long steps = 0;; ++steps) {
     const Vec2 x = path_.back();
+    if (const auto status = arrivedOrStopped(x)) return *status;
     const double d = (target_ - x).norm();
-    if (d <= goalTol_) return finish();
-    if (wayToGoalOpen(x)) {
-      append(goal_);
-      return PlanStatus::ExactSolution;
-    }
-    if (stopNow()) {
-      cutAtClosest();
-      return PlanStatus::Timeout;
-    }
     if (capped() || steps > 4L * params_.maxPathPoints) {
       cutAtClosest();
       return PlanStatus::ApproximateSolution;
