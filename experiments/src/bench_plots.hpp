@@ -4,7 +4,7 @@
 /// simulated time (median line and interquartile band per config) and box plots of steps to all
 /// targets and of total path length. Each chart is a self-contained SVG document (no external CSS
 /// or fonts) with a white background, axes, a legend and one colour-blind-safe colour per config.
-/// Internal to the rbso library (src/experiment).
+/// Internal to the experiments module (experiments/src).
 
 #include "bench_data.hpp"
 

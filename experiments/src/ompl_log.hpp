@@ -2,7 +2,7 @@
 /// @file
 /// The OMPL benchmark log of one scenario of a `rbso bench` experiment (docs/algorithm.md §9), the text that
 /// `ompl_benchmark_statistics` reads into the SQLite database Planner Arena shows. Internal to the
-/// rbso library (src/experiment).
+/// experiments module (experiments/src).
 
 #include "bench_data.hpp"
 
