@@ -105,6 +105,8 @@ PlanResult Planner::plan(const PlanRequest& request, const StopCondition& stop) 
     result = refused(PlanStatus::InvalidStart, request.start);
   } else if (!finite(request.goal) || !checker_->discFree(request.goal, r)) {
     result = refused(PlanStatus::InvalidGoal, request.start);
+  } else if (request.goal == request.start) {
+    result = refused(PlanStatus::ExactSolution, request.start);  // already there: length 0
   } else {
     result = solve(request, stop);
     certify(result, request.start, r);
@@ -174,6 +176,8 @@ std::vector<PlanResult> Planner::planPairs(const std::vector<PlanRequest>& reque
       results[k] = refused(PlanStatus::InvalidStart, q.start);
     } else if (!finite(q.goal) || !checker_->discFree(q.goal, q.robotRadius)) {
       results[k] = refused(PlanStatus::InvalidGoal, q.start);
+    } else if (q.goal == q.start) {
+      results[k] = refused(PlanStatus::ExactSolution, q.start);  // already there: length 0
     } else {
       valid.push_back(q);
       of.push_back(k);

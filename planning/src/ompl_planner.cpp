@@ -219,6 +219,9 @@ struct OmplPlanner::Impl {
 
   PlanResult solvePair(const Vec2& start, const Vec2& goal, double r, const StopCondition& stop) const {
     const auto t0 = Clock::now();
+    // Already there: informed planners (aitstar, informedrrtstar, sorrtstar) throw on a zero-size
+    // informed set instead of answering.
+    if (start == goal) return finish({}, start, goal, r, t0);
     const std::uint64_t seedBase = mixSeed(mixPoint(mixPoint(mixSeed(seed, 0x70a1), start), goal), bits(r));
     const double scale = std::max(world().bounds.width(), world().bounds.height());
     Run run = makeRun(r, seedBase, &start, [&](const ob::SpaceInformationPtr& si) {

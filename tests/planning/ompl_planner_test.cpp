@@ -105,6 +105,28 @@ TEST_P(EveryPlanner, FindsAClearPathOnAnEasyMap) {
   expectHonest(world, result, start, goal, "plan");
 }
 
+// Already at the goal: a solved query of length 0, alone, in a batch and in a row (informed
+// planners such as aitstar used to throw OMPL's "transformation is not up to date").
+TEST_P(EveryPlanner, StartEqualToGoalIsSolvedWithLengthZero) {
+  const World world = easyWorld();
+  const CollisionWorld collision(world);
+  auto planner = makePlanner(GetParam(), collision);
+  const Vec2 at(20.0, 20.0), other(180.0, 180.0);
+  const PlanResult single = planner->plan({at, at, kRadius}, StopCondition{});
+  EXPECT_EQ(single.status, PlanStatus::ExactSolution);
+  EXPECT_EQ(single.length, 0.0);
+  ASSERT_FALSE(single.path.empty());
+  EXPECT_EQ(single.path.front(), at);
+  const std::vector<PlanResult> pairs = planner->planPairs({{at, at, kRadius}, {other, other, kRadius}}, {});
+  for (const PlanResult& r : pairs) {
+    EXPECT_EQ(r.status, PlanStatus::ExactSolution);
+    EXPECT_EQ(r.length, 0.0);
+  }
+  const auto row = planner->planRows({{at}, {at, other}, kRadius}, StopCondition::after(5.0)).front();
+  EXPECT_EQ(row[0].status, PlanStatus::ExactSolution);
+  EXPECT_NEAR(row[0].length, 0.0, 1e-9);
+}
+
 TEST_P(EveryPlanner, EnclosedGoalIsNotSolved) {
   const World world = enclosedGoalWorld();
   const CollisionWorld collision(world);

@@ -101,7 +101,9 @@ struct RowsRequest {
 ///  1. refuses a radius that is not finite and >= 0 (GeometryError: misuse, not a query outcome);
 ///  2. answers a start (goal) that is not finite or not free for the disc (CollisionChecker::discFree)
 ///     with InvalidStart (InvalidGoal) and the path {start}, without asking the planner;
-///  3. hands the valid queries to the protected virtual solve() / solveRows() / solvePairs();
+///  3. answers a goal equal to its start with an exact solution {start} of length 0 (plan() and
+///     planPairs(); rows pass such pairs on, and the planners answer them the same), and hands
+///     the other valid queries to the protected virtual solve() / solveRows() / solvePairs();
 ///  4. checks that every returned path starts at the start (Error otherwise: a planner bug) and
 ///     re-checks it with the exact collision check: a path is cut before its first segment that
 ///     sweptDiscFree refuses (an exact solution then becomes approximate); skipped for planners
