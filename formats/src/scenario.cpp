@@ -154,6 +154,16 @@ Scenario parseScenarioNode(const YAML::Node& root, const std::string& file,
                         "cannot be set (settable: seed, swarm.*, targets.*, signal.*, "
                         "mission.*, strategy.*, planner.*, allocation.*)");
     }
+    if (o.key == section && section != "seed") {  // a section given a value: it would be ignored
+      throw ConfigError(o.where, o.key,
+                        "is a section, not a key: set one of its keys, e.g. " +
+                            std::string(section == "targets" ? "targets.random=20"
+                                        : section == "allocation"
+                                            ? "allocation.solver=greedy"
+                                            : section == "swarm" || section == "signal" || section == "mission"
+                                                  ? section + ".<key>=<value>"
+                                                  : section + ".name=<name>"));
+    }
     entries.push_back(o);
   }
 

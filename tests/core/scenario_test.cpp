@@ -66,6 +66,19 @@ TEST(Scenario, OverridesApplyAfterTheFileAndAreChecked) {
   EXPECT_THROW(parseScenario(kScenario, "s.yaml", {{"nosuch.key", "1", {"--set", 0}}}), ConfigError);
 }
 
+// `--set planner=rrtstar` used to be ignored (the run went on with the file's planner).
+TEST(Scenario, AnOverrideOfAWholeSectionIsRefusedAtItsKey) {
+  for (const char* section : {"swarm", "targets", "signal", "mission", "strategy", "planner", "allocation"}) {
+    try {
+      (void)parseScenario(kScenario, "s.yaml", {{section, "rrtstar", {"--set", 0}}});
+      ADD_FAILURE() << section << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), section);
+      EXPECT_NE(std::string(e.what()).find("is a section, not a key"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Scenario, YamlRoundTripReproducesTheSettings) {
   const Scenario s = parseScenario(kScenario, "s.yaml");
   const Scenario back = parseScenario(scenarioToYaml(s), "back.yaml");
