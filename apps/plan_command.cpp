@@ -35,7 +35,7 @@ struct PlanArgs {
   double radius = 5.0;
   double timeLimit = 1.0;
   std::vector<std::string> params;
-  std::uint64_t seed = 1;
+  std::string seed = "1";  // parseSeedText: digits only
   bool json = false;
 };
 
@@ -106,7 +106,8 @@ int plan(const PlanArgs& args) {
     if (e.key.rfind("planner.", 0) == 0) e.key = e.key.substr(8);
     entries.push_back(e);
   }
-  std::unique_ptr<Planner> planner = makePlanner(args.planner, collision, entries, args.timeLimit, args.seed);
+  std::unique_ptr<Planner> planner = makePlanner(args.planner, collision, entries, args.timeLimit,
+                                                 parseSeedText(args.seed, {"--seed", 0}, "seed"));
   const auto begin = std::chrono::steady_clock::now();
   PlanResult result;
   StopCondition stop = StopCondition::after(args.timeLimit);

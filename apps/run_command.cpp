@@ -24,8 +24,8 @@ namespace {
 
 struct RunArgs {
   std::string scenario;
-  std::string planner;
-  std::optional<std::uint64_t> seed;
+  std::optional<std::string> planner;
+  std::optional<std::string> seed;  // parsed by the scenario: digits only, located errors
   std::vector<std::string> sets;
   std::string out = "out/run";
   bool render = false;
@@ -45,8 +45,8 @@ int run(const RunArgs& args) {
   std::vector<ParamEntry> overrides;
   const SourceLocation cli{"--set", 0};
   for (const std::string& s : args.sets) overrides.push_back(parseAssignment(s, cli));
-  if (!args.planner.empty()) overrides.push_back({"planner.name", args.planner, {"--planner", 0}});
-  if (args.seed) overrides.push_back({"seed", std::to_string(*args.seed), {"--seed", 0}});
+  if (args.planner) overrides.push_back({"planner.name", *args.planner, {"--planner", 0}});
+  if (args.seed) overrides.push_back({"seed", *args.seed, {"--seed", 0}});
   Scenario scenario = loadScenarioOrMap(args.scenario, overrides);
   MissionSetup setup(std::move(scenario));
   const Scenario& sc = setup.scenario();

@@ -58,16 +58,7 @@ ParamSet missionParams(MissionConfig& m) {
   return p;
 }
 
-std::uint64_t parseSeed(const ParamEntry& e) {
-  const char* begin = e.value.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const unsigned long long v = std::strtoull(begin, &end, 10);
-  if (e.value.empty() || e.value[0] == '-' || end != begin + e.value.size() || errno == ERANGE) {
-    throw ConfigError(e.where, "seed", "expected a non-negative integer, got '" + e.value + "'");
-  }
-  return v;
-}
+std::uint64_t parseSeed(const ParamEntry& e) { return parseSeedText(e.value, e.where, "seed"); }
 
 void bindComponent(ComponentConfig& c, const ParamEntries& entries, const std::string& nameKey) {
   for (const ParamEntry& e : entries) {
@@ -87,6 +78,17 @@ void bindComponent(ComponentConfig& c, const ParamEntries& entries, const std::s
 }
 
 }  // namespace
+
+std::uint64_t parseSeedText(const std::string& text, const SourceLocation& where, const std::string& key) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = std::strtoull(begin, &end, 10);
+  if (text.empty() || text[0] < '0' || text[0] > '9' || end != begin + text.size() || errno == ERANGE) {
+    throw ConfigError(where, key, "expected an integer in [0, 2^64 - 1], got '" + text + "'");
+  }
+  return v;
+}
 
 namespace {
 
@@ -157,12 +159,11 @@ Scenario parseScenarioNode(const YAML::Node& root, const std::string& file,
     if (o.key == section && section != "seed") {  // a section given a value: it would be ignored
       throw ConfigError(o.where, o.key,
                         "is a section, not a key: set one of its keys, e.g. " +
-                            std::string(section == "targets" ? "targets.random=20"
-                                        : section == "allocation"
-                                            ? "allocation.solver=greedy"
-                                            : section == "swarm" || section == "signal" || section == "mission"
-                                                  ? section + ".<key>=<value>"
-                                                  : section + ".name=<name>"));
+                            std::string(section == "targets"      ? "targets.random=20"
+                                        : section == "allocation" ? "allocation.solver=greedy"
+                                        : section == "swarm" || section == "signal" || section == "mission"
+                                            ? section + ".<key>=<value>"
+                                            : section + ".name=<name>"));
     }
     entries.push_back(o);
   }

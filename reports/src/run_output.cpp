@@ -19,6 +19,16 @@ using nlohmann::json;
 json valueJson(const std::string& text) {
   if (text == "true") return true;
   if (text == "false") return false;
+  // Integers exactly (a seed of 2^53 + 1 must not become a double), up to 2^64 - 1.
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  if (!text.empty() && text.find_first_not_of("0123456789", text[0] == '-' ? 1 : 0) == std::string::npos &&
+      text != "-") {
+    long long i = 0;
+    if (const auto r = std::from_chars(first, last, i); r.ec == std::errc() && r.ptr == last) return i;
+    unsigned long long u = 0;
+    if (const auto r = std::from_chars(first, last, u); r.ec == std::errc() && r.ptr == last) return u;
+  }
   double v = 0.0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec == std::errc() && end == text.data() + text.size() && std::isfinite(v)) {

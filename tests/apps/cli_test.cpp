@@ -79,6 +79,30 @@ TEST(CliBadInput, BadSetOverridesExitTwo) {
   }
 }
 
+// Seeds are integers in [0, 2^64 - 1], given as digits: no wrap-around, no silent default, and
+// results.json keeps them exact (2^53 + 1 used to become a double).
+TEST(CliBadInput, SeedsAreExactIntegersAndEmptyNamesAreRefused) {
+  const std::string paper = (kSource / "maps/paper.yaml").string();
+  const std::string out = (scratch() / "seed").string();
+  for (const char* bad : {"--seed -1", "--seed ''", "--seed 1x", "--seed 18446744073709551616",
+                          "--planner ''", "--set planner=rrtstar"}) {
+    const Outcome o = runRbso("run '" + paper + "' " + bad + " --out '" + out + "'");
+    EXPECT_EQ(o.code, 2) << bad;
+    EXPECT_EQ(lineCount(o.err), 1) << o.err;
+  }
+  const Outcome plan = runRbso("plan --map '" + paper + "' --start 50,50 --goal 900,900 --seed -1");
+  EXPECT_EQ(plan.code, 2) << plan.err;
+  const Outcome o =
+      runRbso("run '" + paper +
+              "' --seed 9007199254740993 --set mission.max_steps=10 --no-trajectory --out '" + out + "'");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const nlohmann::json results = nlohmann::json::parse(slurp(fs::path(out) / "results.json"));
+  for (const nlohmann::json& seed : {results["seed"], results["config"]["seed"]}) {
+    ASSERT_TRUE(seed.is_number_integer()) << seed;
+    EXPECT_EQ(seed.get<std::uint64_t>(), 9007199254740993ULL);
+  }
+}
+
 TEST(CliBadInput, EmptyBinaryMissingAndDirectoryAreRefusedAtLineZero) {
   const fs::path bad = kSource / "tests/data/bad";
   const std::vector<std::pair<std::string, std::string>> cases = {

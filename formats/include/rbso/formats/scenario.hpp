@@ -74,6 +74,10 @@ struct Scenario {
   }
 };
 
+/// A seed as written ("42"): digits only, at most 2^64 - 1 (no sign, no spaces, nothing empty).
+/// @throws ConfigError at `where`/`key` otherwise.
+std::uint64_t parseSeedText(const std::string& text, const SourceLocation& where, const std::string& key);
+
 /// Reads a scenario file. Its map is a file relative to the scenario's folder (`map: x.yaml`) or
 /// embedded (`map: {bounds: ..., obstacles: ...}`). `overrides` ("swarm.robots=30", ...) apply
 /// after the file, as if written in it.
