@@ -85,11 +85,14 @@ nlohmann::json identity(nlohmann::json manifest, bool withShard) {
 
 nlohmann::json readManifest(const fs::path& dir) {
   const fs::path file = dir / "experiment.json";
-  std::ifstream in(file);
-  if (!in) throw ConfigError({file.string(), 0}, "experiment", "not a bench folder (no experiment.json)");
+  if (!fs::exists(file))
+    throw ConfigError({file.string(), 0}, "experiment", "not a bench folder (no experiment.json)");
+  std::string why;
+  const std::string text = readRegularFile(file.string(), kMaxTextFileBytes, why);
+  if (!why.empty()) throw ConfigError({file.string(), 0}, "experiment", why);
   nlohmann::json m;
   try {
-    m = nlohmann::json::parse(in);
+    m = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw ConfigError({file.string(), 0}, "experiment", std::string("not valid JSON: ") + e.what());
   }
@@ -151,11 +154,11 @@ BenchRecord recordFromJson(const nlohmann::json& j) {
 std::vector<BenchRecord> readRuns(const fs::path& dir, bool repair) {
   const fs::path file = dir / "runs.jsonl";
   std::vector<BenchRecord> runs;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return runs;
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  if (!fs::exists(file)) return runs;
+  std::string why;
+  // Runs files grow with the experiment: the image limit, not the text one.
+  const std::string text = readRegularFile(file.string(), kMaxImageFileBytes, why);
+  if (!why.empty()) throw ConfigError({file.string(), 0}, "runs", why);
   std::set<Key> seen;
   std::size_t pos = 0;
   int line = 0;

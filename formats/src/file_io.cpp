@@ -7,28 +7,62 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <fcntl.h>
 #include <unistd.h>
 
 namespace rbso {
 
+namespace {
+
+std::string sizeText(std::uintmax_t bytes) {
+  return bytes >= (std::uintmax_t{1} << 30) ? std::to_string(bytes >> 30) + " GiB"
+                                            : std::to_string(bytes >> 20) + " MiB";
+}
+
+}  // namespace
+
+std::string readRegularFile(const std::string& path, std::uintmax_t maxBytes, std::string& why) {
+  namespace fs = std::filesystem;
+  why.clear();
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);  // follows links: what would be opened
+  if (ec || !fs::exists(status)) return why = "file not found", std::string();
+  switch (status.type()) {
+    case fs::file_type::regular:
+      break;
+    case fs::file_type::directory:
+      return why = "is a directory, not a file", std::string();
+    case fs::file_type::fifo:
+      return why = "is a FIFO, not a regular file", std::string();
+    case fs::file_type::character:
+    case fs::file_type::block:
+      return why = "is a device, not a regular file", std::string();
+    case fs::file_type::socket:
+      return why = "is a socket, not a regular file", std::string();
+    default:
+      return why = "is not a regular file", std::string();
+  }
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return why = "cannot read its size: " + ec.message(), std::string();
+  if (size > maxBytes) return why = "is larger than " + sizeText(maxBytes), std::string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return why = std::string("cannot open: ") + std::strerror(errno), std::string();
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (in.bad()) return why = "read error", std::string();
+  bytes.resize(static_cast<std::size_t>(in.gcount()));  // a file that shrank meanwhile
+  return bytes;
+}
+
 std::string readTextFile(const std::string& path, const std::string& key, bool asMap) {
   auto fail = [&](const std::string& what) -> std::string {
     if (asMap) throw MapFormatError({path, 0}, key, what);
     throw ConfigError({path, 0}, key, what);
   };
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) return fail("file not found");
-  if (std::filesystem::is_directory(status)) return fail("is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) return fail("read error");
-  std::string text = buffer.str();
+  std::string why;
+  std::string text = readRegularFile(path, kMaxTextFileBytes, why);
+  if (!why.empty()) return fail(why);
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) return fail("the file is empty");
   if (text.find('\0') != std::string::npos) return fail("not a text file (contains NUL bytes)");
   return text;

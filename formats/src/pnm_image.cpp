@@ -1,5 +1,7 @@
 #include "pnm_image.hpp"
 
+#include "rbso/formats/file_io.hpp"
+
 #include "rbso/core/error.hpp"
 
 #include <cerrno>
@@ -195,26 +197,10 @@ std::vector<CellState> decodePnm(std::string_view bytes, const PnmHeader& h, con
 }
 
 std::string readBinaryFile(const std::string& path, const std::string& key) {
-  auto fail = [&](const std::string& what) -> std::string { throw E({path, 0}, key, what); };
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) return fail("file not found");
-  if (std::filesystem::is_directory(status)) return fail("is a directory, not a file");
-  const auto size = std::filesystem::file_size(path, ec);
-  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{2} << 30;
-  if (!ec && size > kMaxBytes) return fail("the file is larger than 2 GiB");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(std::string("cannot open: ") + std::strerror(errno));
-  std::string bytes;
-  if (!ec) {
-    bytes.resize(static_cast<std::size_t>(size));
-    in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    bytes.resize(static_cast<std::size_t>(in.gcount()));
-  } else {
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  if (in.bad()) return fail("read error");
-  if (bytes.empty()) return fail("the file is empty");
+  std::string why;
+  std::string bytes = readRegularFile(path, kMaxImageFileBytes, why);
+  if (!why.empty()) throw E({path, 0}, key, why);
+  if (bytes.empty()) throw E({path, 0}, key, "the file is empty");
   return bytes;
 }
 

@@ -142,7 +142,7 @@ Scenario parseScenarioNode(const YAML::Node& root, const std::string& file,
       detail::raise<E>(file, n, "targets", "expected {random: N} or a list of points");
   }
   if (const YAML::Node n = root["seed"]) {
-    if (!n.IsScalar()) detail::raise<E>(file, n, "seed", "expected a non-negative integer");
+    if (!n.IsScalar()) detail::raise<E>(file, n, "seed", "expected an integer in [0, 2^64 - 1]");
     entries.push_back({"seed", n.Scalar(), {file, detail::lineOf(n)}});
   }
   if (const YAML::Node n = root["name"]) {

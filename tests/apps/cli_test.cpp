@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 namespace {
@@ -100,6 +101,38 @@ TEST(CliBadInput, SeedsAreExactIntegersAndEmptyNamesAreRefused) {
   for (const nlohmann::json& seed : {results["seed"], results["config"]["seed"]}) {
     ASSERT_TRUE(seed.is_number_integer()) << seed;
     EXPECT_EQ(seed.get<std::uint64_t>(), 9007199254740993ULL);
+  }
+}
+
+// Only regular files are read, and only up to a size limit: a FIFO used to block forever and
+// /dev/zero to be read without end (as a map, a scenario or a ROS image).
+TEST(CliBadInput, FifosDevicesAndHugeFilesAreRefusedBeforeReading) {
+  const fs::path dir = rbso::test::scratchDir("special-files");
+  const fs::path fifo = dir / "fifo.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const fs::path huge = dir / "huge.yaml";
+  { std::ofstream(huge) << "bounds: {min: [0, 0], max: [10, 10]}\n"; }
+  fs::resize_file(huge, std::uintmax_t{300} << 20);  // sparse: takes no disk
+  auto rosYaml = [&](const std::string& name, const std::string& image) {
+    const fs::path p = dir / name;
+    std::ofstream(p) << "image: " << image << "\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\n"
+                     << "occupied_thresh: 0.65\nfree_thresh: 0.2\n";
+    return p;
+  };
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"map validate '" + fifo.string() + "'", "is a FIFO, not a regular file"},
+      {"run '" + fifo.string() + "' --out '" + (dir / "o").string() + "'", "is a FIFO, not a regular file"},
+      {"map validate /dev/zero", "is a device, not a regular file"},
+      {"map validate '" + rosYaml("zero.yaml", "/dev/zero").string() + "'",
+       "is a device, not a regular file"},
+      {"map validate '" + rosYaml("fifo-image.yaml", fifo.string()).string() + "'",
+       "is a FIFO, not a regular file"},
+      {"map validate '" + huge.string() + "'", "is larger than 256 MiB"}};
+  for (const auto& [args, message] : cases) {
+    const Outcome o = runRbso(args);
+    EXPECT_EQ(o.code, 2) << args;
+    EXPECT_EQ(lineCount(o.err), 1) << o.err;
+    EXPECT_NE(o.err.find(message), std::string::npos) << o.err;
   }
 }
 
