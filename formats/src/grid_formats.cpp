@@ -5,6 +5,7 @@
 #include "pnm_image.hpp"
 #include "rbso/core/error.hpp"
 #include "rbso/formats/file_io.hpp"
+#include "yaml_util.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -57,6 +58,7 @@ std::optional<GridFormat> gridFormatOf(const std::string& path) {
   if (ext != ".yaml" && ext != ".yml") return std::nullopt;
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return std::nullopt;
+  if (fs::file_size(path, ec) > detail::kMaxYamlBytes || ec) return std::nullopt;  // the reader refuses it
   try {
     const YAML::Node root = YAML::LoadFile(path);
     if (root.IsMap() && root["image"]) return GridFormat::RosMapServer;

@@ -285,6 +285,7 @@ std::string scenarioToYaml(const Scenario& scenario) {
 bool looksLikeScenario(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return false;  // the map reader reports what is wrong
+  if (fs::file_size(path, ec) > detail::kMaxYamlBytes || ec) return false;  // the reader refuses it
   try {
     const YAML::Node root = YAML::LoadFile(path);
     if (!root.IsMap()) return false;

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <set>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -32,9 +33,47 @@ inline std::string join(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
 }
 
-/// Parses a YAML document; an empty one or a syntax error is reported with its line.
+/// What a YAML document may expand to. Aliases make a small file a huge tree ("billion laughs"),
+/// and the readers walk the tree: nodes are counted as the readers see them (an alias again at each
+/// use), up to kMaxYamlNodes (about 180,000 rectangle obstacles), nested up to kMaxYamlDepth; and
+/// the text is at most kMaxYamlBytes, checked before parsing (yaml-cpp reads about 1 MB/s).
+inline constexpr std::size_t kMaxYamlNodes = 2000000;
+inline constexpr std::size_t kMaxYamlBytes = std::size_t{16} << 20;
+inline constexpr int kMaxYamlDepth = 64;
+
+template <class E>
+void checkExpansion(const YAML::Node& root, const std::string& file) {
+  std::size_t count = 0;
+  std::vector<std::pair<YAML::Node, int>> stack{{root, 0}};
+  while (!stack.empty()) {
+    const YAML::Node node = stack.back().first;
+    const int depth = stack.back().second;
+    stack.pop_back();
+    if (++count > kMaxYamlNodes) {
+      throw E(SourceLocation{file, 0}, "yaml",
+              "the document expands to more than 2,000,000 YAML nodes (aliases?); rbso reads at most that");
+    }
+    if (depth > kMaxYamlDepth) raise<E>(file, node, "yaml", "nested deeper than 64 levels");
+    if (node.IsSequence()) {
+      for (const YAML::Node& child : node) stack.emplace_back(child, depth + 1);
+    } else if (node.IsMap()) {
+      for (const auto& kv : node) {
+        stack.emplace_back(kv.first, depth + 1);
+        stack.emplace_back(kv.second, depth + 1);
+      }
+    }
+  }
+}
+
+/// Parses a YAML document; an empty one or a syntax error is reported with its line, one that
+/// expands beyond the bounds above at line 0.
 template <class E>
 YAML::Node parseDocument(const std::string& text, const std::string& file) {
+  if (text.size() > kMaxYamlBytes) {
+    throw E(SourceLocation{file, 0}, "yaml",
+            "the document is larger than 16 MiB; rbso reads YAML up to that (use a grid map format for "
+            "bigger maps)");
+  }
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -44,6 +83,7 @@ YAML::Node parseDocument(const std::string& text, const std::string& file) {
   }
   if (!root || root.IsNull()) throw E(SourceLocation{file, 0}, "yaml", "the file is empty");
   if (!root.IsMap()) raise<E>(file, root, "yaml", "expected a mapping of keys at the top level");
+  checkExpansion<E>(root, file);
   return root;
 }
 

@@ -136,6 +136,47 @@ TEST(CliBadInput, FifosDevicesAndHugeFilesAreRefusedBeforeReading) {
   }
 }
 
+// Aliases that expand a small file to 10^9 nodes ("billion laughs") under planner: or in a bench
+// config, and YAML too large to parse, are refused before any reader walks them.
+TEST(CliBadInput, YamlBombsAndOversizedDocumentsAreRefused) {
+  const fs::path dir = rbso::test::scratchDir("yaml-bombs");
+  auto laughs = [](const std::string& indent) {
+    std::string out = indent + "l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n";
+    for (int i = 1; i <= 8; ++i) {
+      out += indent + "l" + std::to_string(i) + ": &l" + std::to_string(i) + " [";
+      for (int k = 0; k < 10; ++k) out += (k ? ", *l" : "*l") + std::to_string(i - 1);
+      out += "]\n";
+    }
+    return out;
+  };
+  const fs::path scenario = dir / "scenario.yaml", bench = dir / "bench.yaml", big = dir / "big.yaml";
+  std::ofstream(scenario) << "map: {bounds: {min: [0, 0], max: [100, 100]}}\nplanner:\n  name: bug\n"
+                          << laughs("  ");
+  std::ofstream(bench) << "name: b\nscenarios: ['" << (kSource / "maps/paper.yaml").string()
+                       << "']\nseeds: [1]\nconfigs:\n  - name: a\n    planner:\n      name: bug\n"
+                       << laughs("      ");
+  {
+    std::ofstream out(big);
+    out << "bounds: {min: [0, 0], max: [100, 100]}\n";
+    const std::string comment = "# padding " + std::string(90, '.') + "\n";
+    for (std::size_t written = 0; written <= (std::size_t{17} << 20); written += comment.size())
+      out << comment;
+  }
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"run '" + scenario.string() + "' --out '" + (dir / "o").string() + "'",
+       "more than 2,000,000 YAML nodes"},
+      {"bench '" + bench.string() + "' --out '" + (dir / "b").string() + "'",
+       "more than 2,000,000 YAML nodes"},
+      {"map validate '" + big.string() + "'", "larger than 16 MiB"},
+      {"run '" + big.string() + "' --out '" + (dir / "o").string() + "'", "larger than 16 MiB"}};
+  for (const auto& [args, message] : cases) {
+    const Outcome o = runRbso(args);
+    EXPECT_EQ(o.code, 2) << args;
+    EXPECT_EQ(lineCount(o.err), 1) << o.err;
+    EXPECT_NE(o.err.find(message), std::string::npos) << o.err;
+  }
+}
+
 TEST(CliBadInput, EmptyBinaryMissingAndDirectoryAreRefusedAtLineZero) {
   const fs::path bad = kSource / "tests/data/bad";
   const std::vector<std::pair<std::string, std::string>> cases = {
