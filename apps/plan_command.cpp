@@ -141,7 +141,8 @@ int plan(const PlanArgs& args) {
     std::cout << args.planner << ": " << toString(result.status) << ", length " << result.length << ", "
               << result.path.size() << " waypoints, " << std::setprecision(3) << seconds * 1000.0 << " ms\n";
   }
-  return 0;
+  // As OMPL's demos: a query that is not solved exactly is a failed run (its answer is printed).
+  return result.solved() ? 0 : 1;
 }
 
 int planners(const PlannersArgs& args) {
@@ -186,6 +187,9 @@ void addPlanCommands(CLI::App& app) {
   cmd->add_option("--param", args->params, "planner parameter key=value (repeatable), e.g. --param range=50");
   cmd->add_option("--seed", args->seed, "seed for randomised planners")->capture_default_str();
   cmd->add_flag("--json", args->json, "print {solved, status, length, time_s, path} as JSON");
+  cmd->footer(
+      "Exit: 0 solved exactly; 1 not solved (approximate, trapped, timeout: the answer is still "
+      "printed); 2 bad input; 130 interrupted.");
   cmd->callback([args] { select([args] { return plan(*args); }); });
 
   auto list = std::make_shared<PlannersArgs>();

@@ -94,7 +94,7 @@ TEST(PlanCli, RadiusZeroIsAPointRobot) {
   EXPECT_EQ(rbsoCli("plan --map '" + kMap + "' --start 20,20 --goal 980,980 --radius -1").code, 2);
 }
 
-TEST(PlanCli, EveryPlannerReportsAnEnclosedGoalUnsolvedAndExitsZero) {
+TEST(PlanCli, EveryPlannerReportsAnEnclosedGoalUnsolvedAndExitsOne) {
   // A closed room (walls 10 thick) around the goal.
   const fs::path map = scratch() / "room.yaml";
   std::ofstream(map) << "bounds: {min: [0, 0], max: [400, 400]}\n"
@@ -106,7 +106,7 @@ TEST(PlanCli, EveryPlannerReportsAnEnclosedGoalUnsolvedAndExitsZero) {
   for (const std::string& name : plannerNames()) {
     const Outcome o = rbsoCli("plan --map '" + map.string() + "' --start 50,50 --goal 250,250 --planner " +
                               name + " --time-limit 0.2 --json");
-    ASSERT_EQ(o.code, 0) << name << ": " << o.err;
+    ASSERT_EQ(o.code, 1) << name << ": " << o.err;  // not solved: a failed run, the answer printed
     const json j = json::parse(o.out);
     EXPECT_FALSE(j["solved"].get<bool>()) << name;
     EXPECT_NE(j["status"], "exact_solution") << name;
@@ -131,8 +131,9 @@ TEST(PlanCli, ASingleQueryUsesItsTimeLimitNotTheMissionIterationCap) {
   ASSERT_EQ(full.code, 0) << full.err;
   EXPECT_EQ(json::parse(full.out)["status"], "exact_solution");
   const Outcome capped = rbsoCli(query + "--time-limit 5 --param iterations=50 --json");
-  ASSERT_EQ(capped.code, 0) << capped.err;
+  EXPECT_EQ(capped.code, 1) << capped.err;  // not solved: a failed run, its answer still printed
   EXPECT_NE(json::parse(capped.out)["status"], "exact_solution");
+  EXPECT_FALSE(json::parse(capped.out)["solved"].get<bool>());
 }
 
 // SIGINT during a query stops it at once: exit 130 and one line, not the end of the 600 s limit.
