@@ -150,8 +150,23 @@ BenchRecord recordFromJson(const nlohmann::json& j) {
 
 // Reads DIR/runs.jsonl. Only a last line without its newline can be a run killed while it was
 // written: with `repair` the file is cut back to the last whole line. Any whole line that is not a
-// complete record is damage, reported with its line number; a repeated run keeps its first record.
-std::vector<BenchRecord> readRuns(const fs::path& dir, bool repair) {
+// complete record of the experiment in `manifest` (its scenarios, configs and seeds) is damage,
+// reported with its line number; a repeated run keeps its first record.
+std::vector<BenchRecord> readRuns(const fs::path& dir, bool repair, const nlohmann::json& manifest) {
+  std::set<std::string> scenarios, configs;
+  std::set<std::int64_t> seeds;
+  for (const auto& sc : manifest["scenarios"]) scenarios.insert(sc["label"].get<std::string>());
+  for (const auto& c : manifest["configs"]) configs.insert(c["name"].get<std::string>());
+  if (manifest.contains("seeds") && manifest["seeds"].is_array()) {
+    for (const auto& sd : manifest["seeds"]) {
+      if (sd.is_number_integer()) seeds.insert(sd.get<std::int64_t>());
+    }
+  }
+  auto listed = [](const std::set<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
+  };
   const fs::path file = dir / "runs.jsonl";
   std::vector<BenchRecord> runs;
   if (!fs::exists(file)) return runs;
@@ -178,6 +193,19 @@ std::vector<BenchRecord> readRuns(const fs::path& dir, bool repair) {
       throw ConfigError({file.string(), line}, "runs", "not a complete run record (no " + missing + ")");
     }
     BenchRecord record = recordFromJson(j);
+    if (!scenarios.count(record.scenario)) {
+      throw ConfigError(
+          {file.string(), line}, "runs",
+          "scenario '" + record.scenario + "' is not in the experiment (" + listed(scenarios) + ")");
+    }
+    if (!configs.count(record.config)) {
+      throw ConfigError({file.string(), line}, "runs",
+                        "config '" + record.config + "' is not in the experiment (" + listed(configs) + ")");
+    }
+    if (!seeds.empty() && !seeds.count(record.seed)) {
+      throw ConfigError({file.string(), line}, "runs",
+                        "seed " + std::to_string(record.seed) + " is not among the experiment's seeds");
+    }
     if (seen.insert({record.scenario, record.config, record.seed}).second) runs.push_back(std::move(record));
     pos = end + 1;
   }
@@ -331,7 +359,7 @@ BenchOutcome runExperiment(const Experiment& ex, const BenchOptions& options) {
   }
 
   std::set<Key> finished;
-  for (const BenchRecord& r : readRuns(dir, true)) finished.insert({r.scenario, r.config, r.seed});
+  for (const BenchRecord& r : readRuns(dir, true, manifest)) finished.insert({r.scenario, r.config, r.seed});
 
   BenchOutcome outcome;
   std::vector<PlannedRun> pending;
@@ -412,7 +440,7 @@ BenchOutcome runExperiment(const Experiment& ex, const BenchOptions& options) {
   report.host = hostName();
   report.cpuInfo = cpuInfo();
   report.version = RBSO_VERSION;
-  outcome.summary = experiment::writeReports(dir, readRuns(dir, false), report);
+  outcome.summary = experiment::writeReports(dir, readRuns(dir, false, manifest), report);
   return outcome;
 }
 
@@ -429,7 +457,7 @@ std::size_t mergeBenchFolders(const std::vector<std::string>& folders, const std
       throw ConfigError({(fs::path(folder) / "experiment.json").string(), 0}, "experiment",
                         "holds another experiment than " + folders.front());
     }
-    for (BenchRecord& r : readRuns(folder, false)) {
+    for (BenchRecord& r : readRuns(folder, false, m)) {
       if (seen.insert({r.scenario, r.config, r.seed}).second) runs.push_back(std::move(r));
     }
   }

@@ -113,6 +113,30 @@ TEST(BenchCli, DamagedRecordsAndABusyFolderAreRefused) {
       << damaged.err;
   EXPECT_EQ(lineCount(damaged.err), 1);
 
+  // A complete record of another experiment (unknown config, scenario or seed): located exit 2,
+  // for a resumed run and for merge (it used to be an internal error, exit 1).
+  std::string first = runs.substr(0, runs.find('\n') + 1);
+  using nlohmann::json;
+  const json record = json::parse(first);
+  for (const char* field : {"config", "scenario", "seed"}) {
+    json changed = record;
+    if (std::string(field) == "seed")
+      changed["seed"] = 99;
+    else
+      changed[field] = "nosuch";
+    const std::string to = changed.dump();
+    const std::string line = to + "\n";
+    std::ofstream(out / "runs.jsonl", std::ios::trunc) << line << runs.substr(runs.find('\n') + 1);
+    for (const std::string& command : {"bench '" + kSmall + "' --out '" + out.string() + "'",
+                                       "bench merge '" + out.string() + "' --out '" +
+                                           (out.parent_path() / "bench-damaged-merged").string() + "'"}) {
+      const CliOutcome o = runRbso(command);
+      EXPECT_EQ(o.code, 2) << to << ": " << o.err;
+      EXPECT_EQ(o.err.rfind((out / "runs.jsonl").string() + ":1: runs: ", 0), 0u) << o.err;
+      EXPECT_EQ(lineCount(o.err), 1) << o.err;
+    }
+  }
+
   // Two invocations on one folder: the second is refused while the first holds it.
   const fs::path busy = scratchDir("bench-busy");
   const fs::path pidFile = busy / "pid";
