@@ -45,8 +45,9 @@ struct GenerateArgs {
 struct ConvertArgs {
   std::string in;
   std::string out;
-  std::string to;           // native | movingai | ros | ppm; "" = from the output's extension
-  double resolution = 0.0;  // cell side for rasterising; 0 = the input grid's own (1 for native maps)
+  std::string to;                  // native | movingai | ros | ppm; "" = from the output's extension
+  double resolution = 0.0;         // cell side for rasterising; 0 = the input grid's own (1 for native maps)
+  std::string raster = "overlap";  // which cells an obstacle blocks: overlap | centre
 };
 
 /// A map file, or a scenario file (then its map with its listed targets and robot starts).
@@ -187,7 +188,8 @@ int convert(const ConvertArgs& args) {
   auto grid = [&]() -> GridMap {
     if (sameGrid) return m.grid->grid;
     try {
-      return rasterize(m.world, args.resolution > 0.0 ? args.resolution : 1.0);
+      return rasterize(m.world, args.resolution > 0.0 ? args.resolution : 1.0,
+                       args.raster == "centre" ? RasterRule::Centre : RasterRule::Overlap);
     } catch (const GeometryError& ex) {
       throw ConfigError(cli, "--resolution", ex.what());
     }
@@ -286,6 +288,12 @@ void addMapCommands(CLI::App& app) {
   convertCmd->add_option(
       "--resolution", conv->resolution,
       "cell side, units, for turning a native map into a grid (default: the input grid's, or 1)");
+  convertCmd
+      ->add_option("--raster", conv->raster,
+                   "cells an obstacle blocks in a grid: overlap (every cell it overlaps, nothing is lost) or "
+                   "centre (cells whose centre it contains: thin walls may vanish)")
+      ->check(CLI::IsMember({"overlap", "centre"}))
+      ->capture_default_str();
   convertCmd->callback([conv] { select([conv] { return convert(*conv); }); });
 
   CLI::App* renderCmd = map->add_subcommand("render", "Draw a map as SVG (y up)");

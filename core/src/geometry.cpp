@@ -73,6 +73,16 @@ std::optional<double> rayRing(const std::vector<Vec2>& ring, const Vec2& origin,
 
 }  // namespace
 
+namespace {
+
+bool representable(const Vec2& p) {
+  return std::abs(p.x()) <= kMaxCoordinate && std::abs(p.y()) <= kMaxCoordinate;
+}
+
+const char* const kTooLarge = "coordinates beyond +-1e9 units are not supported";
+
+}  // namespace
+
 Polygon::Polygon(std::vector<Vec2> vertices) : vertices_(std::move(vertices)) {
   if (vertices_.size() >= 2 && vertices_.front() == vertices_.back()) vertices_.pop_back();
   if (vertices_.size() < 3) {
@@ -81,6 +91,7 @@ Polygon::Polygon(std::vector<Vec2> vertices) : vertices_(std::move(vertices)) {
   }
   for (const Vec2& v : vertices_) {
     if (!finite(v)) throw GeometryError("polygon vertex is not a finite number");
+    if (!representable(v)) throw GeometryError(std::string("polygon: ") + kTooLarge);
   }
   const double a = signedArea(vertices_);
   if (!(std::abs(a) > 0.0)) throw GeometryError("polygon is degenerate (zero area)");
@@ -92,6 +103,7 @@ Polygon::Polygon(std::vector<Vec2> vertices) : vertices_(std::move(vertices)) {
 
 void validate(const Rect& r) {
   if (!finite(r.min) || !finite(r.max)) throw GeometryError("box corner is not a finite number");
+  if (!representable(r.min) || !representable(r.max)) throw GeometryError(std::string("box: ") + kTooLarge);
   if (!(r.min.x() < r.max.x()) || !(r.min.y() < r.max.y())) {
     throw GeometryError("box is empty or inverted (need min < max on both axes)");
   }
@@ -99,6 +111,9 @@ void validate(const Rect& r) {
 
 void validate(const Circle& c) {
   if (!finite(c.center)) throw GeometryError("circle centre is not a finite number");
+  if (!representable(c.center) || !(c.radius <= kMaxCoordinate)) {
+    throw GeometryError(std::string("circle: ") + kTooLarge);
+  }
   if (!std::isfinite(c.radius) || !(c.radius > 0.0)) {
     throw GeometryError("circle radius must be a finite number > 0");
   }

@@ -83,6 +83,11 @@ GridMap::GridMap(int width, int height, std::vector<CellState> cells, double res
   if (!std::isfinite(origin.x()) || !std::isfinite(origin.y())) {
     throw GeometryError("grid: origin must be finite");
   }
+  try {
+    validate(bounds());  // origin + cells x resolution within rbso's coordinate range
+  } catch (const GeometryError& ex) {
+    throw GeometryError(std::string("grid: its extent (origin + cells x resolution): ") + ex.what());
+  }
   // Every cell must have a positive extent with its centre strictly inside, in double arithmetic
   // (a tiny resolution next to a huge origin would collapse cells).
   auto check = [&](int n, double o) {
@@ -164,7 +169,55 @@ World GridMap::toWorld(const std::string& name) const {
   return w;
 }
 
-GridMap rasterize(const World& world, double resolution) {
+namespace {
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// True when segments [p, q] and [a, b] cross at a point interior to both (not touching).
+bool properlyCross(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b) {
+  const double d1 = cross(q - p, a - p), d2 = cross(q - p, b - p);
+  const double d3 = cross(b - a, p - a), d4 = cross(b - a, q - a);
+  return ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) &&
+         ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0));
+}
+
+// True when the shape and the cell (an axis-aligned square) overlap with positive area.
+bool overlapsCell(const Shape& shape, const Rect& cell, const Vec2& centre) {
+  return std::visit(
+      [&](const auto& s) {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, Rect>) {
+          return s.min.x() < cell.max.x() && cell.min.x() < s.max.x() && s.min.y() < cell.max.y() &&
+                 cell.min.y() < s.max.y();
+        } else if constexpr (std::is_same_v<T, Circle>) {
+          return distance(Shape{cell}, s.center) < s.radius;
+        } else {
+          // The boundary enters the open cell (a vertex inside it, or an edge crossing one of the
+          // cell's edges), or the cell's centre lies in the polygon.
+          const std::vector<Vec2>& v = s.vertices();
+          for (const Vec2& p : v) {
+            if (p.x() > cell.min.x() && p.x() < cell.max.x() && p.y() > cell.min.y() && p.y() < cell.max.y())
+              return true;
+          }
+          if (contains(shape, centre)) return true;
+          const Vec2 corners[4] = {
+              cell.min, {cell.max.x(), cell.min.y()}, cell.max, {cell.min.x(), cell.max.y()}};
+          for (std::size_t i = 0; i < v.size(); ++i) {
+            const Vec2& a = v[i];
+            const Vec2& b = v[(i + 1) % v.size()];
+            for (int k = 0; k < 4; ++k) {
+              if (properlyCross(a, b, corners[k], corners[(k + 1) % 4])) return true;
+            }
+          }
+          return false;
+        }
+      },
+      shape);
+}
+
+}  // namespace
+
+GridMap rasterize(const World& world, double resolution, RasterRule rule) {
   if (!std::isfinite(resolution) || !(resolution > 0.0)) {
     throw GeometryError("rasterize: resolution must be a finite number > 0");
   }
@@ -185,8 +238,8 @@ GridMap rasterize(const World& world, double resolution) {
     throw GeometryError("rasterize: " + std::to_string(w) + " x " + std::to_string(h) +
                         " cells exceed the limit of " + std::to_string(GridMap::kMaxCells));
   }
-  // A free grid first, to use its exact cell geometry; then each obstacle marks the cells whose
-  // centres it contains, looking only at the cells under its bounding box (one cell of margin).
+  // A free grid first, to use its exact cell geometry; then each obstacle marks its cells (by
+  // `rule`), looking only at the cells under its bounding box (one cell of margin).
   const GridMap frame(w, h, std::vector<CellState>(static_cast<std::size_t>(w) * h, CellState::Free),
                       resolution, world.bounds.min);
   std::vector<CellState> cells = frame.cells();
@@ -207,8 +260,15 @@ GridMap rasterize(const World& world, double resolution) {
       const int row = h - 1 - j;
       for (int c = c0; c <= c1; ++c) {
         const std::size_t i = static_cast<std::size_t>(row) * w + c;
-        if (cells[i] == CellState::Free && contains(s, frame.cellCentre(c, row)))
-          cells[i] = CellState::Occupied;
+        if (cells[i] != CellState::Free) continue;
+        const Vec2 centre = frame.cellCentre(c, row);
+        // The cell, shrunk by 1e-9 of a cell: an obstacle that only touches it (a cell-aligned
+        // rectangle next door, up to rounding of the cell's edges) does not block it.
+        const Vec2 half(0.5 * resolution * (1.0 - 2e-9), 0.5 * resolution * (1.0 - 2e-9));
+        const bool blocked = rule == RasterRule::Centre
+                                 ? contains(s, centre)
+                                 : overlapsCell(s, Rect{centre - half, centre + half}, centre);
+        if (blocked) cells[i] = CellState::Occupied;
       }
     }
   }

@@ -112,11 +112,21 @@ World parseMapNode(const YAML::Node& root, const std::string& file, const std::s
     if (!n.IsScalar()) raise<E>(file, n, key("name"), "expected a string");
     world.name = n.Scalar();
   }
-  if (const YAML::Node n = root["bounds"]) world.bounds = parseBox(n, file, key("bounds"));
+  // No default: a map without bounds used to become [0, 0]-[1000, 1000] without a word.
+  if (!root["bounds"])
+    raise<E>(file, root, key("bounds"), "missing (e.g. bounds: {min: [0, 0], max: [1000, 1000]})");
+  world.bounds = parseBox(root["bounds"], file, key("bounds"));
   if (const YAML::Node n = root["obstacles"]) {
     if (!n.IsSequence()) raise<E>(file, n, key("obstacles"), "expected a list of obstacles");
     for (std::size_t i = 0; i < n.size(); ++i) {
-      world.obstacles.push_back(parseObstacle(n[i], file, key("obstacles") + "[" + std::to_string(i) + "]"));
+      const std::string k = key("obstacles") + "[" + std::to_string(i) + "]";
+      world.obstacles.push_back(parseObstacle(n[i], file, k));
+      const Rect box = boundingBox(world.obstacles.back());
+      const Rect& b = world.bounds;
+      if (box.max.x() < b.min.x() || box.min.x() > b.max.x() || box.max.y() < b.min.y() ||
+          box.min.y() > b.max.y()) {
+        raise<E>(file, n[i], k, "lies wholly outside the map bounds");
+      }
     }
   }
   if (const YAML::Node n = root["targets"]) {

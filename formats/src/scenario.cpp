@@ -21,8 +21,8 @@ const std::vector<std::string> kTopKeys = {"name",   "map",     "seed",     "swa
 ParamSet swarmParams(SwarmConfig& s) {
   ParamSet p("swarm");
   p.add("robots", s.robots, Interval::closed(1, 100000), "number of robots N")
-      .add("radius", s.radius, Interval::positive(), "robot disc radius, units")
-      .add("speed", s.speed, Interval::positive(), "maximum speed, units/s")
+      .add("radius", s.radius, Interval{0.0, kMaxCoordinate, true, false}, "robot disc radius, units")
+      .add("speed", s.speed, Interval{0.0, kMaxCoordinate, true, false}, "maximum speed, units/s")
       .add("start.random", s.start.random, "start uniformly in free space")
       .add("start.around", s.start.around, "deployment point [x, y] the robots start around")
       .add("start.spread", s.start.spread, Interval::positive(), "radius around the deployment point, units")

@@ -137,17 +137,63 @@ TEST(GridMap, RasterizeGivesBackEveryCellOfAConvertedGrid) {
   }
 }
 
-TEST(GridMap, RasterizeMarksCellsWhoseCentreIsInAnObstacle) {
+TEST(GridMap, RasterizeCentreMarksCellsWhoseCentreIsInAnObstacle) {
   World w;
   w.bounds = {{0, 0}, {10, 10}};
   w.obstacles = {Circle{{5, 5}, 1.0}, Rect{{0, 0}, {2, 1}}};
-  const GridMap g = rasterize(w, 1.0);
+  const GridMap g = rasterize(w, 1.0, RasterRule::Centre);
   for (int row = 0; row < 10; ++row) {
     for (int col = 0; col < 10; ++col) EXPECT_EQ(g.blocked(col, row), !w.pointFree(g.cellCentre(col, row)));
   }
   EXPECT_EQ(g.width() * g.height() - g.freeCells(), 2 + 4);  // 2 under the rectangle, 4 round (5, 5)
   EXPECT_THROW(rasterize(w, 3.0), GeometryError);            // 10 is not a whole number of cells of 3
   EXPECT_THROW(rasterize(w, 0.0), GeometryError);
+}
+
+// The default rule is conservative: a wall thinner than a cell, between cell centres, still blocks
+// every cell it overlaps (the centre rule drops it, and geodesic then crossed it); an obstacle
+// that only touches a cell does not block it.
+TEST(GridMap, RasterizeOverlapKeepsObstaclesThinnerThanACell) {
+  World w;
+  w.bounds = {{0, 0}, {10, 10}};
+  w.obstacles = {Rect{{4.1, 0.0}, {4.4, 10.0}},                              // 0.3 wide, no centre inside
+                 Polygon({{1.0, 1.0}, {1.2, 1.0}, {9.0, 8.8}, {8.8, 8.8}}),  // thin diagonal
+                 Circle{{7.5, 2.0}, 0.2},                                    // inside one cell, off centre
+                 Rect{{2.0, 9.0}, {3.0, 10.0}}};                             // exactly one cell
+  const GridMap centre = rasterize(w, 1.0, RasterRule::Centre);
+  const GridMap overlap = rasterize(w, 1.0);
+  World wallOnly = w;
+  wallOnly.obstacles.resize(1);
+  const GridMap centreWall = rasterize(wallOnly, 1.0, RasterRule::Centre);
+  EXPECT_EQ(centreWall.freeCells(), 100);  // the centre rule loses the wall
+  for (int row = 0; row < 10; ++row) {
+    for (int col = 0; col < 10; ++col) {
+      const Vec2 c = overlap.cellCentre(col, row);
+      // Independent check: points strictly inside the cell (a 40 x 40 lattice) that an obstacle holds.
+      bool sampled = false;
+      for (int a = 1; a < 40 && !sampled; ++a) {
+        for (int b = 1; b < 40 && !sampled; ++b) {
+          const Vec2 p = c + Vec2(a / 40.0 - 0.5, b / 40.0 - 0.5);
+          for (const Shape& s : w.obstacles) sampled = sampled || contains(s, p);
+        }
+      }
+      if (sampled) {
+        EXPECT_TRUE(overlap.blocked(col, row)) << col << "," << row;
+      }
+      if (overlap.blocked(col, row)) {
+        double nearest = 1e9;
+        for (const Shape& s : w.obstacles) nearest = std::min(nearest, distance(s, c));
+        EXPECT_LT(nearest, std::sqrt(0.5)) << col << "," << row;  // the obstacle reaches the cell
+      }
+      if (centre.blocked(col, row)) {
+        EXPECT_TRUE(overlap.blocked(col, row));  // the overlap rule contains the centre rule
+      }
+    }
+  }
+  for (int row = 0; row < 10; ++row) EXPECT_TRUE(overlap.blocked(4, row)) << row;
+  EXPECT_FALSE(overlap.blocked(1, 0));  // (1..2, 9..10) is the one cell of the last rectangle ...
+  EXPECT_TRUE(overlap.blocked(2, 0));
+  EXPECT_FALSE(overlap.blocked(3, 0));  // ... its neighbours only touch it
 }
 
 }  // namespace

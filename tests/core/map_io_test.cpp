@@ -31,11 +31,13 @@ TEST(MapIo, ParsesEveryShapeKind) {
   EXPECT_EQ(w.robotStarts.size(), 2u);
 }
 
-TEST(MapIo, DefaultsApplyToMissingKeys) {
-  const World w = parseMap("obstacles: []\n", "dir/plain.yaml");
+TEST(MapIo, DefaultsApplyToMissingKeysButBoundsAreRequired) {
+  const World w = parseMap("bounds: {min: [0, 0], max: [10, 20]}\n", "dir/plain.yaml");
   EXPECT_EQ(w.name, "plain");
-  EXPECT_EQ(w.bounds, (Rect{{0, 0}, {1000, 1000}}));
+  EXPECT_EQ(w.bounds, (Rect{{0, 0}, {10, 20}}));
   EXPECT_TRUE(w.obstacles.empty());
+  // Without bounds the map used to become [0, 0]-[1000, 1000] silently.
+  EXPECT_THROW(parseMap("obstacles: []\n", "dir/plain.yaml"), MapFormatError);
 }
 
 TEST(MapIo, WriteThenReadRoundTripsExactly) {

@@ -50,9 +50,16 @@ class Polygon {
 /// One obstacle of a map.
 using Shape = std::variant<Rect, Circle, Polygon>;
 
-/// @throws GeometryError unless the rectangle is finite with min < max on both axes.
+/// The largest coordinate magnitude (and circle radius) rbso accepts, units. The geometry's
+/// tolerances are relative to the map's scale and the signal decays as exp(-d^2): far beyond this,
+/// robots stop moving and distances lose their meaning, so larger values are refused where they
+/// enter (maps, generated maps, grid origins and sizes).
+inline constexpr double kMaxCoordinate = 1e9;
+
+/// @throws GeometryError unless the rectangle is finite with min < max on both axes and its
+/// coordinates within +-kMaxCoordinate.
 void validate(const Rect& rect);
-/// @throws GeometryError unless the circle is finite with radius > 0.
+/// @throws GeometryError unless the circle is finite, within +-kMaxCoordinate, with radius > 0.
 void validate(const Circle& circle);
 
 /// True when p lies in the closed shape (boundary included).

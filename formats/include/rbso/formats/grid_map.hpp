@@ -109,14 +109,21 @@ class GridMap {
   bool unknownFree_;
 };
 
-/// The grid of `width` x `height` cells of side `resolution` with its lower-left corner at
-/// world.bounds.min: a cell is Occupied exactly when its centre is not World::pointFree (inside an
-/// obstacle, boundary included). For a world made by GridMap::toWorld with the same resolution this
-/// gives back every cell's blocked state. Cost O(cells + sum over obstacles of the cells under their
-/// bounding boxes).
+/// Which cells an obstacle blocks when a world becomes a grid.
+enum class RasterRule {
+  /// Every cell the obstacle overlaps with positive area (the default): conservative, nothing is
+  /// lost (a 0.3-wide wall still blocks its cells), and a grid made by GridMap::toWorld comes back
+  /// cell for cell.
+  Overlap,
+  /// The cells whose centre lies in the obstacle (boundary included): thinner obstacles may vanish.
+  Centre,
+};
+
+/// The world as a grid of `resolution`-sized cells from the bounds' lower-left corner; a cell is
+/// blocked by `rule`. Cost O(cells + sum over obstacles of the cells under their bounding boxes).
 /// @param resolution side of a cell, units, finite, > 0; the bounds' width and height must be whole
 ///        multiples of it (to 1e-9 relative)
 /// @throws GeometryError when the bounds are not a whole number of cells or the grid is too large.
-GridMap rasterize(const World& world, double resolution);
+GridMap rasterize(const World& world, double resolution, RasterRule rule = RasterRule::Overlap);
 
 }  // namespace rbso
