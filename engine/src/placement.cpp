@@ -104,10 +104,8 @@ Placement placeEntities(const Scenario& s) {
   if (swarm.start.aroundSet) {
     placement.robotStarts = aroundPoint(s.world, swarm, rng);
   } else {
-    try {
-      placement.robotStarts = sampleFreePoints(s.world, swarm.robots, swarm.radius, 2.0 * swarm.radius, rng);
-    } catch (const GeometryError&) {
-    }
+    placement.robotStarts =
+        sampleFreePointsUpTo(s.world, swarm.robots, swarm.radius, 2.0 * swarm.radius, rng);
   }
   if (static_cast<int>(placement.robotStarts.size()) < swarm.robots) {
     if (placement.robotStarts.empty()) requireRoomForOneRobot(s);

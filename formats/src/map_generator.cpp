@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
+#include <unordered_map>
 #include <string>
 
 namespace rbso {
@@ -80,8 +82,8 @@ World generateRectMap(const RectMapSpec& spec, Rng& rng) {
   return world;
 }
 
-std::vector<Vec2> sampleFreePoints(const World& world, int n, double clearance, double separation, Rng& rng,
-                                   const std::vector<Vec2>& avoid) {
+std::vector<Vec2> sampleFreePointsUpTo(const World& world, int n, double clearance, double separation,
+                                       Rng& rng, const std::vector<Vec2>& avoid) {
   if (n < 0) throw GeometryError("free points: count must be >= 0");
   if (!finite(clearance) || clearance < 0.0) {
     throw GeometryError("free points: clearance must be a finite number >= 0");
@@ -105,14 +107,43 @@ std::vector<Vec2> sampleFreePoints(const World& world, int n, double clearance, 
       return std::all_of(others.begin(), others.end(),
                          [&](const Vec2& q) { return (p - q).squaredNorm() >= sep2; });
     };
+    // The placed points in a hash grid of cells just over `separation` wide: a draw is compared
+    // with the points of the 3 x 3 cells around it, which hold all those closer than `separation`
+    // (the same answer as comparing with every point, in O(1) instead of O(n)).
+    const double cell = separation * (1.0 + 1e-9);
+    std::unordered_map<std::uint64_t, std::vector<Vec2>> grid;
+    const auto cellOf = [&](const Vec2& p, int dx, int dy) {
+      const auto ix = static_cast<std::int64_t>(std::floor((p.x() - b.min.x()) / cell)) + dx;
+      const auto iy = static_cast<std::int64_t>(std::floor((p.y() - b.min.y()) / cell)) + dy;
+      return (static_cast<std::uint64_t>(ix) << 32) ^ static_cast<std::uint64_t>(iy & 0xffffffff);
+    };
+    const bool hashed = separation > 0.0;
+    const auto farFromPlaced = [&](const Vec2& p) {
+      if (!hashed) return true;  // no separation: nothing is too close
+      for (int dx = -1; dx <= 1; ++dx) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          const auto it = grid.find(cellOf(p, dx, dy));
+          if (it != grid.end() && !farFrom(p, it->second)) return false;
+        }
+      }
+      return true;
+    };
     for (long long draw = 0; draw < maxDraws && static_cast<int>(points.size()) < n; ++draw) {
       const Vec2 p(rng.uniform(xLo, xHi), rng.uniform(yLo, yHi));
-      if (farFrom(p, points) && farFrom(p, avoid) && world.discFree(p, clearance)) {
+      if (farFromPlaced(p) && farFrom(p, avoid) && world.discFree(p, clearance)) {
         points.push_back(p);
+        if (hashed) grid[cellOf(p, 0, 0)].push_back(p);
       }
     }
   }
+  return points;
+}
+
+std::vector<Vec2> sampleFreePoints(const World& world, int n, double clearance, double separation, Rng& rng,
+                                   const std::vector<Vec2>& avoid) {
+  std::vector<Vec2> points = sampleFreePointsUpTo(world, n, clearance, separation, rng, avoid);
   if (static_cast<int>(points.size()) < n) {
+    const long long maxDraws = 1000LL * n + 10000;
     throw GeometryError("free points: only " + std::to_string(points.size()) + " of " + std::to_string(n) +
                         " points with clearance " + num(clearance) + " and separation " + num(separation) +
                         " fit in " +

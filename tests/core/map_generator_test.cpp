@@ -224,6 +224,47 @@ TEST(SampleFreePoints, PointsAreFreeWithClearanceAndSeparated) {
   }
 }
 
+// The sampler's hash grid must not change a single decision: the same points as comparing every
+// draw with every placed point (the reference below, written out here), crowded maps included,
+// where UpTo returns what fits and sampleFreePoints throws naming that count.
+TEST(SampleFreePoints, HashGridGivesTheBruteForcePoints) {
+  const auto reference = [](const World& w, int n, double clearance, double separation, Rng& rng) {
+    std::vector<Vec2> points;
+    const Rect& b = w.bounds;
+    const long long maxDraws = 1000LL * n + 10000;
+    for (long long draw = 0; draw < maxDraws && static_cast<int>(points.size()) < n; ++draw) {
+      const Vec2 p(rng.uniform(b.min.x() + clearance, b.max.x() - clearance),
+                   rng.uniform(b.min.y() + clearance, b.max.y() - clearance));
+      const bool far = std::all_of(points.begin(), points.end(),
+                                   [&](const Vec2& q) { return (p - q).norm() >= separation; });
+      if (far && w.discFree(p, clearance)) points.push_back(p);
+    }
+    return points;
+  };
+  Rng mapRng(3);
+  const World w = generateRectMap(RectMapSpec{}, mapRng);
+  for (const auto& [n, separation] :
+       std::vector<std::pair<int, double>>{{50, 10.0}, {400, 30.0}, {1500, 25.0}}) {
+    for (std::uint64_t seed : {1u, 2u}) {
+      Rng a(seed), b(seed);
+      const std::vector<Vec2> fast = sampleFreePointsUpTo(w, n, 5.0, separation, a);
+      const std::vector<Vec2> slow = reference(w, n, 5.0, separation, b);
+      EXPECT_EQ(fast, slow) << n << " points, separation " << separation;
+      if (static_cast<int>(fast.size()) < n) {
+        Rng c(seed);
+        try {
+          (void)sampleFreePoints(w, n, 5.0, separation, c);
+          ADD_FAILURE() << "no throw";
+        } catch (const GeometryError& e) {
+          EXPECT_NE(std::string(e.what()).find("only " + std::to_string(fast.size()) + " of "),
+                    std::string::npos)
+              << e.what();
+        }
+      }
+    }
+  }
+}
+
 TEST(SampleFreePoints, DeterministicForSeed) {
   Rng mapRng(3);
   const World w = generateRectMap(RectMapSpec{}, mapRng);

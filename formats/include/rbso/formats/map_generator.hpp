@@ -31,4 +31,9 @@ World generateRectMap(const RectMapSpec& spec, Rng& rng);
 std::vector<Vec2> sampleFreePoints(const World& world, int n, double clearance, double separation, Rng& rng,
                                    const std::vector<Vec2>& avoid = {});
 
+/// As sampleFreePoints, but returns the points that fit (at most `n`) instead of throwing when
+/// fewer fit: the same draws, so the first points equal sampleFreePoints'.
+std::vector<Vec2> sampleFreePointsUpTo(const World& world, int n, double clearance, double separation,
+                                       Rng& rng, const std::vector<Vec2>& avoid = {});
+
 }  // namespace rbso
