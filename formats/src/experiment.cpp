@@ -55,12 +55,17 @@ std::vector<std::int64_t> parseSeeds(const YAML::Node& n, const std::string& fil
     const std::int64_t from = seedValue(n["from"], file, "seeds.from");
     const std::int64_t to = seedValue(n["to"], file, "seeds.to");
     if (to < from) detail::raise<E>(file, n["to"], "seeds.to", "is smaller than seeds.from");
-    if (to - from >= 10'000'000) detail::raise<E>(file, n["to"], "seeds.to", "more than 10,000,000 seeds");
+    if (to - from >= kMaxExperimentRuns) {
+      detail::raise<E>(file, n["to"], "seeds.to", "more than 100,000 seeds (an experiment has at most 100,000 runs)");
+    }
     for (std::int64_t s = from;; ++s) {  // not `s <= to`: ++s would overflow at INT64_MAX
       seeds.push_back(s);
       if (s == to) break;
     }
   } else if (n.IsSequence()) {
+    if (n.size() > static_cast<std::size_t>(kMaxExperimentRuns)) {
+      detail::raise<E>(file, n, "seeds", "more than 100,000 seeds (an experiment has at most 100,000 runs)");
+    }
     std::set<std::int64_t> seen;
     for (std::size_t i = 0; i < n.size(); ++i) {
       const std::string key = "seeds[" + std::to_string(i) + "]";
@@ -144,6 +149,14 @@ Experiment parseExperiment(const std::string& yamlText, const std::string& file)
       detail::flatten<E>(kv.second, file, section, config.overrides);
     }
     ex.configs.push_back(std::move(config));
+  }
+  const double runs = static_cast<double>(ex.scenarios.size()) * static_cast<double>(ex.configs.size()) *
+                      static_cast<double>(ex.seeds.size());
+  if (runs > static_cast<double>(kMaxExperimentRuns)) {
+    detail::raise<E>(file, root["seeds"], "seeds",
+                     std::to_string(ex.scenarios.size()) + " scenarios x " + std::to_string(ex.configs.size()) +
+                         " configs x " + std::to_string(ex.seeds.size()) +
+                         " seeds is more than 100,000 runs, the most an experiment has (split it into several experiments)");
   }
   return ex;
 }

@@ -22,6 +22,10 @@
 
 namespace rbso {
 
+/// The most runs (scenarios x configs x seeds) an experiment may have: its manifest, progress and
+/// runs file stay small, and a typo in a seed range is refused at once.
+inline constexpr std::int64_t kMaxExperimentRuns = 100000;
+
 struct ExperimentScenario {
   std::string label;  ///< the file name without its extension; unique in the experiment
   std::string path;   ///< resolved against the experiment file's folder
