@@ -4,6 +4,7 @@
 #include "bench_report.hpp"
 #include "rbso/core/error.hpp"
 #include "rbso/core/parallel.hpp"
+#include "rbso/engine/placement.hpp"
 #include "rbso/formats/file_io.hpp"
 #include "rbso/reports/run_output.hpp"
 #include "rbso/formats/scenario.hpp"
@@ -327,7 +328,8 @@ BenchOutcome runExperiment(const Experiment& ex, const BenchOptions& options) {
                       "expected 0 <= N <= " + std::to_string(kMaxJobs) + " (0: one per core)");
   }
   registerBuiltins();
-  // Every (scenario, config) is built once before anything runs: bad keys, names and values fail now.
+  // Every (scenario, config) is built and placed once (first seed) before anything runs: bad keys,
+  // names and values, and swarms or targets that do not fit, fail now, not after some runs.
   std::map<std::string, std::string> fingerprints;
   for (const ExperimentScenario& sc : ex.scenarios) {
     std::error_code missing;
@@ -335,6 +337,7 @@ BenchOutcome runExperiment(const Experiment& ex, const BenchOptions& options) {
       throw ConfigError(sc.where, sc.key, "no such file: " + sc.path);
     for (const ExperimentConfig& c : ex.configs) {
       MissionSetup check(loadScenarioOrMap(sc.path, overridesFor(c, ex.seeds.front())));
+      (void)placeEntities(check.scenario());
       std::uint64_t h = fnv1a(scenarioToYaml(check.scenario()));
       for (const auto& [key, value] : check.resolvedConfig()) h = fnv1a(key + "=" + value + "\n", h);
       char hex[17];
