@@ -242,6 +242,7 @@ ParamEntry parseAssignment(const std::string& text, const SourceLocation& where)
     const auto e = s.find_last_not_of(" \t");
     return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
   };
+  if (!isValidUtf8(text)) throw ConfigError(where, "--set", "'" + toValidUtf8(text) + "' is not valid UTF-8");
   return {trim(text.substr(0, eq)), trim(text.substr(eq + 1)), where};
 }
 

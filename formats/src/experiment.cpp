@@ -56,7 +56,8 @@ std::vector<std::int64_t> parseSeeds(const YAML::Node& n, const std::string& fil
     const std::int64_t to = seedValue(n["to"], file, "seeds.to");
     if (to < from) detail::raise<E>(file, n["to"], "seeds.to", "is smaller than seeds.from");
     if (to - from >= kMaxExperimentRuns) {
-      detail::raise<E>(file, n["to"], "seeds.to", "more than 100,000 seeds (an experiment has at most 100,000 runs)");
+      detail::raise<E>(file, n["to"], "seeds.to",
+                       "more than 100,000 seeds (an experiment has at most 100,000 runs)");
     }
     for (std::int64_t s = from;; ++s) {  // not `s <= to`: ++s would overflow at INT64_MAX
       seeds.push_back(s);
@@ -108,7 +109,8 @@ Experiment parseExperiment(const std::string& yamlText, const std::string& file)
     if (!s.IsScalar() || s.Scalar().empty()) detail::raise<E>(file, s, key, "expected a file name");
     std::filesystem::path p(s.Scalar());
     if (p.is_relative()) p = folder / p;
-    ExperimentScenario sc{p.stem().string(), p.lexically_normal().string(), key, {file, detail::lineOf(s)}};
+    ExperimentScenario sc{
+        toValidUtf8(p.stem().string()), p.lexically_normal().string(), key, {file, detail::lineOf(s)}};
     if (!plainName(sc.label))
       detail::raise<E>(file, s, key, "the file name '" + sc.label + "' is not a plain name");
     if (!labels.insert(sc.label).second) {
@@ -154,9 +156,10 @@ Experiment parseExperiment(const std::string& yamlText, const std::string& file)
                       static_cast<double>(ex.seeds.size());
   if (runs > static_cast<double>(kMaxExperimentRuns)) {
     detail::raise<E>(file, root["seeds"], "seeds",
-                     std::to_string(ex.scenarios.size()) + " scenarios x " + std::to_string(ex.configs.size()) +
-                         " configs x " + std::to_string(ex.seeds.size()) +
-                         " seeds is more than 100,000 runs, the most an experiment has (split it into several experiments)");
+                     std::to_string(ex.scenarios.size()) + " scenarios x " +
+                         std::to_string(ex.configs.size()) + " configs x " + std::to_string(ex.seeds.size()) +
+                         " seeds is more than 100,000 runs, the most an experiment has (split it into "
+                         "several experiments)");
   }
   return ex;
 }

@@ -4,6 +4,7 @@
 
 #include "pnm_image.hpp"
 #include "rbso/core/error.hpp"
+#include "rbso/core/format.hpp"
 #include "rbso/formats/file_io.hpp"
 #include "yaml_util.hpp"
 
@@ -72,7 +73,7 @@ GridFile loadGridFile(const std::string& path) {
   if (!format)
     throw MapFormatError({path, 0}, "format",
                          "not a grid map (.map, .ppm, or a ROS .yaml with an image key)");
-  const std::string stem = fs::path(path).stem().string();
+  const std::string stem = toValidUtf8(fs::path(path).stem().string());
   switch (*format) {
     case GridFormat::RosMapServer:
       return loadRosMap(path);

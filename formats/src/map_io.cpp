@@ -2,6 +2,7 @@
 
 #include "map_io_detail.hpp"
 #include "rbso/core/error.hpp"
+#include "rbso/core/format.hpp"
 #include "rbso/formats/file_io.hpp"
 #include "rbso/formats/grid_formats.hpp"
 #include "yaml_util.hpp"
@@ -144,7 +145,7 @@ World parseMapNode(const YAML::Node& root, const std::string& file, const std::s
 
 World parseMap(const std::string& yamlText, const std::string& file) {
   const YAML::Node root = detail::parseDocument<E>(yamlText, file);
-  return detail::parseMapNode(root, file, "", std::filesystem::path(file).stem().string());
+  return detail::parseMapNode(root, file, "", toValidUtf8(std::filesystem::path(file).stem().string()));
 }
 
 World loadMap(const std::string& path) {

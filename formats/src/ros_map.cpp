@@ -3,6 +3,7 @@
 
 #include "pnm_image.hpp"
 #include "rbso/core/error.hpp"
+#include "rbso/core/format.hpp"
 #include "rbso/formats/file_io.hpp"
 #include "rbso/formats/grid_formats.hpp"
 #include "yaml_util.hpp"
@@ -158,8 +159,8 @@ GridFile loadRosMap(const std::string& yamlPath) {
   } catch (const MapFormatError& ex) {
     throw E({yamlPath, meta.imageLine}, "image", meta.image + ": " + ex.what_only());
   }
-  return GridFile{GridFormat::RosMapServer, std::filesystem::path(yamlPath).stem().string(), meta.image,
-                  parseRosMapImage(meta, bytes, meta.image)};
+  return GridFile{GridFormat::RosMapServer, toValidUtf8(std::filesystem::path(yamlPath).stem().string()),
+                  meta.image, parseRosMapImage(meta, bytes, meta.image)};
 }
 
 }  // namespace rbso

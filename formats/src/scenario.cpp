@@ -113,7 +113,7 @@ Scenario parseScenarioNode(const YAML::Node& root, const std::string& file,
         throw ConfigError({file, detail::lineOf(m)}, "map", mapPath.string() + ": " + ex.what_only());
       }
     } else if (m.IsMap()) {
-      sc.world = detail::parseMapNode(m, file, "map", fs::path(file).stem().string());
+      sc.world = detail::parseMapNode(m, file, "map", toValidUtf8(fs::path(file).stem().string()));
     } else {
       detail::raise<E>(file, m, "map", "expected a map file name or an embedded map");
     }

@@ -3,6 +3,7 @@
 // so that every message has the same "<file>:<line>: <key>: <what>" shape.
 
 #include "rbso/core/error.hpp"
+#include "rbso/core/format.hpp"
 #include "rbso/core/geometry.hpp"
 #include "rbso/core/params.hpp"
 
@@ -54,6 +55,8 @@ void checkExpansion(const YAML::Node& root, const std::string& file) {
               "the document expands to more than 2,000,000 YAML nodes (aliases?); rbso reads at most that");
     }
     if (depth > kMaxYamlDepth) raise<E>(file, node, "yaml", "nested deeper than 64 levels");
+    if (node.IsScalar() && !isValidUtf8(node.Scalar()))
+      raise<E>(file, node, "yaml", "text is not valid UTF-8");
     if (node.IsSequence()) {
       for (const YAML::Node& child : node) stack.emplace_back(child, depth + 1);
     } else if (node.IsMap()) {

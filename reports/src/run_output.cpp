@@ -40,7 +40,7 @@ json valueJson(const std::string& text) {
     json parsed = json::parse(text, nullptr, /*allow_exceptions=*/false);
     if (!parsed.is_discarded()) return parsed;
   }
-  return text;
+  return toValidUtf8(text);  // a file path from the command line need not be UTF-8
 }
 
 json nested(const Settings& settings) {

@@ -45,7 +45,8 @@ void addStyle(SvgWriter::Attributes& a, const std::string& style) {
 
 }  // namespace
 
-std::string xmlEscape(const std::string& text) {
+std::string xmlEscape(const std::string& raw) {
+  const std::string text = toValidUtf8(raw);  // an ill-formed name must not make ill-formed XML
   std::string out;
   out.reserve(text.size());
   for (char c : text) {

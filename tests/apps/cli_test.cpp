@@ -177,6 +177,37 @@ TEST(CliBadInput, YamlBombsAndOversizedDocumentsAreRefused) {
   }
 }
 
+// Text is checked as UTF-8 where it is read: a YAML string or a --set value that is not is a
+// located exit 2; a name taken from a file name (which need not be UTF-8) has U+FFFD for the bad
+// bytes, so results.json and pictures stay well-formed (they used to fail late, or be ill-formed).
+TEST(CliBadInput, TextThatIsNotUtf8IsRefusedOrRepairedWhereItIsRead) {
+  const fs::path dir = rbso::test::scratchDir("utf8");
+  const fs::path badName = dir / "bad-name.yaml";
+  std::ofstream(badName) << "name: \"bad\xff name\"\nbounds: {min: [0, 0], max: [100, 100]}\n";
+  const Outcome yaml = runRbso("map validate '" + badName.string() + "'");
+  EXPECT_EQ(yaml.code, 2);
+  EXPECT_NE(yaml.err.find("bad-name.yaml:1: yaml: text is not valid UTF-8"), std::string::npos) << yaml.err;
+  const Outcome set = runRbso("run '" + (kSource / "maps/paper.yaml").string() +
+                              "' --set 'strategy.name=\xff' --out '" + (dir / "o").string() + "'");
+  EXPECT_EQ(set.code, 2);
+  EXPECT_EQ(lineCount(set.err), 1) << set.err;
+
+  const fs::path oddFile = dir / "ro\xffom.map";  // a MovingAI map: its name is its file's stem
+  fs::copy_file(kSource / "maps/real/movingai/room-64-64-8.map", oddFile);
+  const fs::path out = dir / "run";
+  const Outcome run = runRbso("run '" + oddFile.string() +
+                              "' --set swarm.radius=0.3 --set swarm.speed=1 "
+                              "--set signal.capture_distance=1 --set targets.random=3 --set "
+                              "mission.max_steps=20 --render --render-steps 1 --out '" +
+                              out.string() + "'");
+  ASSERT_EQ(run.code, 0) << run.err;
+  const nlohmann::json results = nlohmann::json::parse(slurp(out / "results.json"));
+  EXPECT_EQ(results["world"]["name"].get<std::string>(), "ro\xEF\xBF\xBDom");
+  const std::string svg = slurp(out / "snapshot-1.svg");
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_EQ(svg.find('\xff'), std::string::npos);
+}
+
 TEST(CliBadInput, EmptyBinaryMissingAndDirectoryAreRefusedAtLineZero) {
   const fs::path bad = kSource / "tests/data/bad";
   const std::vector<std::pair<std::string, std::string>> cases = {

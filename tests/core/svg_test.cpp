@@ -1,6 +1,7 @@
 #include "rbso/reports/svg.hpp"
 
 #include "rbso/core/error.hpp"
+#include "rbso/core/format.hpp"
 
 #include <gtest/gtest.h>
 
@@ -176,6 +177,29 @@ TEST(RenderWorldSvg, HigherTargetIsHigherOnThePage) {
   const std::size_t second = svg.find("<circle", first + 1);
   ASSERT_NE(second, std::string::npos);
   EXPECT_LT(attribute(svg.substr(first), "<circle", "cy"), attribute(svg.substr(second), "<circle", "cy"));
+}
+
+}  // namespace
+}  // namespace rbso
+
+namespace rbso {
+namespace {
+
+// RFC 3629: overlong forms, surrogates, code points past U+10FFFF and cut sequences are not UTF-8.
+TEST(Utf8, WellFormedOnlyAndRepairByteByByte) {
+  EXPECT_TRUE(isValidUtf8(""));
+  EXPECT_TRUE(isValidUtf8("plain ascii"));
+  EXPECT_TRUE(
+      isValidUtf8("\xC3\xA9t\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80 \xF4\x8F\xBF\xBF"));  // é € 😀 U+10FFFF
+  for (const char* bad : {"\xff", "\xC0\xAF", "\xE0\x80\xAF", "\xED\xA0\x80", "\xF4\x90\x80\x80", "\xC3",
+                          "\xE2\x82", "a\x80", "\xF8\x88\x80\x80\x80"}) {
+    EXPECT_FALSE(isValidUtf8(bad)) << bad;
+    EXPECT_TRUE(isValidUtf8(toValidUtf8(bad)));
+  }
+  EXPECT_EQ(toValidUtf8("a\xffz"), "a\xEF\xBF\xBDz");
+  EXPECT_EQ(toValidUtf8("\xC3\xA9"), "\xC3\xA9");
+  EXPECT_EQ(toValidUtf8("\xE2\x82"), "\xEF\xBF\xBD\xEF\xBF\xBD");  // each stray byte replaced
+  EXPECT_EQ(xmlEscape("a\xff<"), "a\xEF\xBF\xBD&lt;");
 }
 
 }  // namespace
