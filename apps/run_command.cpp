@@ -51,14 +51,14 @@ int run(const RunArgs& args) {
   MissionSetup setup(std::move(scenario));
   const Scenario& sc = setup.scenario();
 
-  std::error_code ec;
-  std::filesystem::create_directories(args.out, ec);
-  if (ec) throw ConfigError({args.out, 0}, "--out", "cannot create the output folder: " + ec.message());
+  // Locked for this run; every file is staged and published together at the end, results.json
+  // last (see RunFolder): a failed or killed run leaves the folder's previous run as it was.
+  RunFolder folder(args.out);
 
   MissionOptions options;
   options.recordTrajectory = !args.noTrajectory || args.render;
   std::unique_ptr<std::ofstream> trace;
-  const std::string tracePath = (std::filesystem::path(args.out) / "iterations.jsonl").string();
+  const std::string tracePath = folder.stagePath("iterations.jsonl");
   std::vector<IterationRecord> toDraw;  // iterations to render (with --render --trace)
   if (args.trace) {
     trace = std::make_unique<std::ofstream>(tracePath, std::ios::trunc);
@@ -77,7 +77,7 @@ int run(const RunArgs& args) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
 
   RunInfo info{RBSO_VERSION, wall, setup.resolvedConfig()};
-  writeRunFiles(args.out, sc, record, info, !args.noTrajectory);
+  writeRunFiles(folder.staging(), sc, record, info, !args.noTrajectory);
   std::vector<std::string> written{"results.json"};
   if (!args.noTrajectory && !record.trajectory.empty()) written.push_back("trajectory.csv");
   if (args.trace) written.push_back("iterations.jsonl");
@@ -87,7 +87,7 @@ int run(const RunArgs& args) {
     for (int s : steps) {
       if (s > record.steps) continue;
       const std::string name = "snapshot-" + std::to_string(s) + ".svg";
-      writeFileAtomically((std::filesystem::path(args.out) / name).string(),
+      writeFileAtomically(folder.stagePath(name),
                           renderSnapshotSvg(sc.world, record, sc.swarm.robots, s, sc.swarm.radius));
       written.push_back(name);
     }
@@ -95,15 +95,17 @@ int run(const RunArgs& args) {
       std::vector<bool> found(record.targets.size(), false);
       for (const CaptureEvent& c : record.captures) found[c.target] = found[c.target] || c.step < it.step;
       const std::string name = "iteration-" + std::to_string(it.iteration) + ".svg";
-      writeFileAtomically((std::filesystem::path(args.out) / name).string(),
+      writeFileAtomically(folder.stagePath(name),
                           renderIterationSvg(sc.world, it, record.targets, found, sc.swarm.radius));
       written.push_back(name);
     }
     writeFileAtomically(
-        (std::filesystem::path(args.out) / "progress.svg").string(),
+        folder.stagePath("progress.svg"),
         renderProgressSvg(record, sc.mission.dt, sc.world.name + ", seed " + std::to_string(sc.seed)));
     written.push_back("progress.svg");
   }
+  if (trace) trace->close();
+  folder.publish();
 
   // The one-screen summary.
   const int total = static_cast<int>(record.targets.size());

@@ -261,24 +261,6 @@ class RunsAppender {
 
 // An exclusive lock on DIR/.lock for the invocation's lifetime: two rbso bench processes writing one
 // folder would run every run twice.
-class FolderLock {
- public:
-  explicit FolderLock(const fs::path& dir) {
-    const std::string path = (dir / ".lock").string();
-    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw Error("cannot open " + path + ": " + std::strerror(errno));
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      ::close(fd_);
-      throw ConfigError({dir.string(), 0}, "--out", "another rbso bench is writing to this folder");
-    }
-  }
-  ~FolderLock() { ::close(fd_); }  // closing releases the lock
-  FolderLock(const FolderLock&) = delete;
-  FolderLock& operator=(const FolderLock&) = delete;
-
- private:
-  int fd_ = -1;
-};
 
 ParamEntries overridesFor(const ExperimentConfig& config, std::int64_t seed) {
   ParamEntries entries = config.overrides;
@@ -350,7 +332,7 @@ BenchOutcome runExperiment(const Experiment& ex, const BenchOptions& options) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw ConfigError({options.outDir, 0}, "--out", "cannot create the output folder: " + ec.message());
-  const FolderLock lock(dir);
+  const FolderLock lock(dir.string(), "--out");
   const nlohmann::json manifest = manifestOf(ex, options.shardIndex, options.shardCount, fingerprints);
   if (fs::exists(dir / "experiment.json")) {
     if (identity(readManifest(dir), true) != identity(manifest, true)) {
@@ -469,7 +451,7 @@ std::size_t mergeBenchFolders(const std::vector<std::string>& folders, const std
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw ConfigError({outDir, 0}, "--out", "cannot create the output folder: " + ec.message());
-  const FolderLock lock(dir);
+  const FolderLock lock(dir.string(), "--out");
   std::string lines;
   for (const BenchRecord& r : runs) {
     nlohmann::json j{

@@ -2,13 +2,16 @@
 
 #include "rbso/core/error.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 namespace rbso {
@@ -104,6 +107,95 @@ void syncDirectory(const std::string& dir) {
   if (fd < 0) return;  // best effort: the data itself is already on disk
   ::fsync(fd);
   ::close(fd);
+}
+
+FolderLock::FolderLock(const std::string& dir, const std::string& key) {
+  const std::string path = (std::filesystem::path(dir) / ".lock").string();
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw Error("cannot open " + path + ": " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    throw ConfigError({dir, 0}, key, "another rbso process is writing to this folder");
+  }
+}
+
+FolderLock::~FolderLock() { ::close(fd_); }  // closing releases the lock
+
+namespace {
+
+std::string createdFolder(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw ConfigError({dir, 0}, "--out", "cannot create the output folder: " + ec.message());
+  return dir;
+}
+
+bool hasPrefix(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+
+bool hasSuffix(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+RunFolder::RunFolder(const std::string& dir) : dir_(createdFolder(dir)), lock_(dir_, "--out") {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  // Under the lock, anything staged or half-written belongs to a run that died.
+  for (const fs::directory_entry& e : fs::directory_iterator(dir_, ec)) {
+    const std::string name = e.path().filename().string();
+    if (hasPrefix(name, ".staging.") || (hasPrefix(name, ".") && name.find(".tmp.") != std::string::npos)) {
+      std::error_code ignored;
+      fs::remove_all(e.path(), ignored);
+    }
+  }
+  staging_ = (fs::path(dir_) / (".staging." + std::to_string(::getpid()))).string();
+  fs::create_directories(staging_, ec);
+  if (ec) throw ConfigError({dir_, 0}, "--out", "cannot create a staging folder: " + ec.message());
+}
+
+RunFolder::~RunFolder() {
+  if (published_) return;
+  std::error_code ignored;
+  std::filesystem::remove_all(staging_, ignored);
+}
+
+std::string RunFolder::stagePath(const std::string& name) const {
+  return (std::filesystem::path(staging_) / name).string();
+}
+
+bool RunFolder::isRunFile(const std::string& name) {
+  return name == "results.json" || name == "trajectory.csv" || name == "iterations.jsonl" ||
+         name == "progress.svg" || (hasPrefix(name, "snapshot-") && hasSuffix(name, ".svg")) ||
+         (hasPrefix(name, "iteration-") && hasSuffix(name, ".svg"));
+}
+
+void RunFolder::publish() {
+  namespace fs = std::filesystem;
+  const fs::path dir(dir_);
+  std::error_code ec;
+  // 1. The earlier run's files, results.json first: from here the folder holds no complete run.
+  fs::remove(dir / "results.json", ec);
+  syncDirectory(dir_);
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (e.is_regular_file() && isRunFile(name)) fs::remove(e.path(), ec);
+  }
+  // 2. The new files, results.json last.
+  std::vector<fs::path> staged;
+  for (const fs::directory_entry& e : fs::directory_iterator(staging_, ec)) staged.push_back(e.path());
+  std::sort(staged.begin(), staged.end(), [](const fs::path& a, const fs::path& b) {
+    const bool ra = a.filename() == "results.json", rb = b.filename() == "results.json";
+    return ra != rb ? rb : a < b;
+  });
+  for (const fs::path& p : staged) {
+    if (std::rename(p.c_str(), (dir / p.filename()).c_str()) != 0) {
+      throw Error(dir_ + ": cannot publish " + p.filename().string() + ": " + std::strerror(errno));
+    }
+  }
+  syncDirectory(dir_);
+  fs::remove(staging_, ec);
+  published_ = true;
 }
 
 }  // namespace rbso

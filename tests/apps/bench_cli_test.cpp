@@ -154,7 +154,7 @@ TEST(BenchCli, DamagedRecordsAndABusyFolderAreRefused) {
   if (pid > 0) ::kill(pid, SIGKILL);
   if (firstStillRunning) {
     EXPECT_EQ(second.code, 2) << second.err;
-    EXPECT_NE(second.err.find("another rbso bench is writing to this folder"), std::string::npos)
+    EXPECT_NE(second.err.find("another rbso process is writing to this folder"), std::string::npos)
         << second.err;
   } else {
     std::cout << "[  SKIPPED ] the first bench finished before the second started: lock not checked\n";

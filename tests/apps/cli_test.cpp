@@ -13,7 +13,10 @@
 #include <sstream>
 #include <string>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <sys/wait.h>
 
 namespace {
@@ -206,6 +209,45 @@ TEST(CliBadInput, TextThatIsNotUtf8IsRefusedOrRepairedWhereItIsRead) {
   const std::string svg = slurp(out / "snapshot-1.svg");
   EXPECT_EQ(svg.rfind("<svg", 0), 0u);
   EXPECT_EQ(svg.find('\xff'), std::string::npos);
+}
+
+// An output folder holds the files of one complete run: a second writer is refused while the
+// first holds the folder, a later run replaces every file of the earlier one (no trajectory.csv of
+// seed 1 beside the results.json of seed 2), and leftovers of killed runs are removed.
+TEST(CliOutputFolder, OneRunAtATimeNothingMixedNoLeftovers) {
+  const std::string paper = (kSource / "maps/paper.yaml").string();
+  const fs::path out = rbso::test::scratchDir("run-folder");
+  const std::string quick = " --set mission.max_steps=300 --out '" + out.string() + "'";
+  ASSERT_EQ(runRbso("run '" + paper + "' --seed 1 --render --render-steps 1" + quick).code, 0);
+  ASSERT_TRUE(fs::exists(out / "trajectory.csv"));
+  ASSERT_TRUE(fs::exists(out / "snapshot-1.svg"));
+  std::ofstream(out / ".trajectory.csv.tmp.12345") << "torn";
+  fs::create_directories(out / ".staging.12345");
+  std::ofstream(out / ".staging.12345" / "results.json") << "{}";
+  std::ofstream(out / "notes.txt") << "the user's own file";
+
+  {  // Another process holds the folder.
+    const int fd = ::open((out / ".lock").c_str(), O_RDWR | O_CREAT, 0644);
+    ASSERT_GE(fd, 0);
+    ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+    const Outcome busy = runRbso("run '" + paper + "' --seed 2" + quick);
+    EXPECT_EQ(busy.code, 2);
+    EXPECT_NE(busy.err.find("another rbso process is writing to this folder"), std::string::npos) << busy.err;
+    ::close(fd);
+  }
+  EXPECT_EQ(nlohmann::json::parse(slurp(out / "results.json"))["seed"], 1);  // untouched
+
+  ASSERT_EQ(runRbso("run '" + paper + "' --seed 2 --no-trajectory" + quick).code, 0);
+  EXPECT_EQ(nlohmann::json::parse(slurp(out / "results.json"))["seed"], 2);
+  EXPECT_FALSE(fs::exists(out / "trajectory.csv"));  // seed 1's, gone with its run
+  EXPECT_FALSE(fs::exists(out / "snapshot-1.svg"));
+  EXPECT_FALSE(fs::exists(out / ".trajectory.csv.tmp.12345"));
+  EXPECT_FALSE(fs::exists(out / ".staging.12345"));
+  EXPECT_TRUE(fs::exists(out / "notes.txt"));  // not a run's file: kept
+  for (const fs::directory_entry& e : fs::directory_iterator(out)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_TRUE(name == "results.json" || name == "notes.txt" || name == ".lock") << name;
+  }
 }
 
 TEST(CliBadInput, EmptyBinaryMissingAndDirectoryAreRefusedAtLineZero) {
