@@ -56,7 +56,23 @@ int run(const RunArgs& args) {
   RunFolder folder(args.out);
 
   MissionOptions options;
-  options.recordTrajectory = !args.noTrajectory || args.render;
+  // The trajectory goes to disk as the mission runs; it is kept in memory only to draw pictures.
+  options.recordTrajectory = args.render;
+  std::unique_ptr<std::ofstream> trajectory;
+  std::string rows;
+  const bool streamTrajectory = !args.noTrajectory && !args.render;
+  if (streamTrajectory) {
+    trajectory = std::make_unique<std::ofstream>(folder.stagePath("trajectory.csv"), std::ios::binary);
+    if (!*trajectory) throw Error(args.out + ": cannot write trajectory.csv");
+    *trajectory << trajectoryCsvHeader();
+    options.onPositions = [&](int step, const std::vector<Vec2>& positions) {
+      appendTrajectoryCsvRows(rows, step, positions);
+      if (rows.size() > (1u << 20)) {
+        *trajectory << rows;
+        rows.clear();
+      }
+    };
+  }
   std::unique_ptr<std::ofstream> trace;
   const std::string tracePath = folder.stagePath("iterations.jsonl");
   std::vector<IterationRecord> toDraw;  // iterations to render (with --render --trace)
@@ -77,9 +93,14 @@ int run(const RunArgs& args) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
 
   RunInfo info{RBSO_VERSION, wall, setup.resolvedConfig()};
-  writeRunFiles(folder.staging(), sc, record, info, !args.noTrajectory);
+  if (trajectory) {
+    *trajectory << rows;
+    trajectory->close();
+    if (!*trajectory) throw Error(args.out + ": cannot write trajectory.csv");
+  }
+  writeRunFiles(folder.staging(), sc, record, info, !args.noTrajectory && !streamTrajectory);
   std::vector<std::string> written{"results.json"};
-  if (!args.noTrajectory && !record.trajectory.empty()) written.push_back("trajectory.csv");
+  if (!args.noTrajectory) written.push_back("trajectory.csv");
   if (args.trace) written.push_back("iterations.jsonl");
   if (args.render) {
     std::vector<int> steps = args.renderSteps;

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Compare the output folders of two `rbso run`s: trajectory.csv (and captures/iterations files
+"""Compare the output folders of two `rbso run`s (hidden files such as .lock aside): trajectory.csv (and captures/iterations files
 when present) byte for byte, results.json with its timing fields removed (every key named time_s
 or ending in _time_s). Exit 0 when they match, 1 with one line per difference otherwise.
 
@@ -21,7 +21,7 @@ def untimed(value):
 def main(a, b):
     a, b = Path(a), Path(b)
     differences = []
-    names = sorted({p.name for p in a.iterdir()} | {p.name for p in b.iterdir()})
+    names = sorted({p.name for p in a.iterdir() if not p.name.startswith(".")} | {p.name for p in b.iterdir() if not p.name.startswith(".")})
     for name in names:
         pa, pb = a / name, b / name
         if not pa.exists() or not pb.exists():

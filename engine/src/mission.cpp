@@ -227,7 +227,15 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
     robot.pbestPos = robot.pos;
     robot.pbest = field.read(robot.pos);
   }
+  int recordedSteps = 0;
+  std::vector<Vec2> positions;
   auto recordPositions = [&] {
+    if (options.onPositions) {
+      positions.clear();
+      for (const Robot& robot : robots) positions.push_back(robot.pos);
+      options.onPositions(recordedSteps, positions);
+    }
+    ++recordedSteps;
     if (!options.recordTrajectory) return;
     for (const Robot& robot : robots) record.trajectory.push_back(robot.pos);
   };

@@ -109,18 +109,30 @@ std::string resultsJson(const Scenario& scenario, const RunRecord& record, const
   return j.dump(2) + "\n";
 }
 
-std::string trajectoryCsv(const RunRecord& record, int robots) {
-  std::string out = "step,robot,x,y\n";
-  out.reserve(record.trajectory.size() * 40 + 16);
-  for (std::size_t k = 0; k < record.trajectory.size(); ++k) {
-    out += std::to_string(k / static_cast<std::size_t>(robots));
+std::string trajectoryCsvHeader() { return "step,robot,x,y\n"; }
+
+void appendTrajectoryCsvRows(std::string& out, int step, const std::vector<Vec2>& positions) {
+  for (std::size_t r = 0; r < positions.size(); ++r) {
+    out += std::to_string(step);
     out += ',';
-    out += std::to_string(k % static_cast<std::size_t>(robots));
+    out += std::to_string(r);
     out += ',';
-    appendNumber(out, record.trajectory[k].x());
+    appendNumber(out, positions[r].x());
     out += ',';
-    appendNumber(out, record.trajectory[k].y());
+    appendNumber(out, positions[r].y());
     out += '\n';
+  }
+}
+
+std::string trajectoryCsv(const RunRecord& record, int robots) {
+  std::string out = trajectoryCsvHeader();
+  out.reserve(record.trajectory.size() * 40 + 16);
+  const std::size_t n = static_cast<std::size_t>(robots);
+  std::vector<Vec2> step;
+  for (std::size_t k = 0; k + n <= record.trajectory.size(); k += n) {
+    step.assign(record.trajectory.begin() + static_cast<std::ptrdiff_t>(k),
+                record.trajectory.begin() + static_cast<std::ptrdiff_t>(k + n));
+    appendTrajectoryCsvRows(out, static_cast<int>(k / n), step);
   }
   return out;
 }

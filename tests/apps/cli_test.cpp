@@ -250,6 +250,26 @@ TEST(CliOutputFolder, OneRunAtATimeNothingMixedNoLeftovers) {
   }
 }
 
+// trajectory.csv is streamed to disk as the mission runs (no memory per step); with --render the
+// trajectory is kept in memory to draw and written from there: both give the same bytes.
+TEST(CliOutputFolder, StreamedTrajectoryEqualsTheOneKeptInMemory) {
+  const std::string paper = (kSource / "maps/paper.yaml").string();
+  const fs::path streamed = rbso::test::scratchDir("traj-streamed"),
+                 kept = rbso::test::scratchDir("traj-kept");
+  ASSERT_EQ(
+      runRbso("run '" + paper + "' --seed 3 --set mission.max_steps=2000 --out '" + streamed.string() + "'")
+          .code,
+      0);
+  ASSERT_EQ(
+      runRbso("run '" + paper + "' --seed 3 --set mission.max_steps=2000 --render --render-steps 1 --out '" +
+              kept.string() + "'")
+          .code,
+      0);
+  const std::string a = slurp(streamed / "trajectory.csv"), b = slurp(kept / "trajectory.csv");
+  EXPECT_GT(lineCount(a), 20 * 1000);  // header + 20 robots x (steps + 1)
+  EXPECT_EQ(a, b);
+}
+
 TEST(CliBadInput, EmptyBinaryMissingAndDirectoryAreRefusedAtLineZero) {
   const fs::path bad = kSource / "tests/data/bad";
   const std::vector<std::pair<std::string, std::string>> cases = {

@@ -96,7 +96,11 @@ struct RunRecord {
 
 /// Options of one run (not part of the scenario: they change what is recorded, never results).
 struct MissionOptions {
+  /// Keep every step's positions in RunRecord::trajectory (memory: robots x steps x 16 bytes).
   bool recordTrajectory = true;
+  /// Called after every step (from step 0) with the robots' positions: a trajectory streamed to
+  /// disk needs no memory, whatever the mission's length.
+  std::function<void(int step, const std::vector<Vec2>& positions)> onPositions;
   /// Called at the end of each iteration with its record, e.g. to write a trace.
   std::function<void(const IterationRecord&)> onIteration;
   /// Steps without progress after which a robot is reported stuck, >= 1.

@@ -28,6 +28,10 @@ std::string resultsJson(const Scenario& scenario, const RunRecord& record, const
 /// trajectory.csv: header "step,robot,x,y", one row per robot per step from step 0; numbers in
 /// shortest round-trip form, so a reader recovers the exact positions.
 std::string trajectoryCsv(const RunRecord& record, int robots);
+/// The pieces of trajectory.csv, for writing it as the mission runs: the header line, and the
+/// rows of one step (appended to `out`).
+std::string trajectoryCsvHeader();
+void appendTrajectoryCsvRows(std::string& out, int step, const std::vector<Vec2>& positions);
 
 /// Writes `resultsJson` to DIR/results.json and `trajectoryCsv` to DIR/trajectory.csv atomically
 /// (trajectory only when recorded and `writeTrajectory`: a trajectory recorded only to draw
