@@ -76,7 +76,7 @@ LoadedMap loadMapOrScenario(const std::string& path) {
     }
   } else if (gridFormatOf(path)) {
     m.grid = loadGridFile(path);
-    m.world = m.grid->grid.toWorld(m.grid->name);
+    m.world = gridWorld(*m.grid, path);
   } else {
     m.world = loadMap(path);
   }

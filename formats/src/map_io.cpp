@@ -119,6 +119,10 @@ World parseMapNode(const YAML::Node& root, const std::string& file, const std::s
   world.bounds = parseBox(root["bounds"], file, key("bounds"));
   if (const YAML::Node n = root["obstacles"]) {
     if (!n.IsSequence()) raise<E>(file, n, key("obstacles"), "expected a list of obstacles");
+    if (n.size() > kMaxObstacles) {
+      raise<E>(file, n, key("obstacles"),
+               std::to_string(n.size()) + " obstacles, more than 20,000, the most rbso plans among");
+    }
     for (std::size_t i = 0; i < n.size(); ++i) {
       const std::string k = key("obstacles") + "[" + std::to_string(i) + "]";
       world.obstacles.push_back(parseObstacle(n[i], file, k));
@@ -148,12 +152,22 @@ World parseMap(const std::string& yamlText, const std::string& file) {
   return detail::parseMapNode(root, file, "", toValidUtf8(std::filesystem::path(file).stem().string()));
 }
 
+World gridWorld(const GridFile& file, const std::string& path) {
+  World world = file.grid.toWorld(file.name);
+  if (world.obstacles.size() > kMaxObstacles) {
+    throw MapFormatError({path, 0}, "obstacles",
+                         "the grid's blocked cells merge into " + std::to_string(world.obstacles.size()) +
+                             " rectangles, more than 20,000, the most rbso plans among");
+  }
+  return world;
+}
+
 World loadMap(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) readTextFile(path, "map", true);  // says why not
   if (gridFormatOf(path)) {
     const GridFile f = loadGridFile(path);
-    return f.grid.toWorld(f.name);
+    return gridWorld(f, path);
   }
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });

@@ -270,6 +270,37 @@ TEST(CliOutputFolder, StreamedTrajectoryEqualsTheOneKeptInMemory) {
   EXPECT_EQ(a, b);
 }
 
+// Maps the planners cannot handle are refused when they are read, by validate as by run: more
+// than 20,000 obstacles (a checkerboard grid merges into one rectangle per blocked cell).
+TEST(CliBadInput, MapsWithMoreObstaclesThanTheLimitAreRefused) {
+  const fs::path dir = rbso::test::scratchDir("too-many-obstacles");
+  {
+    std::ofstream pgm(dir / "checker.pgm", std::ios::binary);
+    pgm << "P5\n300 300\n255\n";
+    for (int j = 0; j < 300; ++j)
+      for (int i = 0; i < 300; ++i) pgm.put(static_cast<char>((i + j) % 2 ? 0 : 255));
+  }
+  std::ofstream(dir / "checker.yaml") << "image: checker.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\n"
+                                         "occupied_thresh: 0.65\nfree_thresh: 0.2\n";
+  {
+    std::ofstream native(dir / "many.yaml");
+    native << "bounds: {min: [0, 0], max: [100000, 100000]}\nobstacles:\n";
+    for (int k = 0; k < 20001; ++k) {
+      const int x = (k % 200) * 500, y = (k / 200) * 500;
+      native << "  - {rect: {min: [" << x << ", " << y << "], max: [" << x + 10 << ", " << y + 10 << "]}}\n";
+    }
+  }
+  for (const std::string& map : {(dir / "checker.yaml").string(), (dir / "many.yaml").string()}) {
+    for (const std::string& command :
+         {"map validate '" + map + "'", "run '" + map + "' --out '" + (dir / "o").string() + "'"}) {
+      const Outcome o = runRbso(command);
+      EXPECT_EQ(o.code, 2) << command;
+      EXPECT_EQ(lineCount(o.err), 1) << o.err;
+      EXPECT_NE(o.err.find("more than 20,000, the most rbso plans among"), std::string::npos) << o.err;
+    }
+  }
+}
+
 TEST(CliBadInput, EmptyBinaryMissingAndDirectoryAreRefusedAtLineZero) {
   const fs::path bad = kSource / "tests/data/bad";
   const std::vector<std::pair<std::string, std::string>> cases = {

@@ -14,9 +14,21 @@
 
 #include "rbso/core/world.hpp"
 
+#include <cstddef>
+
 #include <string>
 
 namespace rbso {
+
+/// The most obstacles a map may have (after a grid's blocked cells are merged into rectangles).
+/// Planning structures grow faster than linearly: on this machine a first Bug query took 4.5 s
+/// among 5,000 rectangles and 66 s among 20,000. The largest shipped real map has 5,715.
+inline constexpr std::size_t kMaxObstacles = 20000;
+
+struct GridFile;
+/// The world of a loaded grid file: its merged rectangles. @throws MapFormatError at `path` when
+/// they are more than kMaxObstacles.
+World gridWorld(const GridFile& file, const std::string& path);
 
 /// Reads a map file of any supported format: native YAML; a ROS map_server YAML (a top-level
 /// `image` key) with its PGM; a MovingAI `.map`; an OMPL `.ppm` maze (grid_formats.hpp). A grid map
