@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <atomic>
+#include <csignal>
 #include <functional>
 
 namespace rbso::cli {
@@ -25,5 +27,19 @@ void select(std::function<int()> action);
 
 /// Runs the selected subcommand's action; returns its exit code.
 int runSelected();
+
+/// SIGINT sets flag() for as long as the scope lives (the previous handler comes back after):
+/// commands pass flag() as their cancel flag and exit 130, the shell's code for SIGINT.
+class SigintScope {
+ public:
+  SigintScope();
+  ~SigintScope();
+  SigintScope(const SigintScope&) = delete;
+  SigintScope& operator=(const SigintScope&) = delete;
+  const std::atomic<bool>& flag() const;
+
+ private:
+  void (*previous_)(int) = SIG_DFL;
+};
 
 }  // namespace rbso::cli

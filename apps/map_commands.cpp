@@ -258,6 +258,20 @@ void select(std::function<int()> action) { g_action = std::move(action); }
 
 int runSelected() { return g_action ? g_action() : 0; }
 
+namespace {
+std::atomic<bool> g_sigint{false};
+extern "C" void onSigint(int) { g_sigint.store(true); }
+}  // namespace
+
+SigintScope::SigintScope() {
+  g_sigint.store(false);
+  previous_ = std::signal(SIGINT, onSigint);
+}
+
+SigintScope::~SigintScope() { std::signal(SIGINT, previous_); }
+
+const std::atomic<bool>& SigintScope::flag() const { return g_sigint; }
+
 void addMapCommands(CLI::App& app) {
   CLI::App* map = app.add_subcommand("map", "Inspect, validate, convert and draw maps (or a scenario's map)");
   map->require_subcommand(1);

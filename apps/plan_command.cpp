@@ -23,10 +23,6 @@
 namespace rbso::cli {
 namespace {
 
-// Set by SIGINT during a query: the query stops at its next poll (StopCondition::cancel).
-std::atomic<bool> interrupted{false};
-extern "C" void onInterrupt(int) { interrupted.store(true); }
-
 struct PlanArgs {
   std::string map;
   std::vector<double> start;
@@ -111,21 +107,21 @@ int plan(const PlanArgs& args) {
   const auto begin = std::chrono::steady_clock::now();
   PlanResult result;
   StopCondition stop = StopCondition::after(args.timeLimit);
-  stop.cancel = &interrupted;
-  const auto previousHandler = std::signal(SIGINT, onInterrupt);
-  try {
-    result = planner->plan({start, goal, args.radius}, stop);
-  } catch (const GeometryError& e) {
-    std::signal(SIGINT, previousHandler);
-    // Every built-in planner plans for a point robot; one that refuses radius 0 (a plug-in) makes
-    // it bad input, located at the option.
-    if (args.radius > 0.0) throw;
-    throw ConfigError(cli, "--radius", std::string("0 is not accepted by this planner (") + e.what() + ")");
-  }
-  std::signal(SIGINT, previousHandler);
-  if (interrupted.load()) {
-    std::cerr << "rbso plan: interrupted\n";
-    return 130;  // the shell's code for SIGINT
+  {
+    const SigintScope sigint;  // SIGINT stops the query at its next poll
+    stop.cancel = &sigint.flag();
+    try {
+      result = planner->plan({start, goal, args.radius}, stop);
+    } catch (const GeometryError& e) {
+      // Every built-in planner plans for a point robot; one that refuses radius 0 (a plug-in) makes
+      // it bad input, located at the option.
+      if (args.radius > 0.0) throw;
+      throw ConfigError(cli, "--radius", std::string("0 is not accepted by this planner (") + e.what() + ")");
+    }
+    if (sigint.flag().load()) {
+      std::cerr << "rbso plan: interrupted\n";
+      return 130;  // the shell's code for SIGINT
+    }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   if (args.json) {

@@ -89,7 +89,15 @@ int run(const RunArgs& args) {
     };
   }
 
-  const RunRecord record = setup.run(options);
+  const SigintScope sigint;  // SIGINT stops the mission at its next step; nothing is published
+  options.cancel = &sigint.flag();
+  RunRecord record;
+  try {
+    record = setup.run(options);
+  } catch (const Interrupted&) {
+    std::cerr << "rbso run: interrupted (nothing written: " << args.out << " keeps its previous run)\n";
+    return 130;  // the shell's code for SIGINT
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
 
   RunInfo info{RBSO_VERSION, wall, setup.resolvedConfig()};

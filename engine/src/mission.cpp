@@ -355,6 +355,9 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
     const int iterationStart = step;
     int stuckThisIteration = 0;
     while (step < maxSteps && step - iterationStart < stepsPerIteration) {
+      if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
+        throw Interrupted("the mission was interrupted at step " + std::to_string(step));
+      }
       ++step;
       for (int i = 0; i < n; ++i) {
         Robot& robot = robots[i];

@@ -137,33 +137,65 @@ TEST(PlanCli, ASingleQueryUsesItsTimeLimitNotTheMissionIterationCap) {
 }
 
 // SIGINT during a query stops it at once: exit 130 and one line, not the end of the 600 s limit.
-TEST(PlanCli, SigintStopsAQuery) {
-  const fs::path dir = scratch() / "sigint";
+// Runs `rbso ARGS` in the background, sends it SIGINT after `afterMs`, and returns its exit code
+// (-1 when it did not end within 30 s) and stderr.
+std::pair<int, std::string> interruptedRun(const std::string& name, const std::string& args, int afterMs) {
+  const fs::path dir = scratch() / name;
   fs::create_directories(dir);
   const std::string pidFile = (dir / "pid").string(), rcFile = (dir / "rc").string(),
                     err = (dir / "err").string();
   fs::remove(rcFile);
   fs::remove(pidFile);
-  const std::string command =
-      "sh -c \"'" + std::string(RBSO_BINARY) + "' plan --map '" + kMap +
-      "' --start 20,20 --goal 980,980 --planner rrtstar --time-limit 600 >/dev/null 2>'" + err +
-      "' & echo \\$! >'" + pidFile + "'; wait \\$!; echo \\$? >'" + rcFile + "'\" &";
-  ASSERT_EQ(std::system(command.c_str()), 0);
+  const std::string command = "sh -c \"'" + std::string(RBSO_BINARY) + "' " + args + " >/dev/null 2>'" + err +
+                              "' & echo \\$! >'" + pidFile + "'; wait \\$!; echo \\$? >'" + rcFile + "'\" &";
+  EXPECT_EQ(std::system(command.c_str()), 0);
   pid_t pid = 0;
   for (int i = 0; i < 1000 && pid == 0; ++i) {
     std::ifstream(pidFile) >> pid;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  ASSERT_GT(pid, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the query is under way
-  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  EXPECT_GT(pid, 0);
+  if (pid <= 0) return {-1, ""};
+  std::this_thread::sleep_for(std::chrono::milliseconds(afterMs));  // under way
+  EXPECT_EQ(::kill(pid, SIGINT), 0);
   int rc = -1;
-  for (int i = 0; i < 3000 && rc < 0; ++i) {  // up to 30 s, far below the 600 s limit
+  for (int i = 0; i < 3000 && rc < 0; ++i) {  // up to 30 s
     std::ifstream(rcFile) >> rc;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+  return {rc, slurp(err)};
+}
+
+// SIGINT during a query stops it at once: exit 130 and one line, not the end of the 600 s limit.
+TEST(PlanCli, SigintStopsAQuery) {
+  const auto [rc, err] = interruptedRun(
+      "sigint", "plan --map '" + kMap + "' --start 20,20 --goal 980,980 --planner rrtstar --time-limit 600",
+      500);
   EXPECT_EQ(rc, 130);
-  EXPECT_EQ(slurp(err), "rbso plan: interrupted\n");
+  EXPECT_EQ(err, "rbso plan: interrupted\n");
+}
+
+// SIGINT during a mission stops it at its next step: exit 130, one line, and the output folder
+// keeps the run it held before (nothing of the interrupted run is published).
+TEST(RunCli, SigintStopsAMissionAndPublishesNothing) {
+  const fs::path out = scratch() / "sigint-run-out";
+  fs::remove_all(out);
+  const std::string paper = std::string(RBSO_SOURCE_DIR) + "/maps/paper.yaml";
+  ASSERT_EQ(
+      rbsoCli("run '" + paper + "' --seed 1 --set mission.max_steps=100 --out '" + out.string() + "'").code,
+      0);
+  const std::string before = slurp(out / "trajectory.csv");
+  const auto [rc, err] = interruptedRun("sigint-run",
+                                        "run '" + paper +
+                                            "' --seed 2 --set signal.capture_distance=0.001 "
+                                            "--set mission.max_steps=100000000 --out '" +
+                                            out.string() + "'",
+                                        700);
+  EXPECT_EQ(rc, 130);
+  EXPECT_EQ(rbso::test::lineCount(err), 1) << err;
+  EXPECT_NE(err.find("rbso run: interrupted"), std::string::npos) << err;
+  EXPECT_EQ(json::parse(slurp(out / "results.json"))["seed"], 1);
+  EXPECT_EQ(slurp(out / "trajectory.csv"), before);
 }
 
 TEST(PlannersCli, ListsEveryPlannerWithItsParameters) {

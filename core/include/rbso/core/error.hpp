@@ -61,4 +61,11 @@ class GeometryError : public Error {
   using Error::Error;
 };
 
+/// A run stopped by its cancel flag (SIGINT, an embedding application's stop button) before it
+/// ended: nothing of it is published.
+class Interrupted : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace rbso

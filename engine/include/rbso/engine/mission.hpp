@@ -30,6 +30,7 @@
 #include "rbso/core/strategy.hpp"
 
 #include <cstdint>
+#include <atomic>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -103,6 +104,9 @@ struct MissionOptions {
   std::function<void(int step, const std::vector<Vec2>& positions)> onPositions;
   /// Called at the end of each iteration with its record, e.g. to write a trace.
   std::function<void(const IterationRecord&)> onIteration;
+  /// Not owned; when set (by another thread or a signal handler), the mission stops at its next
+  /// step by throwing rbso::Interrupted. Null: not cancellable.
+  const std::atomic<bool>* cancel = nullptr;
   /// Steps without progress after which a robot is reported stuck, >= 1.
   int stuckSteps = 50;
 };
