@@ -28,32 +28,36 @@ std::string sizeText(std::uintmax_t bytes) {
 std::string readRegularFile(const std::string& path, std::uintmax_t maxBytes, std::string& why) {
   namespace fs = std::filesystem;
   why.clear();
+  const auto fail = [&](std::string what) {
+    why = std::move(what);
+    return std::string();
+  };
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);  // follows links: what would be opened
-  if (ec || !fs::exists(status)) return why = "file not found", std::string();
+  if (ec || !fs::exists(status)) return fail("file not found");
   switch (status.type()) {
     case fs::file_type::regular:
       break;
     case fs::file_type::directory:
-      return why = "is a directory, not a file", std::string();
+      return fail("is a directory, not a file");
     case fs::file_type::fifo:
-      return why = "is a FIFO, not a regular file", std::string();
+      return fail("is a FIFO, not a regular file");
     case fs::file_type::character:
     case fs::file_type::block:
-      return why = "is a device, not a regular file", std::string();
+      return fail("is a device, not a regular file");
     case fs::file_type::socket:
-      return why = "is a socket, not a regular file", std::string();
+      return fail("is a socket, not a regular file");
     default:
-      return why = "is not a regular file", std::string();
+      return fail("is not a regular file");
   }
   const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) return why = "cannot read its size: " + ec.message(), std::string();
-  if (size > maxBytes) return why = "is larger than " + sizeText(maxBytes), std::string();
+  if (ec) return fail("cannot read its size: " + ec.message());
+  if (size > maxBytes) return fail("is larger than " + sizeText(maxBytes));
   std::ifstream in(path, std::ios::binary);
-  if (!in) return why = std::string("cannot open: ") + std::strerror(errno), std::string();
+  if (!in) return fail(std::string("cannot open: ") + std::strerror(errno));
   std::string bytes(static_cast<std::size_t>(size), '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (in.bad()) return why = "read error", std::string();
+  if (in.bad()) return fail("read error");
   bytes.resize(static_cast<std::size_t>(in.gcount()));  // a file that shrank meanwhile
   return bytes;
 }
@@ -132,6 +136,18 @@ std::string createdFolder(const std::string& dir) {
 
 bool hasPrefix(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
+// The entries of `dir` whose file name `keep` accepts, listed before any is touched (removing
+// entries while a directory is being read may skip or repeat others).
+template <class Keep>
+std::vector<std::filesystem::path> entriesOf(const std::string& dir, Keep keep) {
+  std::vector<std::filesystem::path> out;
+  std::error_code ec;
+  for (const std::filesystem::directory_entry& e : std::filesystem::directory_iterator(dir, ec)) {
+    if (keep(e)) out.push_back(e.path());
+  }
+  return out;
+}
+
 bool hasSuffix(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
@@ -142,13 +158,11 @@ RunFolder::RunFolder(const std::string& dir) : dir_(createdFolder(dir)), lock_(d
   namespace fs = std::filesystem;
   std::error_code ec;
   // Under the lock, anything staged or half-written belongs to a run that died.
-  for (const fs::directory_entry& e : fs::directory_iterator(dir_, ec)) {
+  const auto leftovers = entriesOf(dir_, [](const fs::directory_entry& e) {
     const std::string name = e.path().filename().string();
-    if (hasPrefix(name, ".staging.") || (hasPrefix(name, ".") && name.find(".tmp.") != std::string::npos)) {
-      std::error_code ignored;
-      fs::remove_all(e.path(), ignored);
-    }
-  }
+    return hasPrefix(name, ".staging.") || (hasPrefix(name, ".") && name.find(".tmp.") != std::string::npos);
+  });
+  for (const fs::path& p : leftovers) fs::remove_all(p, ec);
   staging_ = (fs::path(dir_) / (".staging." + std::to_string(::getpid()))).string();
   fs::create_directories(staging_, ec);
   if (ec) throw ConfigError({dir_, 0}, "--out", "cannot create a staging folder: " + ec.message());
@@ -177,13 +191,12 @@ void RunFolder::publish() {
   // 1. The earlier run's files, results.json first: from here the folder holds no complete run.
   fs::remove(dir / "results.json", ec);
   syncDirectory(dir_);
-  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
-    const std::string name = e.path().filename().string();
-    if (e.is_regular_file() && isRunFile(name)) fs::remove(e.path(), ec);
-  }
+  const auto earlier = entriesOf(dir_, [](const fs::directory_entry& e) {
+    return e.is_regular_file() && isRunFile(e.path().filename().string());
+  });
+  for (const fs::path& p : earlier) fs::remove(p, ec);
   // 2. The new files, results.json last.
-  std::vector<fs::path> staged;
-  for (const fs::directory_entry& e : fs::directory_iterator(staging_, ec)) staged.push_back(e.path());
+  std::vector<fs::path> staged = entriesOf(staging_, [](const fs::directory_entry&) { return true; });
   std::sort(staged.begin(), staged.end(), [](const fs::path& a, const fs::path& b) {
     const bool ra = a.filename() == "results.json", rb = b.filename() == "results.json";
     return ra != rb ? rb : a < b;

@@ -49,13 +49,8 @@ using planning_detail::rangeText;
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
-using ompl_detail::findSpec;
-using ompl_detail::LazyGraph;
-using ompl_detail::PlannerSpec;
-using ompl_detail::Route;
-using ompl_detail::RouteKind;
-using ompl_detail::RowKind;
-using namespace ompl_detail;  // the problem's pieces (ompl_space.hpp)
+// The catalog, the exported graph and the problem's pieces (ompl_catalog, ompl_graph, ompl_space).
+using namespace ompl_detail;
 
 }  // namespace
 

@@ -30,6 +30,14 @@ using Outcome = rbso::test::CliOutcome;
 
 fs::path scratch() { return rbso::test::processScratch(); }
 
+// `rbso ARGS` is bad input: exit 2 and one line that contains `message`.
+void expectRefused(const std::string& args, const std::string& message) {
+  const Outcome o = runRbso(args);
+  EXPECT_EQ(o.code, 2) << args;
+  EXPECT_EQ(lineCount(o.err), 1) << o.err;
+  EXPECT_NE(o.err.find(message), std::string::npos) << o.err;
+}
+
 const fs::path kSource = RBSO_SOURCE_DIR;
 
 // Every malformed file names its expected "<line>: <key>: <what>" in its first line
@@ -131,12 +139,7 @@ TEST(CliBadInput, FifosDevicesAndHugeFilesAreRefusedBeforeReading) {
       {"map validate '" + rosYaml("fifo-image.yaml", fifo.string()).string() + "'",
        "is a FIFO, not a regular file"},
       {"map validate '" + huge.string() + "'", "is larger than 256 MiB"}};
-  for (const auto& [args, message] : cases) {
-    const Outcome o = runRbso(args);
-    EXPECT_EQ(o.code, 2) << args;
-    EXPECT_EQ(lineCount(o.err), 1) << o.err;
-    EXPECT_NE(o.err.find(message), std::string::npos) << o.err;
-  }
+  for (const auto& [args, message] : cases) expectRefused(args, message);
 }
 
 // Aliases that expand a small file to 10^9 nodes ("billion laughs") under planner: or in a bench
@@ -172,12 +175,7 @@ TEST(CliBadInput, YamlBombsAndOversizedDocumentsAreRefused) {
        "more than 2,000,000 YAML nodes"},
       {"map validate '" + big.string() + "'", "larger than 16 MiB"},
       {"run '" + big.string() + "' --out '" + (dir / "o").string() + "'", "larger than 16 MiB"}};
-  for (const auto& [args, message] : cases) {
-    const Outcome o = runRbso(args);
-    EXPECT_EQ(o.code, 2) << args;
-    EXPECT_EQ(lineCount(o.err), 1) << o.err;
-    EXPECT_NE(o.err.find(message), std::string::npos) << o.err;
-  }
+  for (const auto& [args, message] : cases) expectRefused(args, message);
 }
 
 // Text is checked as UTF-8 where it is read: a YAML string or a --set value that is not is a
@@ -293,10 +291,7 @@ TEST(CliBadInput, MapsWithMoreObstaclesThanTheLimitAreRefused) {
   for (const std::string& map : {(dir / "checker.yaml").string(), (dir / "many.yaml").string()}) {
     for (const std::string& command :
          {"map validate '" + map + "'", "run '" + map + "' --out '" + (dir / "o").string() + "'"}) {
-      const Outcome o = runRbso(command);
-      EXPECT_EQ(o.code, 2) << command;
-      EXPECT_EQ(lineCount(o.err), 1) << o.err;
-      EXPECT_NE(o.err.find("more than 20,000, the most rbso plans among"), std::string::npos) << o.err;
+      expectRefused(command, "more than 20,000, the most rbso plans among");
     }
   }
 }
