@@ -69,6 +69,7 @@ class ProgressPrinter {
     line.setf(std::ios::fixed);
     line.precision(2);
     line << p.done << "/" << p.pending << " runs";
+    if (p.failed > 0) line << " (" << p.failed << " failed)";
     if (p.skipped > 0) line << " (+" << p.skipped << " done before)";
     line << "  " << rate << " runs/s  ETA " << (p.done > 0 ? duration(eta) : std::string("-"));
     if (tty_) {
@@ -132,6 +133,15 @@ int bench(const BenchArgs& args) {
             << std::flush;
   printSummary(o.summary);
   printOutputs(options.outDir);
+  // Failed runs are recorded and the others ran; the experiment is incomplete until they succeed.
+  if (!o.failures.empty()) {
+    const BenchFailure& f = o.failures.front();
+    std::cerr << "rbso bench: " << o.failures.size() << " of " << o.inShard << " runs failed (" << f.scenario
+              << "/" << f.config << " seed " << f.seed << ": " << f.error
+              << (o.failures.size() > 1 ? "; and others" : "") << "); see " << options.outDir
+              << "/report.md\n";
+    return 1;
+  }
   return 0;
 }
 

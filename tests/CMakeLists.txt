@@ -14,6 +14,7 @@ add_executable(rbso_unit_tests
   core/scenario_test.cpp
   core/signal_field_test.cpp
   core/mission_test.cpp
+  core/faults_test.cpp
   core/map_generator_test.cpp
   core/svg_test.cpp
   core/grid_map_test.cpp

@@ -14,6 +14,8 @@ namespace {
 
 // Stream identifiers: each random part of a mission draws from its own generator.
 constexpr std::uint64_t kStrategyStream = 0x737472617465677aULL;
+constexpr std::uint64_t kFailureStream = 0x6661696c75726573ULL;
+constexpr std::uint64_t kNoiseStream = 0x6e6f697365736565ULL;
 
 struct Robot {
   Vec2 pos{0.0, 0.0};
@@ -21,11 +23,12 @@ struct Robot {
   std::size_t next = 0;
   bool arrived = false;
   bool stuck = false;
-  int handling = -1;  // target being handled, -1: none
+  bool failed = false;  // for good: it neither moves nor senses again
+  int handling = -1;    // target being handled, -1: none
   int idleSteps = 0;
   Vec2 pbestPos{0.0, 0.0};
   SignalReading pbest;
-  bool busy() const { return arrived || stuck || handling >= 0; }
+  bool busy() const { return failed || arrived || stuck || handling >= 0; }
 };
 
 // The point `distance` further along the robot's remaining path, and the waypoints passed.
@@ -219,14 +222,49 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
   SignalField field(scenario.signal, placement.targets);
   std::vector<bool> captured(placement.targets.size(), false);
   Rng rng(mixSeed(scenario.seed, kStrategyStream));
+  // Faults draw from streams of their own, and only when enabled: without faults a mission is
+  // exactly what it was before they existed.
+  const FaultsConfig& faults = scenario.faults;
+  Rng failureRng(mixSeed(scenario.seed, kFailureStream));
+  Rng noiseRng(mixSeed(scenario.seed, kNoiseStream));
+  auto read = [&](const Vec2& p) {
+    SignalReading reading = field.read(p);
+    if (faults.sensorNoise > 0.0) reading.value += faults.sensorNoise * noiseRng.normal();
+    return reading;
+  };
 
   std::vector<Robot> robots(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     Robot& robot = robots[i];
     robot.pos = placement.robotStarts[i];
     robot.pbestPos = robot.pos;
-    robot.pbest = field.read(robot.pos);
+    robot.pbest = read(robot.pos);
   }
+  // Scheduled failures by step, then robot (a robot is listed at most once).
+  std::vector<ScheduledFailure> schedule = faults.failures;
+  std::sort(schedule.begin(), schedule.end(), [](const ScheduledFailure& a, const ScheduledFailure& b) {
+    return a.step != b.step ? a.step < b.step : a.robot < b.robot;
+  });
+  std::size_t nextScheduled = 0;
+  int liveRobots = n;
+  auto fail = [&](int i, int atStep, bool scheduled) {
+    Robot& robot = robots[i];
+    if (robot.failed) return;
+    robot.failed = true;
+    robot.path.clear();
+    --liveRobots;
+    record.failures.push_back({atStep, i, robot.pos, scheduled});
+  };
+  // The failures of `atStep`, before its moves: scheduled ones, then one draw per live robot.
+  auto applyFailures = [&](int atStep) {
+    for (; nextScheduled < schedule.size() && schedule[nextScheduled].step <= atStep; ++nextScheduled) {
+      fail(schedule[nextScheduled].robot, atStep, true);
+    }
+    if (faults.failureRate <= 0.0 || atStep == 0) return;
+    for (int i = 0; i < n; ++i) {
+      if (!robots[i].failed && failureRng.uniform() < faults.failureRate) fail(i, atStep, false);
+    }
+  };
   int recordedSteps = 0;
   std::vector<Vec2> positions;
   auto recordPositions = [&] {
@@ -244,7 +282,8 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
   // Reads the signal at a robot's position, updates its pbest and captures a target in reach.
   auto sense = [&](int i, int step) {
     Robot& robot = robots[i];
-    const SignalReading reading = field.read(robot.pos);
+    if (robot.failed) return;
+    const SignalReading reading = read(robot.pos);
     if (reading.value > robot.pbest.value) {
       robot.pbest = reading;
       robot.pbestPos = robot.pos;
@@ -282,25 +321,31 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
   Allocator& allocator = c.allocator != nullptr ? *c.allocator : *fullAllocator;
 
   int step = 0;
+  applyFailures(0);
   recordPositions();
   for (int i = 0; i < n; ++i) sense(i, 0);
   const int iterationBudget = std::max(1, maxSteps / stepsPerIteration);
 
-  while (!allFound() && step < maxSteps) {
-    // Decide.
+  while (!allFound() && step < maxSteps && liveRobots > 0) {
+    // Decide, for the live robots only (row k of the decision is robot live[k]).
+    std::vector<int> live;
     SwarmView view;
-    for (const Robot& robot : robots) {
+    for (int i = 0; i < n; ++i) {
+      const Robot& robot = robots[i];
+      if (robot.failed) continue;
+      live.push_back(i);
       view.pbestPositions.push_back(robot.pbestPos);
       view.pbestFitness.push_back(robot.pbest.value);
       view.positions.push_back(robot.pos);
     }
+    const int rows = static_cast<int>(live.size());
     view.iteration = record.iterations;
     view.iterationBudget = iterationBudget;
     StrategyDecision decision = c.strategy->decide(view, rng);
 
     // Allocate.
     Allocation allocation = allocator.allocate(view.positions, decision.goals, r);
-    checkAllocation(allocation, n, static_cast<int>(decision.goals.size()));
+    checkAllocation(allocation, rows, static_cast<int>(decision.goals.size()));
     const std::vector<int>& assignment = allocation.assignment;
     record.planningQueries += allocation.queries;
     record.planningFailures += allocation.failures;
@@ -312,6 +357,7 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
     if (options.onIteration) {
       it.iteration = record.iterations;
       it.step = step;
+      if (rows < n) it.robots = live;
       it.positions = view.positions;
       it.pbest = view.pbestPositions;
       it.fitness = view.pbestFitness;
@@ -325,20 +371,20 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
     }
 
     // Hand every robot the path behind its cost, planning only where the cost model did not.
-    for (int i = 0; i < n; ++i) {
-      Robot& robot = robots[i];
+    for (int k = 0; k < rows; ++k) {
+      Robot& robot = robots[live[k]];
       robot.path.clear();
       robot.next = 0;
       robot.arrived = robot.stuck = false;
       robot.idleSteps = 0;
-      const int goal = assignment[i];
+      const int goal = assignment[k];
       if (goal < 0) {
         robot.arrived = true;  // more robots than goals: this one stays
         continue;
       }
       PlanResult planned;
-      if (allocation.plans[static_cast<std::size_t>(i)]) {
-        planned = std::move(*allocation.plans[static_cast<std::size_t>(i)]);
+      if (allocation.plans[static_cast<std::size_t>(k)]) {
+        planned = std::move(*allocation.plans[static_cast<std::size_t>(k)]);
       } else {
         planned = c.planner->plan({robot.pos, decision.goals[goal], r}, StopCondition{});
         ++record.planningQueries;
@@ -359,6 +405,7 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
         throw Interrupted("the mission was interrupted at step " + std::to_string(step));
       }
       ++step;
+      applyFailures(step);
       for (int i = 0; i < n; ++i) {
         Robot& robot = robots[i];
         if (robot.busy()) continue;
@@ -415,9 +462,10 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
     }
     for (Robot& robot : robots) {
       robot.handling = -1;
-      if (robot.pbest.source >= 0 && captured[static_cast<std::size_t>(robot.pbest.source)]) {
+      if (!robot.failed && robot.pbest.source >= 0 &&
+          captured[static_cast<std::size_t>(robot.pbest.source)]) {
         robot.pbestPos = robot.pos;
-        robot.pbest = field.read(robot.pos);
+        robot.pbest = read(robot.pos);
       }
     }
     record.stuckEvents += stuckThisIteration;

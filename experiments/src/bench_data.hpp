@@ -20,8 +20,10 @@ namespace rbso::experiment {
 struct RunRecord {
   std::string scenario;    ///< scenario label: its file name without extension, unique in the experiment
   std::string config;      ///< config name
-  std::int64_t seed = 0;   ///< the mission seed (the run's `rbso run --seed`)
-  nlohmann::json results;  ///< the run's results.json content (see core/run_output.hpp)
+  std::uint64_t seed = 0;  ///< the mission seed (the run's `rbso run --seed`)
+  nlohmann::json results;  ///< the run's results.json content (see core/run_output.hpp); null when failed
+  std::string error;       ///< why the run failed ("" when it finished): the message `rbso run` prints
+  bool failed() const { return !error.empty(); }
 };
 
 /// A config of the experiment: its name and its overrides as dotted scenario keys with values, in

@@ -79,8 +79,8 @@ std::string nowText() {
   return buf;
 }
 
-std::string reportMarkdown(const std::vector<SummaryRow>& rows, const std::vector<std::string>& plots,
-                           const ReportContext& context) {
+std::string reportMarkdown(const std::vector<SummaryRow>& rows, std::vector<RunRecord> failed,
+                           const std::vector<std::string>& plots, const ReportContext& context) {
   std::ostringstream o;
   o << "# " << context.manifest.at("name").get<std::string>() << "\n\n";
   o << "rbso " << context.version << " bench, " << context.host << " (" << context.cpuInfo << "), seeds "
@@ -102,6 +102,23 @@ std::string reportMarkdown(const std::vector<SummaryRow>& rows, const std::vecto
       << r.collisions << " |\n";
   }
   o << "\n";
+  if (!failed.empty()) {
+    std::sort(failed.begin(), failed.end(), [](const RunRecord& a, const RunRecord& b) {
+      return std::tie(a.scenario, a.config, a.seed) < std::tie(b.scenario, b.config, b.seed);
+    });
+    o << "## Failed runs\n\n"
+      << failed.size()
+      << " runs failed; they are left out of the statistics above and run again when the experiment is "
+         "run again into this folder.\n\n| scenario | config | seed | error |\n|---|---|---:|---|\n";
+    for (const RunRecord& r : failed) {
+      std::string error = r.error;
+      for (char& ch : error) {
+        if (ch == '|' || ch == '\n') ch = ' ';
+      }
+      o << "| " << r.scenario << " | " << r.config << " | " << r.seed << " | " << error << " |\n";
+    }
+    o << "\n";
+  }
   for (const std::string& p : plots) o << "![" << p << "](plots/" << p << ")\n\n";
   return o.str();
 }
@@ -157,20 +174,28 @@ std::string summaryCsv(const std::vector<SummaryRow>& rows) {
   std::ostringstream o;
   o << "scenario,config,runs,found_all_rate,steps_to_all_median,steps_to_all_q1,steps_to_all_q3,"
        "targets_found_mean,path_length_mean,path_length_median,planning_time_mean_s,wall_time_mean_s,"
-       "collisions\n";
+       "collisions,failed_runs\n";
   for (const SummaryRow& r : rows) {
     o << r.scenario << ',' << r.config << ',' << r.runs << ',' << shortestText(r.foundAllRate) << ','
       << shortestText(r.stepsMedian) << ',' << shortestText(r.stepsQ1) << ',' << shortestText(r.stepsQ3)
       << ',' << shortestText(r.targetsFoundMean) << ',' << shortestText(r.pathLengthMean) << ','
       << shortestText(r.pathLengthMedian) << ',' << shortestText(r.planningTimeMean) << ','
-      << shortestText(r.wallTimeMean) << ',' << r.collisions << '\n';
+      << shortestText(r.wallTimeMean) << ',' << r.collisions << ',' << r.failedRuns << '\n';
   }
   return o.str();
 }
 
-std::vector<SummaryRow> writeReports(const fs::path& dir, const std::vector<RunRecord>& runs,
+std::vector<SummaryRow> writeReports(const fs::path& dir, const std::vector<RunRecord>& records,
                                      const ReportContext& context) {
-  const std::vector<SummaryRow> rows = summarise(runs, context.manifest);
+  // Failed runs have no results: they are counted and listed, and left out of every statistic.
+  std::vector<RunRecord> runs, failed;
+  for (const RunRecord& r : records) (r.failed() ? failed : runs).push_back(r);
+  std::vector<SummaryRow> rows = summarise(runs, context.manifest);
+  for (SummaryRow& row : rows) {
+    row.failedRuns = static_cast<int>(std::count_if(failed.begin(), failed.end(), [&](const RunRecord& r) {
+      return r.scenario == row.scenario && r.config == row.config;
+    }));
+  }
   writeFileAtomically((dir / "summary.csv").string(), summaryCsv(rows));
   std::error_code ec;
   fs::create_directories(dir / "plots", ec);
@@ -188,7 +213,7 @@ std::vector<SummaryRow> writeReports(const fs::path& dir, const std::vector<RunR
     log.setupText = "scenario " + label + " (" + s.at("path").get<std::string>() + ")\n" +
                     (context.experimentText.empty() ? context.manifest.dump(2) : context.experimentText);
     log.cpuInfo = context.cpuInfo;
-    log.randomSeed = context.manifest.at("seeds").front().get<std::int64_t>();
+    log.randomSeed = context.manifest.at("seeds").front().get<std::uint64_t>();
     for (const RunRecord& r : mine) log.secondsSpent += r.results.at("wall_time_s").get<double>();
     writeFileAtomically((dir / (label + ".log")).string(), omplBenchmarkLog(log, configs, mine));
     for (const PlotFile& plot : benchPlots(label, configs, mine)) {
@@ -196,7 +221,7 @@ std::vector<SummaryRow> writeReports(const fs::path& dir, const std::vector<RunR
       plotNames.push_back(plot.name);
     }
   }
-  writeFileAtomically((dir / "report.md").string(), reportMarkdown(rows, plotNames, context));
+  writeFileAtomically((dir / "report.md").string(), reportMarkdown(rows, failed, plotNames, context));
   return rows;
 }
 

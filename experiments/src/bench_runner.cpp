@@ -36,13 +36,13 @@ namespace {
 namespace fs = std::filesystem;
 using BenchRecord = experiment::RunRecord;  // not rbso::RunRecord, a mission's record
 using Clock = std::chrono::steady_clock;
-using Key = std::tuple<std::string, std::string, std::int64_t>;  // scenario label, config, seed
+using Key = std::tuple<std::string, std::string, std::uint64_t>;  // scenario label, config, seed
 constexpr int kMaxJobs = 1024;
 
 struct PlannedRun {
   std::size_t scenario = 0;
   std::size_t config = 0;
-  std::int64_t seed = 0;
+  std::uint64_t seed = 0;
 };
 
 // FNV-1a, 64 bit: a hash that is the same in every build and on every machine (std::hash is not
@@ -108,7 +108,10 @@ std::string missingIn(const nlohmann::json& j) {
   if (!j.is_object()) return "a JSON object";
   if (!j.contains("scenario") || !j["scenario"].is_string()) return "scenario";
   if (!j.contains("config") || !j["config"].is_string()) return "config";
-  if (!j.contains("seed") || !j["seed"].is_number_integer()) return "seed";
+  if (!j.contains("seed") || !j["seed"].is_number_unsigned()) return "seed";
+  if (j.contains("error") && !j.contains("results")) {  // a failed run
+    return j["error"].is_string() && !j["error"].get<std::string>().empty() ? "" : "error (a message)";
+  }
   if (!j.contains("results") || !j["results"].is_object()) return "results";
   const nlohmann::json& r = j["results"];
   const std::vector<std::vector<const char*>> numbers = {{"targets_found"},
@@ -140,27 +143,44 @@ std::string missingIn(const nlohmann::json& j) {
   return "";
 }
 
+// Adds `record` unless its run is there already: a finished record is kept over any later one, a
+// failed record gives way to a later one (the run was tried again).
+void addRecord(std::vector<BenchRecord>& runs, std::map<Key, std::size_t>& seen, BenchRecord record) {
+  const Key key{record.scenario, record.config, record.seed};
+  const auto earlier = seen.find(key);
+  if (earlier == seen.end()) {
+    seen.emplace(key, runs.size());
+    runs.push_back(std::move(record));
+  } else if (runs[earlier->second].failed()) {
+    runs[earlier->second] = std::move(record);
+  }
+}
+
 BenchRecord recordFromJson(const nlohmann::json& j) {
   BenchRecord r;
   r.scenario = j.at("scenario").get<std::string>();
   r.config = j.at("config").get<std::string>();
-  r.seed = j.at("seed").get<std::int64_t>();
-  r.results = j.at("results");
+  r.seed = j.at("seed").get<std::uint64_t>();
+  if (j.contains("error") && !j.contains("results"))
+    r.error = j.at("error").get<std::string>();
+  else
+    r.results = j.at("results");
   return r;
 }
 
 // Reads DIR/runs.jsonl. Only a last line without its newline can be a run killed while it was
 // written: with `repair` the file is cut back to the last whole line. Any whole line that is not a
 // complete record of the experiment in `manifest` (its scenarios, configs and seeds) is damage,
-// reported with its line number; a repeated run keeps its first record.
+// reported with its line number. A repeated run keeps its first finished record; a failed record
+// gives way to a later one (a failed run is tried again when the experiment is run again).
 std::vector<BenchRecord> readRuns(const fs::path& dir, bool repair, const nlohmann::json& manifest) {
   std::set<std::string> scenarios, configs;
-  std::set<std::int64_t> seeds;
+  std::set<std::uint64_t> seeds;
   for (const auto& sc : manifest["scenarios"]) scenarios.insert(sc["label"].get<std::string>());
   for (const auto& c : manifest["configs"]) configs.insert(c["name"].get<std::string>());
   if (manifest.contains("seeds") && manifest["seeds"].is_array()) {
     for (const auto& sd : manifest["seeds"]) {
-      if (sd.is_number_integer()) seeds.insert(sd.get<std::int64_t>());
+      if (sd.is_number_unsigned()) seeds.insert(sd.get<std::uint64_t>());
     }
   }
   auto listed = [](const std::set<std::string>& names) {
@@ -175,7 +195,7 @@ std::vector<BenchRecord> readRuns(const fs::path& dir, bool repair, const nlohma
   // Runs files grow with the experiment: the image limit, not the text one.
   const std::string text = readRegularFile(file.string(), kMaxImageFileBytes, why);
   if (!why.empty()) throw ConfigError({file.string(), 0}, "runs", why);
-  std::set<Key> seen;
+  std::map<Key, std::size_t> seen;  // index into runs
   std::size_t pos = 0;
   int line = 0;
   while (pos < text.size()) {
@@ -207,7 +227,7 @@ std::vector<BenchRecord> readRuns(const fs::path& dir, bool repair, const nlohma
       throw ConfigError({file.string(), line}, "runs",
                         "seed " + std::to_string(record.seed) + " is not among the experiment's seeds");
     }
-    if (seen.insert({record.scenario, record.config, record.seed}).second) runs.push_back(std::move(record));
+    addRecord(runs, seen, std::move(record));
     pos = end + 1;
   }
   if (repair && pos < text.size()) {
@@ -262,20 +282,31 @@ class RunsAppender {
 // An exclusive lock on DIR/.lock for the invocation's lifetime: two rbso bench processes writing one
 // folder would run every run twice.
 
-ParamEntries overridesFor(const ExperimentConfig& config, std::int64_t seed) {
+ParamEntries overridesFor(const ExperimentConfig& config, std::uint64_t seed) {
   ParamEntries entries = config.overrides;
   entries.push_back({"seed", std::to_string(seed), config.where});
   return entries;
 }
 
-std::string runLine(const std::string& scenario, const std::string& config, std::int64_t seed,
-                    const std::string& resultsJsonText) {
+// A line of runs.jsonl: the run's `results` (its results.json), or the `error` of a failed run.
+std::string recordLine(const std::string& scenario, const std::string& config, std::uint64_t seed,
+                       const char* what, nlohmann::json value) {
   nlohmann::json j;
   j["scenario"] = scenario;
   j["config"] = config;
   j["seed"] = seed;
-  j["results"] = nlohmann::json::parse(resultsJsonText);
+  j[what] = std::move(value);
   return j.dump() + "\n";
+}
+
+std::string runLine(const std::string& scenario, const std::string& config, std::uint64_t seed,
+                    const std::string& resultsJsonText) {
+  return recordLine(scenario, config, seed, "results", nlohmann::json::parse(resultsJsonText));
+}
+
+std::string failedRunLine(const std::string& scenario, const std::string& config, std::uint64_t seed,
+                          const std::string& error) {
+  return recordLine(scenario, config, seed, "error", toValidUtf8(error.empty() ? "unknown error" : error));
 }
 
 std::string hostName() {
@@ -344,14 +375,16 @@ BenchOutcome runExperiment(const Experiment& ex, const BenchOptions& options) {
   }
 
   std::set<Key> finished;
-  for (const BenchRecord& r : readRuns(dir, true, manifest)) finished.insert({r.scenario, r.config, r.seed});
+  for (const BenchRecord& r : readRuns(dir, true, manifest)) {
+    if (!r.failed()) finished.insert({r.scenario, r.config, r.seed});
+  }
 
   BenchOutcome outcome;
   std::vector<PlannedRun> pending;
   std::size_t index = 0;
   for (std::size_t s = 0; s < ex.scenarios.size(); ++s) {
     for (std::size_t c = 0; c < ex.configs.size(); ++c) {
-      for (std::int64_t seed : ex.seeds) {
+      for (std::uint64_t seed : ex.seeds) {
         const bool mine = static_cast<int>(index++ % options.shardCount) == options.shardIndex - 1;
         if (!mine) continue;
         ++outcome.inShard;
@@ -378,11 +411,15 @@ BenchOutcome runExperiment(const Experiment& ex, const BenchOptions& options) {
     std::exception_ptr failure;
     // One job per run on rbso's parallel loop: the jobs share the thread budget, so the planner
     // threads inside each job get an equal share of it (rbso/core/parallel.hpp).
+    // A run that throws (its scenario, its components or its mission) is recorded as failed with
+    // the error, and the others go on; only a failure to write runs.jsonl stops the experiment.
     auto work = [&](std::size_t i) {
       if (stop) return;
       const PlannedRun& run = pending[i];
       const ExperimentScenario& sc = ex.scenarios[run.scenario];
       const ExperimentConfig& config = ex.configs[run.config];
+      std::string line;
+      bool failed = false;
       try {
         const auto start = Clock::now();
         MissionSetup setup(loadScenarioOrMap(sc.path, overridesFor(config, run.seed)));
@@ -390,20 +427,29 @@ BenchOutcome runExperiment(const Experiment& ex, const BenchOptions& options) {
         mission.recordTrajectory = false;
         const rbso::RunRecord record = setup.run(mission);
         const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-        const std::string line = runLine(
+        line = runLine(
             sc.label, config.name, run.seed,
             resultsJson(setup.scenario(), record, RunInfo{RBSO_VERSION, wall, setup.resolvedConfig()}));
-        std::lock_guard<std::mutex> guard(mutex);
-        if (stop) return;  // another run failed: write nothing more
-        appender.append(line);
-        ++progress.done;
-        progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
-        if (options.onProgress) options.onProgress(progress);
+      } catch (const std::exception& e) {
+        line = failedRunLine(sc.label, config.name, run.seed, e.what());
+        failed = true;
       } catch (...) {
-        std::lock_guard<std::mutex> guard(mutex);
-        if (!failure) failure = std::current_exception();
-        stop = true;
+        line = failedRunLine(sc.label, config.name, run.seed, "unknown error");
+        failed = true;
       }
+      std::lock_guard<std::mutex> guard(mutex);
+      if (stop) return;  // the runs file could not be written: write nothing more
+      try {
+        appender.append(line);
+      } catch (...) {
+        failure = std::current_exception();
+        stop = true;
+        return;
+      }
+      ++progress.done;
+      if (failed) ++progress.failed;
+      progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (options.onProgress) options.onProgress(progress);
     };
     const std::size_t jobs = options.jobs > 0 ? static_cast<std::size_t>(options.jobs) : threadBudget();
     {
@@ -425,7 +471,11 @@ BenchOutcome runExperiment(const Experiment& ex, const BenchOptions& options) {
   report.host = hostName();
   report.cpuInfo = cpuInfo();
   report.version = RBSO_VERSION;
-  outcome.summary = experiment::writeReports(dir, readRuns(dir, false, manifest), report);
+  const std::vector<BenchRecord> runs = readRuns(dir, false, manifest);
+  outcome.summary = experiment::writeReports(dir, runs, report);
+  for (const BenchRecord& r : runs) {
+    if (r.failed()) outcome.failures.push_back({r.scenario, r.config, r.seed, r.error});
+  }
   return outcome;
 }
 
@@ -433,7 +483,7 @@ std::size_t mergeBenchFolders(const std::vector<std::string>& folders, const std
   if (folders.empty()) throw ConfigError({"bench merge", 0}, "folders", "no folders to merge");
   nlohmann::json manifest;
   std::vector<BenchRecord> runs;
-  std::set<Key> seen;
+  std::map<Key, std::size_t> seen;
   for (const std::string& folder : folders) {
     const nlohmann::json m = readManifest(folder);
     if (manifest.is_null()) {
@@ -442,9 +492,7 @@ std::size_t mergeBenchFolders(const std::vector<std::string>& folders, const std
       throw ConfigError({(fs::path(folder) / "experiment.json").string(), 0}, "experiment",
                         "holds another experiment than " + folders.front());
     }
-    for (BenchRecord& r : readRuns(folder, false, m)) {
-      if (seen.insert({r.scenario, r.config, r.seed}).second) runs.push_back(std::move(r));
-    }
+    for (BenchRecord& r : readRuns(folder, false, m)) addRecord(runs, seen, std::move(r));
   }
   manifest["shard"] = shardText(1, 1);
   const fs::path dir(outDir);
@@ -454,9 +502,8 @@ std::size_t mergeBenchFolders(const std::vector<std::string>& folders, const std
   const FolderLock lock(dir.string(), "--out");
   std::string lines;
   for (const BenchRecord& r : runs) {
-    nlohmann::json j{
-        {"scenario", r.scenario}, {"config", r.config}, {"seed", r.seed}, {"results", r.results}};
-    lines += j.dump() + "\n";
+    lines += r.failed() ? failedRunLine(r.scenario, r.config, r.seed, r.error)
+                        : recordLine(r.scenario, r.config, r.seed, "results", r.results);
   }
   writeFileAtomically((dir / "runs.jsonl").string(), lines);
   writeFileAtomically((dir / "experiment.json").string(), manifest.dump(2) + "\n");

@@ -15,16 +15,16 @@ namespace rbso::experiment {
 /// The experiment-wide lines of an OMPL benchmark log. The parser keeps only the last word of the
 /// name, version and host lines, so whitespace in those becomes '_' (and an empty one "unknown").
 struct OmplLogContext {
-  std::string experimentName;   ///< "Experiment <name>"
-  std::string rbsoVersion;      ///< "rbso version <v>"
-  std::string host;             ///< "Running on <host>"
-  std::string startedAt;        ///< "Starting at <date>", e.g. "2026-12-13 06:50:00"
-  std::string setupText;        ///< the first <<<| |>>> block (may be multi-line)
-  std::string cpuInfo;          ///< the second <<<| |>>> block (may be multi-line)
-  std::int64_t randomSeed = 0;  ///< "<seed> is the random seed"
-  double maxSecondsPerRun = 0;  ///< "<t> seconds per run"
-  double maxMemoryMb = 0;       ///< "<m> MB per run"
-  double secondsSpent = 0;      ///< "<t> seconds spent to collect the data"
+  std::string experimentName;    ///< "Experiment <name>"
+  std::string rbsoVersion;       ///< "rbso version <v>"
+  std::string host;              ///< "Running on <host>"
+  std::string startedAt;         ///< "Starting at <date>", e.g. "2026-12-13 06:50:00"
+  std::string setupText;         ///< the first <<<| |>>> block (may be multi-line)
+  std::string cpuInfo;           ///< the second <<<| |>>> block (may be multi-line)
+  std::uint64_t randomSeed = 0;  ///< "<seed> is the random seed"
+  double maxSecondsPerRun = 0;   ///< "<t> seconds per run"
+  double maxMemoryMb = 0;        ///< "<m> MB per run"
+  double secondsSpent = 0;       ///< "<t> seconds spent to collect the data"
 };
 
 /// Progress samples per mission horizon: a run's progress is sampled every

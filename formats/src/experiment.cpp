@@ -1,4 +1,5 @@
 #include "rbso/formats/experiment.hpp"
+#include "rbso/formats/scenario.hpp"
 
 #include "rbso/formats/file_io.hpp"
 #include "yaml_util.hpp"
@@ -31,35 +32,25 @@ std::string nameValue(const YAML::Node& node, const std::string& file, const std
   return s;
 }
 
-std::int64_t seedValue(const YAML::Node& node, const std::string& file, const std::string& key) {
-  if (!node.IsScalar()) detail::raise<E>(file, node, key, "expected a non-negative integer");
-  const std::string& t = node.Scalar();
-  std::size_t used = 0;
-  long long v = -1;
-  try {
-    v = std::stoll(t, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (t.empty() || used != t.size() || v < 0 || t.front() == '+') {
-    detail::raise<E>(file, node, key, "expected a non-negative integer, got '" + t + "'");
-  }
-  return v;
+// The same seeds `rbso run --seed` takes: digits only, [0, 2^64 - 1].
+std::uint64_t seedValue(const YAML::Node& node, const std::string& file, const std::string& key) {
+  if (!node.IsScalar()) detail::raise<E>(file, node, key, "expected an integer in [0, 2^64 - 1]");
+  return parseSeedText(node.Scalar(), {file, detail::lineOf(node)}, key);
 }
 
-std::vector<std::int64_t> parseSeeds(const YAML::Node& n, const std::string& file) {
-  std::vector<std::int64_t> seeds;
+std::vector<std::uint64_t> parseSeeds(const YAML::Node& n, const std::string& file) {
+  std::vector<std::uint64_t> seeds;
   if (n.IsMap()) {
     detail::checkKeys<E>(n, file, "seeds", {"from", "to"});
     if (!n["from"] || !n["to"]) detail::raise<E>(file, n, "seeds", "expected {from: A, to: B}");
-    const std::int64_t from = seedValue(n["from"], file, "seeds.from");
-    const std::int64_t to = seedValue(n["to"], file, "seeds.to");
+    const std::uint64_t from = seedValue(n["from"], file, "seeds.from");
+    const std::uint64_t to = seedValue(n["to"], file, "seeds.to");
     if (to < from) detail::raise<E>(file, n["to"], "seeds.to", "is smaller than seeds.from");
     if (to - from >= kMaxExperimentRuns) {
       detail::raise<E>(file, n["to"], "seeds.to",
                        "more than 100,000 seeds (an experiment has at most 100,000 runs)");
     }
-    for (std::int64_t s = from;; ++s) {  // not `s <= to`: ++s would overflow at INT64_MAX
+    for (std::uint64_t s = from;; ++s) {  // not `s <= to`: ++s would wrap at 2^64 - 1
       seeds.push_back(s);
       if (s == to) break;
     }
@@ -67,10 +58,10 @@ std::vector<std::int64_t> parseSeeds(const YAML::Node& n, const std::string& fil
     if (n.size() > static_cast<std::size_t>(kMaxExperimentRuns)) {
       detail::raise<E>(file, n, "seeds", "more than 100,000 seeds (an experiment has at most 100,000 runs)");
     }
-    std::set<std::int64_t> seen;
+    std::set<std::uint64_t> seen;
     for (std::size_t i = 0; i < n.size(); ++i) {
       const std::string key = "seeds[" + std::to_string(i) + "]";
-      const std::int64_t s = seedValue(n[i], file, key);
+      const std::uint64_t s = seedValue(n[i], file, key);
       if (!seen.insert(s).second)
         detail::raise<E>(file, n[i], key, "seed " + std::to_string(s) + " is listed twice");
       seeds.push_back(s);
@@ -131,7 +122,8 @@ Experiment parseExperiment(const std::string& yamlText, const std::string& file)
     const YAML::Node c = configs[i];
     if (!c.IsMap()) detail::raise<E>(file, c, key, "expected a mapping {name: ..., <section>: {...}}");
     detail::checkKeys<E>(
-        c, file, key, {"name", "swarm", "targets", "signal", "mission", "strategy", "planner", "allocation"});
+        c, file, key,
+        {"name", "swarm", "targets", "signal", "mission", "faults", "strategy", "planner", "allocation"});
     if (!c["name"]) detail::raise<E>(file, c, key + ".name", "missing");
     ExperimentConfig config;
     config.name = nameValue(c["name"], file, key + ".name");

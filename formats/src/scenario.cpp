@@ -14,8 +14,8 @@ namespace {
 using E = ConfigError;
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kTopKeys = {"name",   "map",     "seed",     "swarm",   "targets",
-                                           "signal", "mission", "strategy", "planner", "allocation"};
+const std::vector<std::string> kTopKeys = {"name",    "map",    "seed",     "swarm",   "targets",   "signal",
+                                           "mission", "faults", "strategy", "planner", "allocation"};
 
 // The typed sections' parameters, declared once: used to bind, to describe and to write back.
 ParamSet swarmParams(SwarmConfig& s) {
@@ -56,6 +56,64 @@ ParamSet missionParams(MissionConfig& m) {
       .add("max_steps_per_iteration", m.maxStepsPerIteration, Interval::closed(1, 1e9),
            "m_s: steps per iteration at most");
   return p;
+}
+
+ParamSet faultParams(FaultsConfig& f) {
+  ParamSet p("faults");
+  p.add("failure_rate", f.failureRate, Interval::unit(),
+        "probability that a live robot fails at a step, per robot per step, [0, 1]")
+      .add("sensor_noise", f.sensorNoise, Interval{0.0, kMaxCoordinate, false, false},
+           "standard deviation of the Gaussian noise added to every reading, >= 0");
+  return p;
+}
+
+// `faults.failures`: a list of {robot: i, step: s}, as written in the file or in --set.
+std::vector<ScheduledFailure> parseFailures(const ParamEntry& e, int robots, int maxSteps) {
+  const std::string key = "faults.failures";
+  YAML::Node list;
+  try {
+    list = YAML::Load(e.value);
+  } catch (const YAML::Exception&) {
+    throw ConfigError(e.where, key, "expected a list of {robot: i, step: s}, got '" + e.value + "'");
+  }
+  if (!list.IsSequence()) throw ConfigError(e.where, key, "expected a list of {robot: i, step: s}");
+  std::vector<ScheduledFailure> out;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const std::string at = key + "[" + std::to_string(k) + "]";
+    const YAML::Node item = list[k];
+    if (!item.IsMap() || item.size() != 2 || !item["robot"] || !item["step"]) {
+      throw ConfigError(e.where, at, "expected {robot: i, step: s}");
+    }
+    auto integer = [&](const char* name, long long lo, long long hi) {
+      const std::string text = item[name].IsScalar() ? item[name].Scalar() : "";
+      char* end = nullptr;
+      errno = 0;
+      const long long v = std::strtoll(text.c_str(), &end, 10);
+      if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || v < lo || v > hi) {
+        throw ConfigError(e.where, at + "." + name,
+                          "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                              "], got '" + text + "'");
+      }
+      return static_cast<int>(v);
+    };
+    ScheduledFailure f{integer("robot", 0, robots - 1), integer("step", 0, maxSteps)};
+    for (const ScheduledFailure& earlier : out) {
+      if (earlier.robot == f.robot)
+        throw ConfigError(e.where, at + ".robot", "robot " + std::to_string(f.robot) + " is listed twice");
+    }
+    out.push_back(f);
+  }
+  return out;
+}
+
+// As JSON (also YAML flow), so that results.json's config holds a list, not a string.
+std::string failuresText(const std::vector<ScheduledFailure>& failures) {
+  std::string out = "[";
+  for (const ScheduledFailure& f : failures) {
+    if (out.size() > 1) out += ", ";
+    out += "{\"robot\": " + std::to_string(f.robot) + ", \"step\": " + std::to_string(f.step) + "}";
+  }
+  return out + "]";
 }
 
 std::uint64_t parseSeed(const ParamEntry& e) { return parseSeedText(e.value, e.where, "seed"); }
@@ -127,7 +185,7 @@ Scenario parseScenarioNode(const YAML::Node& root, const std::string& file,
 
   // Everything else as entries, so file values and --set overrides go through one binder.
   ParamEntries entries;
-  for (const char* section : {"swarm", "signal", "mission", "strategy", "planner", "allocation"}) {
+  for (const char* section : {"swarm", "signal", "mission", "faults", "strategy", "planner", "allocation"}) {
     if (const YAML::Node n = root[section]) {
       detail::requireMap<E>(n, file, section);
       detail::flatten<E>(n, file, section, entries);
@@ -154,13 +212,14 @@ Scenario parseScenarioNode(const YAML::Node& root, const std::string& file,
         std::find(kTopKeys.begin(), kTopKeys.end(), section) == kTopKeys.end()) {
       throw ConfigError(o.where, o.key,
                         "cannot be set (settable: seed, swarm.*, targets.*, signal.*, "
-                        "mission.*, strategy.*, planner.*, allocation.*)");
+                        "mission.*, faults.*, strategy.*, planner.*, allocation.*)");
     }
     if (o.key == section && section != "seed") {  // a section given a value: it would be ignored
       throw ConfigError(o.where, o.key,
                         "is a section, not a key: set one of its keys, e.g. " +
                             std::string(section == "targets"      ? "targets.random=20"
                                         : section == "allocation" ? "allocation.solver=greedy"
+                                        : section == "faults"     ? "faults.failure_rate=0.001"
                                         : section == "swarm" || section == "signal" || section == "mission"
                                             ? section + ".<key>=<value>"
                                             : section + ".name=<name>"));
@@ -178,6 +237,20 @@ Scenario parseScenarioNode(const YAML::Node& root, const std::string& file,
   signalParams(sc.signal, combine).bind(entriesUnder(entries, "signal"));
   sc.signal.combine = combine == "max" ? SignalCombine::Max : SignalCombine::Sum;
   missionParams(sc.mission).bind(entriesUnder(entries, "mission"));
+  ParamEntries faultEntries;
+  for (const ParamEntry& e : entriesUnder(entries, "faults")) {
+    if (e.key == "failures")
+      sc.faults.failures =
+          parseFailures({"faults.failures", e.value, e.where}, sc.swarm.robots, sc.mission.maxSteps);
+    else if (e.key == "failure_rate" || e.key == "sensor_noise")
+      faultEntries.push_back(e);
+    else
+      throw ConfigError(e.where, "faults." + e.key,
+                        "unknown key (known: failures, failure_rate, sensor_noise)");
+  }
+  faultParams(sc.faults).bind(faultEntries);
+  sc.faults.given = std::any_of(entries.begin(), entries.end(),
+                                [](const ParamEntry& e) { return e.key.rfind("faults.", 0) == 0; });
   bindComponent(sc.strategy, entriesUnder(entries, "strategy"), "name");
   bindComponent(sc.planner, entriesUnder(entries, "planner"), "name");
   bindComponent(sc.allocation, entriesUnder(entries, "allocation"), "solver");
@@ -248,6 +321,11 @@ std::vector<std::pair<std::string, std::string>> resolvedSettings(const Scenario
   for (const ParamSet& p : {swarmParams(s.swarm), targetParams(s.targets), signalParams(s.signal, combine),
                             missionParams(s.mission)}) {
     for (const ParamInfo& info : p.describe()) out.emplace_back(p.section() + "." + info.key, info.value);
+  }
+  if (s.faults.given) {
+    out.emplace_back("faults.failures", failuresText(s.faults.failures));
+    for (const ParamInfo& info : faultParams(s.faults).describe())
+      out.emplace_back("faults." + info.key, info.value);
   }
   auto component = [&](const std::string& section, const std::string& nameKey, const ComponentConfig& c) {
     out.emplace_back(section + "." + nameKey, c.name);

@@ -51,6 +51,8 @@ void to_json(json& j, const IterationRecord& it) {
   j = json::object();
   j["iteration"] = it.iteration;
   j["step"] = it.step;
+  // Rows are robots 0..N-1 until one fails; from then on the trace names each row's robot.
+  if (!it.robots.empty()) j["robots"] = it.robots;
   j["positions"] = it.positions;
   j["pbest"] = it.pbest;
   j["fitness"] = it.fitness;

@@ -106,6 +106,16 @@ std::string resultsJson(const Scenario& scenario, const RunRecord& record, const
         {{"step", c.step}, {"target", c.target}, {"robot", c.robot}, {"position", c.position}});
   }
   j["captures"] = captures;
+  if (scenario.faults.given) {
+    json failures = json::array();
+    for (const FailureEvent& f : record.failures) {
+      failures.push_back({{"step", f.step},
+                          {"robot", f.robot},
+                          {"position", f.position},
+                          {"cause", f.scheduled ? "scheduled" : "random"}});
+    }
+    j["failures"] = failures;
+  }
   return j.dump(2) + "\n";
 }
 

@@ -63,6 +63,14 @@ std::string renderSnapshotSvg(const World& world, const RunRecord& record, int r
     canvas.circle(record.trajectory[static_cast<std::size_t>(step) * robots + i], markR,
                   "fill:none;stroke:#000000;stroke-width:" + svgLength(canvas, 1.5));
   }
+  // A failed robot (faults) gets a cross over its disc from its failure on.
+  for (const FailureEvent& f : record.failures) {
+    if (f.step > step) continue;
+    const double d = markR * std::sqrt(0.5);
+    const std::string style = "stroke:#000000;stroke-width:" + svgLength(canvas, 1.5);
+    canvas.line(f.position + Vec2(-d, -d), f.position + Vec2(d, d), style);
+    canvas.line(f.position + Vec2(-d, d), f.position + Vec2(d, -d), style);
+  }
   return canvas.str();
 }
 

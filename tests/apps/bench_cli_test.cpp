@@ -37,7 +37,7 @@ nlohmann::json timeless(nlohmann::json results) {
   return results;
 }
 
-using Key = std::tuple<std::string, std::string, std::int64_t>;
+using Key = std::tuple<std::string, std::string, std::uint64_t>;
 std::map<Key, nlohmann::json> byKey(const std::vector<nlohmann::json>& lines) {
   std::map<Key, nlohmann::json> out;
   for (const auto& j : lines) {
@@ -57,8 +57,8 @@ std::string timelessSummary(const fs::path& dir) {
     std::stringstream cellStream(line);
     std::string cell;
     while (std::getline(cellStream, cell, ',')) cells.push_back(cell);
-    EXPECT_EQ(cells.size(), 13u) << line;
-    if (cells.size() != 13u) continue;
+    EXPECT_EQ(cells.size(), 14u) << line;
+    if (cells.size() != 14u) continue;
     cells.erase(cells.begin() + 10, cells.begin() + 12);
     for (const std::string& c : cells) out += c + ",";
     out += "\n";

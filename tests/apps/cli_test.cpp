@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -266,6 +267,53 @@ TEST(CliOutputFolder, StreamedTrajectoryEqualsTheOneKeptInMemory) {
   const std::string a = slurp(streamed / "trajectory.csv"), b = slurp(kept / "trajectory.csv");
   EXPECT_GT(lineCount(a), 20 * 1000);  // header + 20 robots x (steps + 1)
   EXPECT_EQ(a, b);
+}
+
+// Faults from the command line: results.json lists the failures, and trajectory.csv shows each
+// failed robot still from its failure step on; the config records the faults section.
+TEST(CliFaults, FailedRobotsAreListedAndNeverMoveAgainInTheTrajectory) {
+  const std::string paper = (kSource / "maps/paper.yaml").string();
+  const fs::path out = rbso::test::scratchDir("faults-run");
+  const Outcome o = runRbso("run '" + paper + "' --seed 9 --set 'faults.failures=[{robot: 4, step: 300}]' " +
+                            "--set faults.failure_rate=0.0002 --out '" + out.string() + "'");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const nlohmann::json r = nlohmann::json::parse(slurp(out / "results.json"));
+  ASSERT_TRUE(r.contains("failures"));
+  ASSERT_GE(r["failures"].size(), 2u);
+  int scheduled = 0;
+  for (const auto& f : r["failures"]) {
+    if (f["cause"] == "random") continue;
+    ++scheduled;
+    EXPECT_EQ(f["cause"], "scheduled");
+    EXPECT_EQ(f["robot"], 4);
+    EXPECT_EQ(f["step"], 300);
+  }
+  EXPECT_EQ(scheduled, 1);
+  EXPECT_EQ(r["config"]["faults"]["failures"][0]["robot"], 4);
+  EXPECT_EQ(r["config"]["faults"]["failure_rate"], 0.0002);
+  // step -> robot -> (x, y) text, from trajectory.csv
+  std::map<int, std::map<int, std::string>> at;
+  std::istringstream csv(slurp(out / "trajectory.csv"));
+  std::string line;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    const auto c1 = line.find(','), c2 = line.find(',', c1 + 1);
+    at[std::stoi(line.substr(0, c1))][std::stoi(line.substr(c1 + 1, c2 - c1 - 1))] = line.substr(c2 + 1);
+  }
+  const int last = at.rbegin()->first;
+  EXPECT_EQ(last, r["steps"].get<int>());
+  for (const auto& f : r["failures"]) {
+    const int robot = f["robot"], step = f["step"];
+    ASSERT_LE(step, last);
+    for (int s = step - 1; s <= last; ++s)
+      EXPECT_EQ(at[s][robot], at[step - 1][robot]) << "robot " << robot << " step " << s;
+  }
+  // Without a faults section results.json has no failures key (outputs as before faults existed).
+  const fs::path plain = rbso::test::scratchDir("faults-none");
+  ASSERT_EQ(
+      runRbso("run '" + paper + "' --seed 9 --set mission.max_steps=100 --out '" + plain.string() + "'").code,
+      0);
+  EXPECT_FALSE(nlohmann::json::parse(slurp(plain / "results.json")).contains("failures"));
 }
 
 // Maps the planners cannot handle are refused when they are read, by validate as by run: more

@@ -16,7 +16,7 @@ namespace {
 using nlohmann::json;
 
 /// A run's record as `rbso bench` keeps it, with only the results keys the charts read.
-RunRecord makeRun(const std::string& config, std::int64_t seed, const std::vector<int>& captureSteps,
+RunRecord makeRun(const std::string& config, std::uint64_t seed, const std::vector<int>& captureSteps,
                   int steps, int targetsTotal, double pathLength, double dt = 0.1,
                   const std::string& scenario = "demo") {
   json results;
@@ -32,7 +32,7 @@ RunRecord makeRun(const std::string& config, std::int64_t seed, const std::vecto
   results["targets_found"] = found;
   results["targets_total"] = targetsTotal;
   results["path_length_total"] = pathLength;
-  return {scenario, config, seed, results};
+  return {scenario, config, seed, results, ""};
 }
 
 std::vector<ConfigInfo> named(const std::vector<std::string>& names) {

@@ -1,11 +1,16 @@
 // The experiment file of rbso bench, and the summary rows derived from run records.
 #include "bench_report.hpp"
 #include "rbso/core/error.hpp"
+#include "rbso/experiments/bench.hpp"
 #include "rbso/formats/experiment.hpp"
+#include "rbso/setup/mission_setup.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace rbso {
@@ -45,7 +50,7 @@ TEST(Experiment, ReadsScenariosSeedsAndConfigs) {
   EXPECT_EQ(ex.scenarios[0].label, "paper");
   EXPECT_EQ(ex.scenarios[0].path, "exp/maps/paper.yaml");  // relative to the experiment's folder
   EXPECT_EQ(ex.scenarios[1].path, "/abs/office.yaml");
-  EXPECT_EQ(ex.seeds, (std::vector<std::int64_t>{3, 4, 5, 6}));
+  EXPECT_EQ(ex.seeds, (std::vector<std::uint64_t>{3, 4, 5, 6}));
   ASSERT_EQ(ex.configs.size(), 2u);
   EXPECT_EQ(ex.configs[0].name, "bug");
   ASSERT_EQ(ex.configs[0].overrides.size(), 1u);
@@ -65,25 +70,32 @@ TEST(Experiment, ReadsScenariosSeedsAndConfigs) {
 
 TEST(Experiment, SeedListsAreSortedAndChecked) {
   const Experiment ex = parse("name: a\nscenarios: [s.yaml]\nseeds: [7, 2, 30]\nconfigs: [{name: c}]\n");
-  EXPECT_EQ(ex.seeds, (std::vector<std::int64_t>{2, 7, 30}));
+  EXPECT_EQ(ex.seeds, (std::vector<std::uint64_t>{2, 7, 30}));
   expectError("name: a\nscenarios: [s.yaml]\nseeds: [7, 2, 7]\nconfigs: [{name: c}]\n",
               "exp/dir/test.yaml:3: seeds[2]: seed 7 is listed twice");
   expectError("name: a\nscenarios: [s.yaml]\nseeds: [-1]\nconfigs: [{name: c}]\n",
-              "exp/dir/test.yaml:3: seeds[0]: expected a non-negative integer");
+              "exp/dir/test.yaml:3: seeds[0]: expected an integer in [0, 2^64 - 1], got '-1'");
   expectError("name: a\nscenarios: [s.yaml]\nseeds: {from: 5, to: 4}\nconfigs: [{name: c}]\n",
               "exp/dir/test.yaml:3: seeds.to: is smaller than seeds.from");
   expectError("name: a\nscenarios: [s.yaml]\nseeds: {from: 1, upto: 4}\nconfigs: [{name: c}]\n",
               "exp/dir/test.yaml:3: seeds.upto: unknown key");
 }
 
-TEST(Experiment, SeedRangeEndingAtTheLargestSeedStops) {
+TEST(Experiment, SeedsSpanWhatRbsoRunTakesAndARangeEndingAtTheLargestStops) {
+  // The seeds of `rbso run --seed`: [0, 2^64 - 1], so seeds past INT64_MAX are distinct runs.
   const Experiment ex = parse(
-      "name: a\nscenarios: [s.yaml]\nseeds: {from: 9223372036854775806, to: 9223372036854775807}\n"
+      "name: a\nscenarios: [s.yaml]\nseeds: {from: 18446744073709551614, to: 18446744073709551615}\n"
       "configs: [{name: c}]\n");
-  EXPECT_EQ(ex.seeds, (std::vector<std::int64_t>{9223372036854775806, 9223372036854775807}));
+  EXPECT_EQ(ex.seeds, (std::vector<std::uint64_t>{18446744073709551614ULL, 18446744073709551615ULL}));
+  const Experiment mid = parse(
+      "name: a\nscenarios: [s.yaml]\nseeds: [9223372036854775807, 9223372036854775808]\nconfigs: [{name: "
+      "c}]\n");
+  EXPECT_EQ(mid.seeds, (std::vector<std::uint64_t>{9223372036854775807ULL, 9223372036854775808ULL}));
   expectError(
-      "name: a\nscenarios: [s.yaml]\nseeds: {from: 1, to: 9223372036854775808}\nconfigs: [{name: c}]\n",
-      "exp/dir/test.yaml:3: seeds.to: expected a non-negative integer");
+      "name: a\nscenarios: [s.yaml]\nseeds: {from: 1, to: 18446744073709551616}\nconfigs: [{name: c}]\n",
+      "exp/dir/test.yaml:3: seeds.to: expected an integer in [0, 2^64 - 1], got '18446744073709551616'");
+  expectError("name: a\nscenarios: [s.yaml]\nseeds: [+3]\nconfigs: [{name: c}]\n",
+              "exp/dir/test.yaml:3: seeds[0]: expected an integer in [0, 2^64 - 1], got '+3'");
 }
 
 TEST(Experiment, BadNamesAndShapesAreLocated) {
@@ -146,9 +158,10 @@ TEST(BenchSummary, RowsPerScenarioAndConfigWithMissedRunsCountedAsMaxSteps) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "scenario,config,runs,found_all_rate,steps_to_all_median,steps_to_all_q1,steps_to_all_q3,"
             "targets_found_mean,path_length_mean,path_length_median,planning_time_mean_s,wall_time_mean_s,"
-            "collisions");
-  EXPECT_NE(csv.find("\npaper,bug,3,0.6666666666666666,8000,6000,14000,9.666666666666666,200,200,0.5,2,3\n"),
-            std::string::npos)
+            "collisions,failed_runs");
+  EXPECT_NE(
+      csv.find("\npaper,bug,3,0.6666666666666666,8000,6000,14000,9.666666666666666,200,200,0.5,2,3,0\n"),
+      std::string::npos)
       << csv;
 }
 
@@ -162,6 +175,97 @@ TEST(BenchSummary, DoesNotDependOnTheOrderOfTheRecords) {
   const std::string forward = experiment::summaryCsv(experiment::summarise(runs, manifest));
   std::reverse(runs.begin(), runs.end());
   EXPECT_EQ(experiment::summaryCsv(experiment::summarise(runs, manifest)), forward);
+}
+
+}  // namespace
+}  // namespace rbso
+
+namespace rbso {
+namespace {
+
+// Bug, except that it refuses to plan for a swarm whose first query starts left of x = 500: runs
+// of some seeds fail in the middle of an experiment, deterministically.
+class LeftShyPlanner : public Planner {
+ public:
+  explicit LeftShyPlanner(const PlannerContext& c)
+      : Planner(c.collision, "left_shy planner"),
+        bug_(plannerRegistry().create("bug", {c.collision, {}, c.seed}, {}, "planner")) {}
+  PlannerCaps caps() const override { return bug_->caps(); }
+  std::vector<ParamInfo> params() const override { return {}; }
+
+ protected:
+  PlanResult solve(const PlanRequest& q, const StopCondition& stop) override {
+    if (first_) {
+      first_ = false;
+      if (q.start.x() < 500.0) throw Error("left_shy planner: refusing a start at x < 500");
+    }
+    return bug_->plan(q, stop);
+  }
+
+ private:
+  std::unique_ptr<Planner> bug_;
+  bool first_ = true;
+};
+
+std::vector<std::string> linesOf(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> out;
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+TEST(BenchFailures, AFailedRunIsRecordedWithItsErrorAndTheOthersGoOn) {
+  registerBuiltins();
+  plannerRegistry().add("left_shy_for_test",
+                        [](const PlannerContext& c) { return std::make_unique<LeftShyPlanner>(c); });
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(::testing::TempDir()) / "rbso_bench_failures";
+  fs::remove_all(dir);
+  const std::string text = "name: failures\nscenarios: [" + std::string(RBSO_SOURCE_DIR) +
+                           "/maps/paper.yaml]\nseeds: {from: 1, to: 8}\nconfigs:\n"
+                           "  - {name: bug, mission: {max_steps: 600}}\n"
+                           "  - {name: shy, mission: {max_steps: 600}, planner: {name: left_shy_for_test}, "
+                           "allocation: {evaluation: full}}\n";
+  const Experiment ex = parseExperiment(text, (dir / "failures.yaml").string());
+  BenchOptions options;
+  options.outDir = (dir / "out").string();
+  options.jobs = 2;
+  const BenchOutcome first = runExperiment(ex, options);
+  EXPECT_EQ(first.ran, 16u);  // every run ran, failed ones included
+  ASSERT_FALSE(first.failures.empty());
+  ASSERT_LT(first.failures.size(), 8u) << "the planner should refuse only some seeds";
+  int failedLines = 0, finishedLines = 0;
+  for (const std::string& line : linesOf(dir / "out" / "runs.jsonl")) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    if (j.contains("error")) {
+      ++failedLines;
+      EXPECT_EQ(j["config"], "shy");
+      EXPECT_FALSE(j.contains("results"));
+      EXPECT_NE(j["error"].get<std::string>().find("refusing a start at x < 500"), std::string::npos);
+    } else {
+      ++finishedLines;
+    }
+  }
+  EXPECT_EQ(failedLines, static_cast<int>(first.failures.size()));
+  EXPECT_EQ(finishedLines, 16 - failedLines);
+  for (const BenchSummaryRow& row : first.summary) {
+    EXPECT_EQ(row.failedRuns, row.config == "shy" ? failedLines : 0);
+    EXPECT_EQ(row.runs, row.config == "shy" ? 8 - failedLines : 8);  // statistics over finished runs
+  }
+  std::ifstream report(dir / "out" / "report.md");
+  const std::string md((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("## Failed runs"), std::string::npos);
+  EXPECT_NE(md.find("| paper | shy | " + std::to_string(first.failures.front().seed) + " | "),
+            std::string::npos)
+      << md;
+
+  // Run again: the failed runs (and only they) are tried again; they fail again, and the folder
+  // still counts each once.
+  const BenchOutcome second = runExperiment(ex, options);
+  EXPECT_EQ(second.ran, first.failures.size());
+  EXPECT_EQ(second.skipped, 16u - first.failures.size());
+  EXPECT_EQ(second.failures.size(), first.failures.size());
+  fs::remove_all(dir);
 }
 
 }  // namespace

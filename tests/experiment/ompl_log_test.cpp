@@ -35,7 +35,7 @@ constexpr int kTargets = 3;
 
 // A results.json shaped like the real one (see /tmp/prm1/results.json in the brief), 20 robots
 // looking for 3 targets; captures are at the given steps and the run stops after `steps`.
-RunRecord makeRun(const std::string& config, std::int64_t seed, const std::vector<int>& captureSteps,
+RunRecord makeRun(const std::string& config, std::uint64_t seed, const std::vector<int>& captureSteps,
                   int steps, double wallTime) {
   json captures = json::array();
   for (std::size_t i = 0; i < captureSteps.size(); ++i) {
@@ -66,7 +66,7 @@ RunRecord makeRun(const std::string& config, std::int64_t seed, const std::vecto
       {"wall_time_s", wallTime},
       {"world", {{"name", "synthetic"}}},
   };
-  return RunRecord{"field", config, seed, results};
+  return RunRecord{"field", config, seed, results, ""};
 }
 
 OmplLogContext makeContext() {
@@ -184,7 +184,7 @@ TEST(OmplLog, TextHasTheShapeOfTheSpec) {
     };
 
     EXPECT_EQ(next(), "3 runs");
-    for (std::int64_t seed = 1; seed <= 3; ++seed) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       const std::string run = next();
       ASSERT_GE(run.size(), 2u);
       EXPECT_EQ(run.substr(run.size() - 2), "; ") << run;

@@ -45,10 +45,22 @@ struct CaptureEvent {
   Vec2 position{0.0, 0.0};  ///< the robot's position then
 };
 
+/// A robot that failed (README "Faults"): it stays where it is for the rest of the mission.
+struct FailureEvent {
+  int step = 0;  ///< it did not move at this step or later
+  int robot = 0;
+  Vec2 position{0.0, 0.0};
+  bool scheduled = true;  ///< listed in faults.failures; false: drawn at faults.failure_rate
+};
+
 /// Everything decided in one iteration (the `--trace` record of docs/algorithm.md §8).
 struct IterationRecord {
   int iteration = 0;
-  int step = 0;                 ///< the step at the iteration's start
+  int step = 0;  ///< the step at the iteration's start
+  /// Once a robot has failed: the live robots the iteration decided for, by row (every other vector
+  /// here has one entry per live robot, and `groups` / `centers` index rows). Empty while every robot
+  /// is live: row i is robot i.
+  std::vector<int> robots;
   std::vector<Vec2> positions;  ///< robot positions at the iteration's start
   std::vector<Vec2> pbest;
   std::vector<double> fitness;
@@ -79,6 +91,7 @@ struct RunRecord {
   int steps = 0;                  ///< steps simulated
   int iterations = 0;
   std::vector<CaptureEvent> captures;  ///< in capture order
+  std::vector<FailureEvent> failures;  ///< in failure order
   double pathLengthTotal = 0.0;        ///< distance driven by all robots, units
   int robotRobotCollisions = 0;        ///< overlapping pairs seen after a step (must be 0)
   int robotObstacleCollisions = 0;     ///< robot-steps in collision with an obstacle (must be 0)
@@ -122,7 +135,8 @@ struct MissionComponents {
   Allocator* allocator = nullptr;
 };
 
-/// Runs one mission of `scenario` to the end (all targets found or T_g steps).
+/// Runs one mission of `scenario` to the end: all targets found, T_g steps, or no live robot left.
+/// Failed robots (scenario.faults) are left out of the strategy's view and the allocation.
 /// Deterministic for a given scenario (seed included) and deterministic components.
 /// @throws ConfigError when robots or targets cannot be placed.
 RunRecord runMission(const Scenario& scenario, const MissionComponents& components,

@@ -18,6 +18,7 @@
 #include "rbso/formats/experiment.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -26,7 +27,8 @@ namespace rbso {
 
 /// How far an invocation has got (reported after each finished run, and once at the start).
 struct BenchProgress {
-  std::size_t done = 0;     ///< runs finished by this invocation
+  std::size_t done = 0;     ///< runs finished by this invocation (failed ones included)
+  std::size_t failed = 0;   ///< of them, runs that failed (recorded with their error)
   std::size_t pending = 0;  ///< runs this invocation has to run (done included)
   std::size_t skipped = 0;  ///< runs found finished in runs.jsonl
   double elapsedSeconds = 0.0;
@@ -51,6 +53,14 @@ struct BenchSummaryRow {
   double pathLengthMean = 0.0, pathLengthMedian = 0.0;
   double planningTimeMean = 0.0, wallTimeMean = 0.0;  ///< s per run
   long long collisions = 0;                           ///< robot-robot + robot-obstacle, over all runs
+  int failedRuns = 0;  ///< runs that failed (not counted in `runs` or in any statistic)
+};
+
+/// A run that failed: runs.jsonl holds its error instead of its results.
+struct BenchFailure {
+  std::string scenario, config;
+  std::uint64_t seed = 0;
+  std::string error;  ///< the message `rbso run` would print
 };
 
 struct BenchOutcome {
@@ -60,10 +70,13 @@ struct BenchOutcome {
   std::size_t skipped = 0;               ///< runs already in runs.jsonl
   double seconds = 0.0;                  ///< wall time of the runs
   std::vector<BenchSummaryRow> summary;  ///< over every run in the folder, as in summary.csv
+  std::vector<BenchFailure> failures;    ///< the folder's failed runs (this invocation's and earlier)
 };
 
 /// Checks every (scenario, config) once (a bad key, name or value is a ConfigError before anything
-/// runs), then runs the pending runs and writes the reports.
+/// runs), then runs the pending runs and writes the reports. A run that fails (e.g. its seed's robots
+/// do not fit, or a component throws) is recorded as failed with its error and the others go on; it
+/// is tried again when the experiment is run again into the same folder.
 /// @throws ConfigError / UnknownNameError / MapFormatError for bad input; Error for I/O problems.
 BenchOutcome runExperiment(const Experiment& experiment, const BenchOptions& options);
 

@@ -43,7 +43,7 @@ struct Experiment {
   std::string file;  ///< the experiment file as given
   std::string name;
   std::vector<ExperimentScenario> scenarios;
-  std::vector<std::int64_t> seeds;  ///< ascending, distinct, >= 0
+  std::vector<std::uint64_t> seeds;  ///< ascending, distinct, >= 0
   std::vector<ExperimentConfig> configs;
   std::string text;  ///< the file's content, for logs
 };

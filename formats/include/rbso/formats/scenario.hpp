@@ -45,6 +45,23 @@ struct MissionConfig {
   int maxStepsPerIteration = 500;  ///< m_s: steps per iteration at most, >= 1
 };
 
+/// A robot failure the scenario schedules.
+struct ScheduledFailure {
+  int robot = 0;  ///< robot index, in [0, N)
+  int step = 0;   ///< the robot stops for good before the moves of this step, in [0, T_g]
+};
+
+/// Faults injected into a mission (README "Faults"): robots that stop for good and stay where they
+/// are (an obstacle for the others), and Gaussian noise on every reading.
+struct FaultsConfig {
+  std::vector<ScheduledFailure> failures;  ///< at most one per robot
+  double failureRate = 0.0;                ///< probability per live robot per step, [0, 1]
+  double sensorNoise = 0.0;                ///< standard deviation of the noise added to readings, >= 0
+  /// The scenario has a `faults` section: its keys appear in the resolved settings and results.json
+  /// lists the failures. Without one, outputs are those of a build without faults.
+  bool given = false;
+};
+
 /// A component's raw settings; `name` selects the implementation from its registry.
 struct ComponentConfig {
   std::string name;
@@ -62,6 +79,7 @@ struct Scenario {
   TargetsConfig targets;
   SignalParams signal;
   MissionConfig mission;
+  FaultsConfig faults;
   ComponentConfig strategy{"rbso", {}, {}};
   ComponentConfig planner{"bug", {}, {}};
   ComponentConfig allocation{"hungarian", {}, {}};  ///< `name` is the key `solver`
@@ -95,7 +113,8 @@ Scenario parseScenario(const std::string& yamlText, const std::string& file,
                        const std::vector<ParamEntry>& overrides = {});
 
 /// The fully resolved settings, every key with its value, as (dotted key, YAML text) pairs in a
-/// fixed order: swarm.*, targets.*, signal.*, mission.*, then the components' raw entries.
+/// fixed order: swarm.*, targets.*, signal.*, mission.*, faults.* (when given), then the components'
+/// raw entries.
 std::vector<std::pair<std::string, std::string>> resolvedSettings(const Scenario& scenario);
 
 /// The scenario as YAML with its map embedded; parseScenario(scenarioToYaml(s)) reproduces s.
