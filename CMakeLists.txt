@@ -9,6 +9,15 @@ include(rbsoDependencies)
 option(RBSO_BUILD_TESTS "Build the test suite" ON)
 option(RBSO_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(RBSO_FUZZ "Build the libFuzzer targets of the map readers (clang; see fuzz/CMakeLists.txt)" OFF)
+# Sanitizer builds (scripts/sanitizers.sh): every target, and the outside projects the tests build,
+# get the flags; the Debian libraries underneath stay uninstrumented.
+set(RBSO_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread (empty: none)")
+# gcc's -Wmaybe-uninitialized misfires on instrumented code (libstdc++'s <regex> at -O1), so it is
+# off there; the Release build keeps it.
+if(RBSO_SANITIZE)
+  string(APPEND CMAKE_CXX_FLAGS " -fsanitize=${RBSO_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all"
+         " -Wno-maybe-uninitialized")
+endif()
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -58,6 +67,13 @@ install(TARGETS rbso_rbso EXPORT rbsoTargets)
 install(FILES include/rbso/rbso.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rbso)
 
 add_subdirectory(apps)
+option(RBSO_BUILD_PYTHON "Build the Python package (needs pybind11)" ON)
+if(RBSO_BUILD_TESTS)
+  enable_testing()  # before python/, which adds its pytest suite
+endif()
+if(RBSO_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 include(CMakePackageConfigHelpers)
 set(RBSO_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rbso)

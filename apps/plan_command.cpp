@@ -11,6 +11,7 @@
 #include "rbso/core/planner.hpp"
 #include "rbso/formats/scenario.hpp"
 #include "rbso/setup/mission_setup.hpp"
+#include "rbso/setup/query_planner.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -39,43 +40,6 @@ struct PlannersArgs {
   bool json = false;
 };
 
-bool declares(const Planner& planner, const std::string& key) {
-  for (const ParamInfo& info : planner.params()) {
-    if (info.key == key) return true;
-  }
-  return false;
-}
-
-/// A planner from the registry, with `--param` entries, the time limit where it takes one, and no
-/// iteration cap unless one is given: a single query runs until solved or until its limit, a
-/// roadmap planner grows its roadmap until the query is solved (grow_until_solved), and an anytime
-/// planner (rrtstar, ...) uses the whole limit. (Missions keep their reproducible iteration
-/// cap, `planner.iterations`, from the scenario.)
-std::unique_ptr<Planner> makePlanner(const std::string& name, const CollisionChecker& collision,
-                                     ParamEntries entries, double timeLimit, std::uint64_t seed) {
-  const SourceLocation where{"--planner", 0};
-  PlannerContext context{&collision, entries, seed};
-  std::unique_ptr<Planner> planner = plannerRegistry().create(name, context, where, "planner.name");
-  auto given = [&](const char* key) {
-    return std::any_of(entries.begin(), entries.end(), [&](const ParamEntry& e) { return e.key == key; });
-  };
-  bool again = false;
-  if (!given("time_limit") && declares(*planner, "time_limit")) {
-    context.params.push_back({"time_limit", shortestText(timeLimit), {"--time-limit", 0}});
-    again = true;
-  }
-  if (!given("iterations") && declares(*planner, "iterations")) {
-    context.params.push_back({"iterations", "0", {"--time-limit", 0}});
-    again = true;
-  }
-  if (!given("grow_until_solved") && declares(*planner, "grow_until_solved")) {  // roadmaps, as OMPL's PRM
-    context.params.push_back({"grow_until_solved", "true", {"--time-limit", 0}});
-    again = true;
-  }
-  if (again) planner = plannerRegistry().create(name, context, where, "planner.name");
-  return planner;
-}
-
 int plan(const PlanArgs& args) {
   registerBuiltins();
   const Scenario scenario = loadScenarioOrMap(args.map);
@@ -102,8 +66,8 @@ int plan(const PlanArgs& args) {
     if (e.key.rfind("planner.", 0) == 0) e.key = e.key.substr(8);
     entries.push_back(e);
   }
-  std::unique_ptr<Planner> planner = makePlanner(args.planner, collision, entries, args.timeLimit,
-                                                 parseSeedText(args.seed, {"--seed", 0}, "seed"));
+  std::unique_ptr<Planner> planner = makeQueryPlanner(args.planner, collision, entries, args.timeLimit,
+                                                      parseSeedText(args.seed, {"--seed", 0}, "seed"));
   const auto begin = std::chrono::steady_clock::now();
   PlanResult result;
   StopCondition stop = StopCondition::after(args.timeLimit);

@@ -17,6 +17,10 @@ packages=(
   # libFuzzer targets and sanitizers (clang's runtime).
   clang libclang-rt-14-dev
   sqlite3 python3
+  # The Python package (python/): pybind11, Debian's python3 headers, and what it and its tests use;
+  # pip, setuptools and wheel for `pip install --no-build-isolation .`.
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-pip python3-setuptools
+  python3-wheel
 )
 
 missing=()

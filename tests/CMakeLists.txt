@@ -63,6 +63,7 @@ function(rbso_add_outside_project_test name project exe)
            COMMAND ${CMAKE_COMMAND}
                    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${name}-work -DPROJECT=${project} -DEXE=${exe}
+                   "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
                    "-DARGS=${ARGN}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
   set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 900 RESOURCE_LOCK install)

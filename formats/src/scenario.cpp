@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <sstream>
+#include <tuple>
 
 namespace rbso {
 namespace {
@@ -118,12 +119,18 @@ std::string failuresText(const std::vector<ScheduledFailure>& failures) {
 
 std::uint64_t parseSeed(const ParamEntry& e) { return parseSeedText(e.value, e.where, "seed"); }
 
-void bindComponent(ComponentConfig& c, const ParamEntries& entries, const std::string& nameKey) {
-  for (const ParamEntry& e : entries) {
-    if (e.key == nameKey) {
-      c.name = e.value;
-      c.nameWhere = e.where;
-    } else {
+// The component's entries: the file's, then the overrides (--set, a bench config). An override
+// that names another component replaces the section: the file's keys were the old component's,
+// and only the overrides' keys apply to the new one (whatever their order).
+void bindComponent(ComponentConfig& c, const ParamEntries& fromFile, const ParamEntries& overrides,
+                   const std::string& nameKey) {
+  auto bind = [&](const ParamEntries& entries) {
+    for (const ParamEntry& e : entries) {
+      if (e.key == nameKey) {
+        c.name = e.value;
+        c.nameWhere = e.where;
+        continue;
+      }
       // A later entry for the same key (an override) replaces the earlier one.
       auto it =
           std::find_if(c.params.begin(), c.params.end(), [&](const ParamEntry& p) { return p.key == e.key; });
@@ -132,7 +139,15 @@ void bindComponent(ComponentConfig& c, const ParamEntries& entries, const std::s
       else
         c.params.push_back(e);
     }
+  };
+  bind(fromFile);
+  const std::string fileName = c.name;
+  std::string overrideName = fileName;
+  for (const ParamEntry& e : overrides) {
+    if (e.key == nameKey) overrideName = e.value;
   }
+  if (overrideName != fileName) c.params.clear();
+  bind(overrides);
 }
 
 }  // namespace
@@ -206,6 +221,7 @@ Scenario parseScenarioNode(const YAML::Node& root, const std::string& file,
   if (const YAML::Node n = root["name"]) {
     if (!n.IsScalar()) detail::raise<E>(file, n, "name", "expected a string");
   }
+  const std::size_t fromFile = entries.size();  // entries[fromFile..] are the overrides
   for (const ParamEntry& o : overrides) {
     const std::string section = o.key.substr(0, o.key.find('.'));
     if (section == "map" || section == "name" ||
@@ -251,9 +267,15 @@ Scenario parseScenarioNode(const YAML::Node& root, const std::string& file,
   faultParams(sc.faults).bind(faultEntries);
   sc.faults.given = std::any_of(entries.begin(), entries.end(),
                                 [](const ParamEntry& e) { return e.key.rfind("faults.", 0) == 0; });
-  bindComponent(sc.strategy, entriesUnder(entries, "strategy"), "name");
-  bindComponent(sc.planner, entriesUnder(entries, "planner"), "name");
-  bindComponent(sc.allocation, entriesUnder(entries, "allocation"), "solver");
+  const ParamEntries fileEntries(entries.begin(), entries.begin() + static_cast<std::ptrdiff_t>(fromFile));
+  const ParamEntries overrideEntries(entries.begin() + static_cast<std::ptrdiff_t>(fromFile), entries.end());
+  for (auto [config, section, nameKey] :
+       {std::tuple{&sc.strategy, "strategy", "name"}, {&sc.planner, "planner", "name"}}) {
+    bindComponent(*config, entriesUnder(fileEntries, section), entriesUnder(overrideEntries, section),
+                  nameKey);
+  }
+  // The allocation's keys (cost, evaluation, ...) are not the solver's own: a solver override keeps them.
+  bindComponent(sc.allocation, entriesUnder(entries, "allocation"), {}, "solver");
   for (const ParamEntry& e : entries) {
     if (e.key == "seed") sc.seed = parseSeed(e);
     sc.sources[e.key] = e.where;

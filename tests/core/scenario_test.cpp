@@ -19,6 +19,33 @@ planner: {name: rrtstar, time_limit: 0.05}
 allocation: {solver: hungarian, cost: euclidean}
 )";
 
+// Switching a component by name replaces its section: the file's keys were the old component's.
+TEST(Scenario, ANameOverrideReplacesTheSectionAndKeepsTheOverridesKeys) {
+  auto with = [](std::vector<ParamEntry> o) { return parseScenario(kScenario, "s.yaml", o); };
+  const Scenario walk = with({{"strategy.name", "random_walk", {"--set", 0}}});
+  EXPECT_EQ(walk.strategy.name, "random_walk");
+  EXPECT_TRUE(walk.strategy.params.empty());  // p_one was rbso's
+  for (const auto& order : {std::vector<ParamEntry>{{"strategy.attempts", "5", {"--set", 0}},
+                                                    {"strategy.name", "random_walk", {"--set", 0}}},
+                            std::vector<ParamEntry>{{"strategy.name", "random_walk", {"--set", 0}},
+                                                    {"strategy.attempts", "5", {"--set", 0}}}}) {
+    const Scenario s = with(order);
+    ASSERT_EQ(s.strategy.params.size(), 1u);
+    EXPECT_EQ(s.strategy.params[0].key, "attempts");
+  }
+  // The same name keeps the file's keys, with overrides on top.
+  const Scenario same =
+      with({{"strategy.name", "rbso", {"--set", 0}}, {"strategy.p_center", "0.5", {"--set", 0}}});
+  ASSERT_EQ(same.strategy.params.size(), 2u);
+  EXPECT_EQ(same.strategy.params[0].value, "0.3");
+  const Scenario prm = with({{"planner.name", "prm", {"--set", 0}}});
+  EXPECT_TRUE(prm.planner.params.empty());  // time_limit was rrtstar's
+  // Allocation keys are not the solver's own: a solver override keeps `cost`.
+  const Scenario greedy = with({{"allocation.solver", "greedy", {"--set", 0}}});
+  ASSERT_EQ(greedy.allocation.params.size(), 1u);
+  EXPECT_EQ(greedy.allocation.params[0].value, "euclidean");
+}
+
 TEST(Scenario, ParsesEverySection) {
   const Scenario s = parseScenario(kScenario, "s.yaml");
   EXPECT_EQ(s.seed, 7u);
