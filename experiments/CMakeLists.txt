@@ -3,6 +3,8 @@ rbso_add_library(experiments
   SOURCES
     src/bench_runner.cpp
     src/bench_report.cpp
+    src/bench_compare.cpp
+    src/bench_stats.cpp
     src/bench_plots.cpp
     src/ompl_log.cpp
   PUBLIC_DEPS rbso_setup

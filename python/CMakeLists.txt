@@ -48,4 +48,16 @@ if(RBSO_BUILD_TESTS)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/installed_package_test.cmake)
   set_tests_properties(Python.InstalledPackageRunsAMission PROPERTIES LABELS integration TIMEOUT 600
                        RESOURCE_LOCK install)
+  # The example notebook, executed as a user would (Debian's jupyter-nbconvert and ipykernel).
+  find_program(RBSO_JUPYTER jupyter)
+  if(RBSO_JUPYTER)
+    set(notebook ${PROJECT_SOURCE_DIR}/examples/notebooks/compare_planners.ipynb)
+    add_test(NAME Python.ExampleNotebookRuns
+             COMMAND ${RBSO_JUPYTER} nbconvert --to notebook --execute --ExecutePreprocessor.timeout=600
+                     --output-dir ${CMAKE_CURRENT_BINARY_DIR}/notebooks ${notebook})
+    set_tests_properties(Python.ExampleNotebookRuns PROPERTIES LABELS integration TIMEOUT 900
+                         ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RBSO_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYDEVD_DISABLE_FILE_VALIDATION=1")
+  else()
+    message(STATUS "rbso: the example notebook is not tested (no jupyter; scripts/install-deps.sh installs it)")
+  endif()
 endif()

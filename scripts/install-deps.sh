@@ -21,6 +21,8 @@ packages=(
   # pip, setuptools and wheel for `pip install --no-build-isolation .`.
   pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-pip python3-setuptools
   python3-wheel
+  # The example notebook, executed by the tests.
+  jupyter-nbconvert python3-ipykernel python3-matplotlib python3-nbformat
 )
 
 missing=()

@@ -4,5 +4,6 @@ rbso_add_library(strategy
     src/generation.cpp
     src/rbso_strategy.cpp
     src/random_walk_strategy.cpp
+    src/baseline_strategies.cpp
     src/builtin_strategies.cpp
   PUBLIC_DEPS rbso_core)

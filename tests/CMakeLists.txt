@@ -25,7 +25,8 @@ add_executable(rbso_unit_tests
   collision/collision_world_test.cpp
   experiment/experiment_test.cpp
   experiment/ompl_log_test.cpp
-  experiment/bench_plots_test.cpp)
+  experiment/bench_plots_test.cpp
+  experiment/bench_stats_test.cpp)
 # The bench writers are internal to the experiments module (experiments/src).
 target_include_directories(rbso_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/experiments/src)
 target_link_libraries(rbso_unit_tests PRIVATE rbso::rbso rbso_test_support GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json

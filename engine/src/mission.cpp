@@ -28,6 +28,7 @@ struct Robot {
   int idleSteps = 0;
   Vec2 pbestPos{0.0, 0.0};
   SignalReading pbest;
+  double reading = 0.0;  // the latest, at pos
   bool busy() const { return failed || arrived || stuck || handling >= 0; }
 };
 
@@ -239,6 +240,7 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
     robot.pos = placement.robotStarts[i];
     robot.pbestPos = robot.pos;
     robot.pbest = read(robot.pos);
+    robot.reading = robot.pbest.value;
   }
   // Scheduled failures by step, then robot (a robot is listed at most once).
   std::vector<ScheduledFailure> schedule = faults.failures;
@@ -284,6 +286,7 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
     Robot& robot = robots[i];
     if (robot.failed) return;
     const SignalReading reading = read(robot.pos);
+    robot.reading = reading.value;
     if (reading.value > robot.pbest.value) {
       robot.pbest = reading;
       robot.pbestPos = robot.pos;
@@ -337,15 +340,28 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
       view.pbestPositions.push_back(robot.pbestPos);
       view.pbestFitness.push_back(robot.pbest.value);
       view.positions.push_back(robot.pos);
+      view.fitness.push_back(robot.reading);
     }
+    view.robots = live;
     const int rows = static_cast<int>(live.size());
     view.iteration = record.iterations;
     view.iterationBudget = iterationBudget;
     StrategyDecision decision = c.strategy->decide(view, rng);
 
-    // Allocate.
-    Allocation allocation = allocator.allocate(view.positions, decision.goals, r);
-    checkAllocation(allocation, rows, static_cast<int>(decision.goals.size()));
+    // Allocate (a strategy that assigned its goals itself is not second-guessed).
+    if (decision.assigned && decision.goals.size() != live.size()) {
+      throw Error("mission: the strategy assigned " + std::to_string(decision.goals.size()) + " goals to " +
+                  std::to_string(live.size()) + " robots");
+    }
+    Allocation allocation;
+    if (decision.assigned) {
+      allocation.assignment.resize(live.size());
+      for (std::size_t k = 0; k < live.size(); ++k) allocation.assignment[k] = static_cast<int>(k);
+      allocation.plans.resize(live.size());  // no costs: the trace's `costs` is empty
+    } else {
+      allocation = allocator.allocate(view.positions, decision.goals, r);
+    }
+    if (!decision.assigned) checkAllocation(allocation, rows, static_cast<int>(decision.goals.size()));
     const std::vector<int>& assignment = allocation.assignment;
     record.planningQueries += allocation.queries;
     record.planningFailures += allocation.failures;

@@ -35,15 +35,9 @@ struct ConfigInfo {
 
 using rbso::shortestText;
 
-/// Linear-interpolation quantile (q in [0, 1]) of unsorted values; 0 for none.
-inline double quantile(std::vector<double> values, double q) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const double k = (static_cast<double>(values.size()) - 1.0) * q;
-  const std::size_t lo = static_cast<std::size_t>(k);
-  const std::size_t hi = std::min(lo + 1, values.size() - 1);
-  return values[lo] + (values[hi] - values[lo]) * (k - static_cast<double>(lo));
-}
+/// Linear-interpolation quantile (q in [0, 1]) of unsorted values; 0 for none (bench_stats.cpp:
+/// out of line, since gcc 12 -O3 warns falsely about the inlined copy).
+double quantile(std::vector<double> values, double q);
 
 /// Simulated seconds of each capture of a run, ascending (results.captures[].step x mission.dt).
 inline std::vector<double> captureTimes(const RunRecord& run) {

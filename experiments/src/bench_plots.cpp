@@ -287,42 +287,47 @@ void legend(SvgWriter& out, const Frame& f, const std::vector<LegendEntry>& entr
   out.close("g");
 }
 
-std::string progressChart(const std::string& scenario, const std::vector<ProgressSeries>& series,
-                          double targets) {
-  const double horizon = series.empty() || series[0].time.empty() ? 0.0 : series[0].time.back();
-  const Scale x = niceScale(0.0, horizon, false), y = niceScale(0.0, targets, true);
+/// One config's curve in a line chart: y over x, optionally with a band [lo, hi] under it.
+struct Curve {
+  std::string label;           // the config, with its run count
+  std::vector<double> x, y;    // empty: no runs (a legend entry only)
+  std::vector<double> lo, hi;  // the band, same length as x; empty: none
+};
+
+std::string lineChart(const std::string& title, const std::string& subtitle, const std::string& xQuantity,
+                      const std::string& xUnit, double xMax, const std::string& yQuantity, double yMax,
+                      bool integralY, const std::vector<Curve>& curves) {
+  const Scale x = niceScale(0.0, xMax, false), y = niceScale(0.0, yMax, integralY);
   std::vector<LegendEntry> entries;
-  for (std::size_t i = 0; i < series.size(); ++i) {
-    const std::string note = series[i].runs ? " (n=" + std::to_string(series[i].runs) + ")" : " (no runs)";
-    entries.push_back({series[i].config + note, colourOf(i), dashOf(i)});
-  }
+  for (std::size_t i = 0; i < curves.size(); ++i)
+    entries.push_back({curves[i].label, colourOf(i), dashOf(i)});
   const Frame f = layout(y, entries, kFontSize);
   SvgWriter body;
-  yAxis(body, f, y, y.title("targets found", ""));
-  xAxis(body, f, x, x.title("simulated time", "s"));
-  const auto points = [&](const std::vector<double>& times, const std::vector<double>& values) {
+  yAxis(body, f, y, y.title(yQuantity, ""));
+  xAxis(body, f, x, x.title(xQuantity, xUnit));
+  const auto points = [&](const std::vector<double>& xs, const std::vector<double>& ys) {
     std::string out;
-    for (std::size_t k = 0; k < times.size(); ++k)
-      out += (k ? " " : "") + px(x.map(times[k], f.x0, f.x1)) + "," + px(y.map(values[k], f.y1, f.y0));
+    for (std::size_t k = 0; k < xs.size(); ++k)
+      out += (k ? " " : "") + px(x.map(xs[k], f.x0, f.x1)) + "," + px(y.map(ys[k], f.y1, f.y0));
     return out;
   };
-  // All bands first, so that no band hides another config's median line.
-  for (std::size_t i = 0; i < series.size(); ++i) {
-    const ProgressSeries& s = series[i];
-    if (s.runs == 0) continue;
-    // The band's outline: along q3, then back along q1.
-    std::vector<double> times(s.time), values(s.q3);
-    times.insert(times.end(), s.time.rbegin(), s.time.rend());
-    values.insert(values.end(), s.q1.rbegin(), s.q1.rend());
+  // All bands first, so that no band hides another config's line.
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    const Curve& c = curves[i];
+    if (c.x.empty() || c.lo.empty()) continue;
+    // The band's outline: along hi, then back along lo.
+    std::vector<double> xs(c.x), ys(c.hi);
+    xs.insert(xs.end(), c.x.rbegin(), c.x.rend());
+    ys.insert(ys.end(), c.lo.rbegin(), c.lo.rend());
     body.element("polygon", {{"class", "band"},
-                             {"points", points(times, values)},
+                             {"points", points(xs, ys)},
                              {"fill", colourOf(i)},
                              {"fill-opacity", "0.2"},
                              {"stroke", "none"}});
   }
-  for (std::size_t i = 0; i < series.size(); ++i) {
-    if (series[i].runs == 0) continue;
-    SvgWriter::Attributes a{{"class", "median"},   {"points", points(series[i].time, series[i].median)},
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    if (curves[i].x.empty()) continue;
+    SvgWriter::Attributes a{{"class", "median"},   {"points", points(curves[i].x, curves[i].y)},
                             {"fill", "none"},      {"stroke", colourOf(i)},
                             {"stroke-width", "2"}, {"stroke-linejoin", "round"}};
     if (!dashOf(i).empty()) a.emplace_back("stroke-dasharray", dashOf(i));
@@ -330,9 +335,24 @@ std::string progressChart(const std::string& scenario, const std::vector<Progres
   }
   axisLines(body, f);
   legend(body, f, entries, true);
-  return document(
-      f, scenario + ": targets found over simulated time",
-      "Median (line) and interquartile range (band) over runs; a run that ended keeps its final count", body);
+  return document(f, title, subtitle, body);
+}
+
+std::string runsNote(int runs) { return runs ? " (n=" + std::to_string(runs) + ")" : " (no runs)"; }
+
+std::string progressChart(const std::string& scenario, const std::vector<ProgressSeries>& series,
+                          double targets) {
+  const double horizon = series.empty() || series[0].time.empty() ? 0.0 : series[0].time.back();
+  std::vector<Curve> curves;
+  for (const ProgressSeries& s : series) {
+    Curve c{s.config + runsNote(s.runs), {}, {}, {}, {}};
+    if (s.runs > 0) c = {c.label, s.time, s.median, s.q1, s.q3};
+    curves.push_back(std::move(c));
+  }
+  return lineChart(
+      scenario + ": targets found over simulated time",
+      "Median (line) and interquartile range (band) over runs; a run that ended keeps its final count",
+      "simulated time", "s", horizon, "targets found", targets, true, curves);
 }
 
 /// One config's place in a box plot.
@@ -506,6 +526,34 @@ std::vector<ProgressSeries> progressSeries(const std::vector<ConfigInfo>& config
   return out;
 }
 
+std::vector<RuntimeDistribution> runtimeDistributions(const std::vector<ConfigInfo>& configs,
+                                                      const std::vector<RunRecord>& runs) {
+  std::vector<RuntimeDistribution> out;
+  const auto byConfig = runsByConfig(configs, runs);
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    RuntimeDistribution d;
+    d.config = configs[i].name;
+    std::vector<double> found;
+    for (const RunRecord* r : byConfig[i]) {
+      ++d.runs;
+      d.budget = std::max(d.budget, r->results.at("config").at("mission").at("max_steps").get<double>());
+      if (const auto s = numberAt(r->results, "steps_to_all")) found.push_back(*s);
+    }
+    std::sort(found.begin(), found.end());
+    // A step function: 0 until the first success, then up by 1/runs at each.
+    d.steps.push_back(0.0);
+    d.fraction.push_back(0.0);
+    for (std::size_t k = 0; k < found.size(); ++k) {
+      d.steps.push_back(found[k]);
+      d.fraction.push_back(static_cast<double>(k) / std::max(1, d.runs));
+      d.steps.push_back(found[k]);
+      d.fraction.push_back(static_cast<double>(k + 1) / std::max(1, d.runs));
+    }
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
 std::vector<BoxStats> boxStats(const std::vector<ConfigInfo>& configs, const std::vector<RunRecord>& runs,
                                const std::string& field) {
   const auto byConfig = runsByConfig(configs, runs);
@@ -533,7 +581,6 @@ std::vector<PlotFile> benchPlots(const std::string& scenario, const std::vector<
   const std::vector<ProgressSeries> series = progressSeries(configs, mine);
   std::vector<PlotFile> files;
   files.push_back({scenario + "-targets-over-time.svg", progressChart(scenario, series, targets)});
-
   const auto slotsOf = [&](const std::vector<BoxStats>& stats, bool ofAll) {
     std::vector<BoxSlot> slots;
     for (std::size_t i = 0; i < stats.size(); ++i) {
@@ -564,6 +611,29 @@ std::vector<PlotFile> benchPlots(const std::string& scenario, const std::vector<
        boxChart(scenario + ": total path length",
                 std::string("Distance travelled by all robots in a run · ") + kBoxKey, "total path length",
                 "world units", slotsOf(boxStats(configs, mine, "path_length_total"), false))});
+  {
+    // The empirical run-time distribution (COCO's ECDF of the running time to the goal).
+    const std::vector<RuntimeDistribution> rtd = runtimeDistributions(configs, mine);
+    double budget = 0.0;
+    for (const RuntimeDistribution& d : rtd) budget = std::max(budget, d.budget);
+    std::vector<Curve> curves;
+    for (const RuntimeDistribution& d : rtd) {
+      Curve c{d.config + runsNote(d.runs), {}, {}, {}, {}};
+      if (d.runs > 0) {
+        c.x = d.steps;
+        c.y = d.fraction;
+        c.x.push_back(budget);  // flat to the end of the budget
+        c.y.push_back(d.fraction.back());
+      }
+      curves.push_back(std::move(c));
+    }
+    files.push_back({scenario + "-runtime-distribution.svg",
+                     lineChart(scenario + ": runs that found all targets by step t",
+                               "Empirical run-time distribution over each config's runs (a run that missed a "
+                               "target never counts)",
+                               "step t", "", budget, "fraction of runs", 1.0, false, curves)});
+  }
+
   return files;
 }
 

@@ -29,6 +29,17 @@ struct ProgressSeries {
 std::vector<ProgressSeries> progressSeries(const std::vector<ConfigInfo>& configs,
                                            const std::vector<RunRecord>& runs, int samples = 101);
 
+/// The empirical run-time distribution of one config: the fraction of its runs that had found every
+/// target by step t, as a step function (points (steps[k], fraction[k]), vertical at each success).
+struct RuntimeDistribution {
+  std::string config;
+  int runs = 0;
+  double budget = 0.0;  ///< the largest mission.max_steps of its runs
+  std::vector<double> steps, fraction;
+};
+std::vector<RuntimeDistribution> runtimeDistributions(const std::vector<ConfigInfo>& configs,
+                                                      const std::vector<RunRecord>& runs);
+
 /// Box-plot numbers of one config: min, q1, median, q3, max (Tukey whiskers at 1.5 IQR, outliers listed),
 /// count.
 struct BoxStats {
@@ -54,10 +65,11 @@ struct PlotFile {
 
 /// The charts of one scenario, over the `runs` whose scenario is `scenario`:
 /// "<scenario>-targets-over-time.svg" (targets found vs simulated time: median line and IQR band per
-/// config), "<scenario>-steps-to-all.svg" (box plot of steps to all targets, over the runs that found
-/// all; the subtitle and legend give the counts) and "<scenario>-path-length.svg" (box plot of the
-/// total path length). A config without runs keeps its colour and legend entry ("no runs") and is
-/// drawn empty.
+/// config), "<scenario>-steps-to-all.svg" (box plot of steps to all targets, over the runs that
+/// found all; the subtitle and legend give the counts), "<scenario>-path-length.svg" (box plot of
+/// the total path length) and "<scenario>-runtime-distribution.svg" (the fraction of runs that had
+/// found all targets by step t).
+/// A config without runs keeps its colour and legend entry ("no runs") and is drawn empty.
 std::vector<PlotFile> benchPlots(const std::string& scenario, const std::vector<ConfigInfo>& configs,
                                  const std::vector<RunRecord>& runs);
 

@@ -1,12 +1,15 @@
 #include "bench_report.hpp"
 
+#include "bench_compare.hpp"
 #include "bench_plots.hpp"
+#include "bench_stats.hpp"
 #include "ompl_log.hpp"
 #include "rbso/core/error.hpp"
 #include "rbso/formats/file_io.hpp"
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <iomanip>
@@ -79,8 +82,41 @@ std::string nowText() {
   return buf;
 }
 
-std::string reportMarkdown(const std::vector<SummaryRow>& rows, std::vector<RunRecord> failed,
-                           const std::vector<std::string>& plots, const ReportContext& context) {
+// The comparisons as tables, one per scenario and metric.
+void comparisonsMarkdown(std::ostringstream& o, const std::vector<Comparison>& rows) {
+  if (rows.empty()) return;
+  o << "## Comparisons\n\n"
+       "Configs paired by seed (same placements): median of the differences a - b with its 95 % bootstrap "
+       "interval, the two-sided Wilcoxon signed-rank p-value, Holm-adjusted over the pairs of a table, and "
+       "the Vargha-Delaney A12 = P(a > b) + P(a = b) / 2 (comparisons.csv has every digit).\n";
+  std::string table;
+  for (const Comparison& c : rows) {
+    if (table != c.scenario + "/" + c.metric) {
+      table = c.scenario + "/" + c.metric;
+      o << "\n### " << c.scenario << ": " << c.metric << "\n\n"
+        << "| a | b | n | median a - b [95 % CI] | p | p (Holm) | A12 "
+           "|\n|---|---|---:|---:|---:|---:|---:|\n";
+    }
+    const auto num = [](double v, int decimals) {
+      return std::isnan(v) ? std::string("-") : fixedText(v, decimals);
+    };
+    const auto pText = [&](double p) {
+      if (std::isnan(p) || p >= 1e-3) return num(p, 4);
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.1e", p);
+      return std::string(buf);
+    };
+    const int d = c.metric == "planning_time" ? 3 : c.metric == "targets_found" ? 1 : 0;
+    o << "| " << c.configA << " | " << c.configB << " | " << c.n << " | " << num(c.medianDiff, d) << " ["
+      << num(c.ciLow, d) << ", " << num(c.ciHigh, d) << "] | " << pText(c.wilcoxonP) << " | "
+      << pText(c.pHolm) << " | " << num(c.a12, 2) << " |\n";
+  }
+  o << "\n";
+}
+
+std::string reportMarkdown(const std::vector<SummaryRow>& rows, const std::vector<Comparison>& comparisons,
+                           std::vector<RunRecord> failed, const std::vector<std::string>& plots,
+                           const ReportContext& context) {
   std::ostringstream o;
   o << "# " << context.manifest.at("name").get<std::string>() << "\n\n";
   o << "rbso " << context.version << " bench, " << context.host << " (" << context.cpuInfo << "), seeds "
@@ -89,19 +125,22 @@ std::string reportMarkdown(const std::vector<SummaryRow>& rows, std::vector<RunR
     << ".\n\n";
   o << "Steps to all: median and quartiles over the runs, a run that missed a target counted as\n"
        "`mission.max_steps`. Path length: units driven by all robots. Times: seconds per run.\n\n";
-  o << "| scenario | config | runs | found all | steps to all (median [q1, q3]) | targets found | path "
-       "length "
-       "(mean) | planning s | wall s | collisions |\n";
-  o << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  o << "ERT: expected running time to find all targets, the steps of all runs over the runs that found "
+       "all.\n\n";
+  o << "| scenario | config | runs | found all | steps to all (median [q1, q3]) | ERT steps | targets found "
+       "| path length (mean) | planning s | wall s | collisions |\n";
+  o << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   o << std::fixed;
   for (const SummaryRow& r : rows) {
     o << "| " << r.scenario << " | " << r.config << " | " << r.runs << " | " << std::setprecision(0)
       << 100.0 * r.foundAllRate << "% | " << r.stepsMedian << " [" << r.stepsQ1 << ", " << r.stepsQ3 << "] | "
+      << (std::isinf(r.ertSteps) ? std::string("inf") : fixedText(r.ertSteps, 0)) << " | "
       << std::setprecision(2) << r.targetsFoundMean << " | " << std::setprecision(0) << r.pathLengthMean
       << " | " << std::setprecision(2) << r.planningTimeMean << " | " << r.wallTimeMean << " | "
       << r.collisions << " |\n";
   }
   o << "\n";
+  comparisonsMarkdown(o, comparisons);
   if (!failed.empty()) {
     std::sort(failed.begin(), failed.end(), [](const RunRecord& a, const RunRecord& b) {
       return std::tie(a.scenario, a.config, a.seed) < std::tie(b.scenario, b.config, b.seed);
@@ -132,7 +171,7 @@ std::vector<SummaryRow> summarise(const std::vector<RunRecord>& runs, const nloh
       SummaryRow row;
       row.scenario = s.at("label").get<std::string>();
       row.config = c.at("name").get<std::string>();
-      std::vector<double> steps, targets, length, planning, wall;
+      std::vector<double> steps, targets, length, planning, wall, simulated;
       int foundAll = 0;
       // In seed order, so that sums (means) do not depend on the order runs.jsonl was written in.
       std::vector<const RunRecord*> mine;
@@ -148,6 +187,7 @@ std::vector<SummaryRow> summarise(const std::vector<RunRecord>& runs, const nloh
         foundAll += all ? 1 : 0;
         steps.push_back(all ? res.at("steps_to_all").get<double>()
                             : res.at("config").at("mission").at("max_steps").get<double>());
+        simulated.push_back(res.at("steps").get<double>());
         targets.push_back(res.at("targets_found").get<double>());
         length.push_back(res.at("path_length_total").get<double>());
         planning.push_back(res.at("planning").at("time_s").get<double>());
@@ -156,6 +196,7 @@ std::vector<SummaryRow> summarise(const std::vector<RunRecord>& runs, const nloh
                           res.at("collisions").at("robot_obstacle").get<long long>();
       }
       row.foundAllRate = row.runs > 0 ? static_cast<double>(foundAll) / row.runs : 0.0;
+      row.ertSteps = expectedRunningTime(simulated, foundAll);
       row.stepsQ1 = quantile(steps, 0.25);
       row.stepsMedian = quantile(steps, 0.5);
       row.stepsQ3 = quantile(steps, 0.75);
@@ -174,13 +215,14 @@ std::string summaryCsv(const std::vector<SummaryRow>& rows) {
   std::ostringstream o;
   o << "scenario,config,runs,found_all_rate,steps_to_all_median,steps_to_all_q1,steps_to_all_q3,"
        "targets_found_mean,path_length_mean,path_length_median,planning_time_mean_s,wall_time_mean_s,"
-       "collisions,failed_runs\n";
+       "collisions,failed_runs,ert_steps\n";
   for (const SummaryRow& r : rows) {
     o << r.scenario << ',' << r.config << ',' << r.runs << ',' << shortestText(r.foundAllRate) << ','
       << shortestText(r.stepsMedian) << ',' << shortestText(r.stepsQ1) << ',' << shortestText(r.stepsQ3)
       << ',' << shortestText(r.targetsFoundMean) << ',' << shortestText(r.pathLengthMean) << ','
       << shortestText(r.pathLengthMedian) << ',' << shortestText(r.planningTimeMean) << ','
-      << shortestText(r.wallTimeMean) << ',' << r.collisions << ',' << r.failedRuns << '\n';
+      << shortestText(r.wallTimeMean) << ',' << r.collisions << ',' << r.failedRuns << ','
+      << (std::isinf(r.ertSteps) ? std::string("inf") : shortestText(r.ertSteps)) << '\n';
   }
   return o.str();
 }
@@ -221,7 +263,10 @@ std::vector<SummaryRow> writeReports(const fs::path& dir, const std::vector<RunR
       plotNames.push_back(plot.name);
     }
   }
-  writeFileAtomically((dir / "report.md").string(), reportMarkdown(rows, failed, plotNames, context));
+  const std::vector<Comparison> comparisons = compareConfigs(runs, context.manifest);
+  writeFileAtomically((dir / "comparisons.csv").string(), comparisonsCsv(comparisons));
+  writeFileAtomically((dir / "report.md").string(),
+                      reportMarkdown(rows, comparisons, failed, plotNames, context));
   return rows;
 }
 

@@ -114,7 +114,8 @@ std::string missingIn(const nlohmann::json& j) {
   }
   if (!j.contains("results") || !j["results"].is_object()) return "results";
   const nlohmann::json& r = j["results"];
-  const std::vector<std::vector<const char*>> numbers = {{"targets_found"},
+  const std::vector<std::vector<const char*>> numbers = {{"steps"},
+                                                         {"targets_found"},
                                                          {"targets_total"},
                                                          {"path_length_total"},
                                                          {"wall_time_s"},

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import rbso
+import rbso.examples
 
 SOURCE = os.environ.get("RBSO_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 BINARY = os.environ.get("RBSO_BINARY", os.path.join(SOURCE, "build", "apps", "rbso"))
@@ -182,28 +183,7 @@ def test_planners_lists_the_built_in_ones():
 
 # ---- extension from Python ----------------------------------------------------------------------
 
-class PyRandomWalk:
-    """The built-in random_walk, drawing from the engine's generator in the same order."""
-
-    def __init__(self, attempts="1000"):
-        self.attempts = int(attempts)
-
-    def decide(self, view, rng):
-        (x0, y0), (x1, y1) = view.bounds
-        r = view.robot_radius
-        goals = []
-        for _ in range(len(view.positions)):
-            for _ in range(self.attempts):
-                g = (rng.uniform(x0 + r, x1 - r), rng.uniform(y0 + r, y1 - r))
-                if view.is_free(g):
-                    break
-            else:
-                raise RuntimeError("no free goal")
-            goals.append(g)
-        return np.array(goals)
-
-
-rbso.register_strategy("py_random_walk", PyRandomWalk)
+rbso.register_strategy("py_random_walk", rbso.examples.RandomWalk)
 
 
 def test_a_python_port_of_random_walk_gives_the_built_in_mission():
@@ -221,8 +201,9 @@ def test_a_python_exception_in_a_strategy_reaches_the_caller():
             raise ZeroDivisionError("broken strategy")
 
     rbso.register_strategy("broken_for_test", Broken)
-    with pytest.raises(ZeroDivisionError, match="broken strategy"):
+    with pytest.raises(ZeroDivisionError, match="broken strategy") as e:
         rbso.run(rbso.Scenario.load(PAPER, overrides={"strategy.name": "broken_for_test"}), seed=1)
+    assert "decide" in [entry.name for entry in e.traceback]  # its traceback, down to the raise
 
 
 def straight_line(start, goal, radius, world):
@@ -280,3 +261,51 @@ def test_bench_returns_records_and_summary_like_the_cli(tmp_path):
                                                            "strategy.name": "py_random_walk"}), seed=2)
     assert row["targets_found"] == single["targets_found"]
     assert row["path_length_total"] == single["path_length_total"]
+
+
+def test_bench_comparisons_match_scipy(tmp_path):
+    """comparisons.csv: Wilcoxon p as scipy.stats.wilcoxon gives it, A12 and the median difference by
+    their definitions, Holm over the pairs, on the experiment's own runs."""
+    scipy_stats = pytest.importorskip("scipy.stats")
+    import csv
+    import warnings
+
+    exp = tmp_path / "exp.yaml"
+    exp.write_text(f"name: compare\nscenarios: [{PAPER}]\nseeds: {{from: 1, to: 12}}\n"
+                   "configs:\n  - {name: bug, mission: {max_steps: 3000}}\n"
+                   "  - {name: euclid, mission: {max_steps: 3000}, allocation: {cost: euclidean}}\n"
+                   "  - {name: walk, mission: {max_steps: 3000}, strategy: {name: random_walk}}\n")
+    result = rbso.bench(exp, jobs=2, out=tmp_path / "out")
+    runs = {(r["config"], r["seed"]): r for _, r in result.records.iterrows()}
+
+    def metric(row, name):
+        if name == "steps_to_all":
+            return 3000 if row["steps_to_all"] is None or row["steps_to_all"] != row["steps_to_all"] else row["steps_to_all"]
+        return {"targets_found": row["targets_found"], "path_length": row["path_length_total"],
+                "planning_time": row["planning_time_s"]}[name]
+
+    rows = list(csv.DictReader(open(tmp_path / "out" / "comparisons.csv")))
+    assert len(rows) == 4 * 3  # metrics x pairs
+    by_metric = {}
+    for row in rows:
+        a = np.array([metric(runs[(row["config_a"], s)], row["metric"]) for s in range(1, 13)], dtype=float)
+        b = np.array([metric(runs[(row["config_b"], s)], row["metric"]) for s in range(1, 13)], dtype=float)
+        d = a - b
+        assert int(row["n"]) == 12
+        assert float(row["median_diff"]) == pytest.approx(np.median(d), abs=1e-9)
+        assert float(row["ci_low"]) <= float(row["median_diff"]) <= float(row["ci_high"])
+        a12 = np.mean([(x > y) + 0.5 * (x == y) for x in a for y in b])
+        assert float(row["a12"]) == pytest.approx(a12, abs=1e-12)
+        if np.all(d == 0):
+            expected = 1.0  # scipy refuses this case
+        else:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                expected = scipy_stats.wilcoxon(a, b).pvalue
+        assert float(row["wilcoxon_p"]) == pytest.approx(expected, abs=1e-6), row
+        by_metric.setdefault(row["metric"], []).append(row)
+    for metric_rows in by_metric.values():  # Holm: m p_(1), monotone, capped at 1
+        p = np.array([float(r["wilcoxon_p"]) for r in metric_rows])
+        order = np.argsort(p, kind="stable")
+        holm = np.minimum(1, np.maximum.accumulate((len(p) - np.arange(len(p))) * p[order]))
+        assert np.allclose([float(metric_rows[i]["p_holm"]) for i in order], holm, atol=1e-12)

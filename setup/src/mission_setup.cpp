@@ -73,8 +73,11 @@ MissionSetup::MissionSetup(Scenario scenario) : scenario_(std::move(scenario)) {
   }
 
   const ComponentConfig& s = scenario_.strategy;
-  strategy_ = strategyRegistry().create(s.name, {collision_.get(), scenario_.swarm.radius, s.params},
-                                        s.nameWhere, "strategy.name");
+  const StrategyContext context{
+      collision_.get(), scenario_.swarm.radius, s.params,
+      scenario_.swarm.speed * scenario_.mission.dt * scenario_.mission.maxStepsPerIteration,
+      scenario_.signal.captureDistance};
+  strategy_ = strategyRegistry().create(s.name, context, s.nameWhere, "strategy.name");
 }
 
 MissionSetup::~MissionSetup() = default;

@@ -57,8 +57,8 @@ std::string timelessSummary(const fs::path& dir) {
     std::stringstream cellStream(line);
     std::string cell;
     while (std::getline(cellStream, cell, ',')) cells.push_back(cell);
-    EXPECT_EQ(cells.size(), 14u) << line;
-    if (cells.size() != 14u) continue;
+    EXPECT_EQ(cells.size(), 15u) << line;
+    if (cells.size() != 15u) continue;
     cells.erase(cells.begin() + 10, cells.begin() + 12);
     for (const std::string& c : cells) out += c + ",";
     out += "\n";

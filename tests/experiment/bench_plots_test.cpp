@@ -273,11 +273,12 @@ class BenchPlotsSvg : public ::testing::Test {
   std::vector<PlotFile> plots;
 };
 
-TEST_F(BenchPlotsSvg, ThreeNamedWellFormedCharts) {
-  ASSERT_EQ(plots.size(), 3u);
+TEST_F(BenchPlotsSvg, FourNamedWellFormedCharts) {
+  ASSERT_EQ(plots.size(), 4u);
   EXPECT_EQ(plots[0].name, "demo-targets-over-time.svg");
   EXPECT_EQ(plots[1].name, "demo-steps-to-all.svg");
   EXPECT_EQ(plots[2].name, "demo-path-length.svg");
+  EXPECT_EQ(plots[3].name, "demo-runtime-distribution.svg");
   for (const PlotFile& p : plots) {
     SCOPED_TRACE(p.name);
     EXPECT_EQ(xmlProblem(p.svg), "");
@@ -338,9 +339,24 @@ TEST_F(BenchPlotsSvg, BoxPlotsCountTheirRuns) {
   EXPECT_EQ(path.find("text-anchor=\"end\">97.5</text>"), std::string::npos);
 }
 
+// The run-time distribution: a step up by 1 / runs at each run's steps to all; missed runs never.
+TEST(BenchPlots, RuntimeDistributionStepsUpAtEachSuccess) {
+  const std::vector<RunRecord> runs{
+      makeRun("bug", 1, {100, 300}, 300, 2, 1.0), makeRun("bug", 2, {50, 700}, 700, 2, 1.0),
+      makeRun("bug", 3, {90}, 20000, 2, 1.0), makeRun("prm", 1, {10}, 20000, 2, 1.0)};
+  const auto rtd = runtimeDistributions(named({"bug", "prm", "idle"}), runs);
+  ASSERT_EQ(rtd.size(), 3u);
+  EXPECT_EQ(rtd[0].runs, 3);
+  EXPECT_EQ(rtd[0].steps, (std::vector<double>{0, 300, 300, 700, 700}));
+  EXPECT_EQ(rtd[0].fraction, (std::vector<double>{0, 0, 1.0 / 3, 1.0 / 3, 2.0 / 3}));
+  EXPECT_EQ(rtd[1].fraction, (std::vector<double>{0}));  // its only run missed a target
+  EXPECT_EQ(rtd[2].runs, 0);
+  EXPECT_EQ(rtd[0].budget, 20000.0);
+}
+
 TEST(BenchPlots, EmptyExperimentStillDrawsCharts) {
   const auto plots = benchPlots("empty", named({"x", "y"}), {});
-  ASSERT_EQ(plots.size(), 3u);
+  ASSERT_EQ(plots.size(), 4u);
   for (const PlotFile& p : plots) {
     SCOPED_TRACE(p.name);
     EXPECT_EQ(xmlProblem(p.svg), "");

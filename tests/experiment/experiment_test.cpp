@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -117,13 +118,14 @@ TEST(Experiment, BadNamesAndShapesAreLocated) {
               "exp/dir/test.yaml:2: scenarios: expected a non-empty list");
 }
 
-experiment::RunRecord record(const std::string& config, std::int64_t seed, const nlohmann::json& stepsToAll,
+experiment::RunRecord record(const std::string& config, std::uint64_t seed, const nlohmann::json& stepsToAll,
                              int found, double length, int collisions) {
   experiment::RunRecord r;
   r.scenario = "paper";
   r.config = config;
   r.seed = seed;
   r.results = {{"steps_to_all", stepsToAll},
+               {"steps", stepsToAll.is_null() ? nlohmann::json(20000) : stepsToAll},
                {"targets_found", found},
                {"path_length_total", length},
                {"planning", {{"time_s", 0.5}}},
@@ -158,9 +160,13 @@ TEST(BenchSummary, RowsPerScenarioAndConfigWithMissedRunsCountedAsMaxSteps) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "scenario,config,runs,found_all_rate,steps_to_all_median,steps_to_all_q1,steps_to_all_q3,"
             "targets_found_mean,path_length_mean,path_length_median,planning_time_mean_s,wall_time_mean_s,"
-            "collisions,failed_runs");
+            "collisions,failed_runs,ert_steps");
+  // ERT: (4000 + 8000 + 20000) steps over the 2 runs that found all.
+  EXPECT_DOUBLE_EQ(rows[0].ertSteps, 16000.0);
+  EXPECT_TRUE(std::isinf(rows[1].ertSteps));  // no runs, none found all
   EXPECT_NE(
-      csv.find("\npaper,bug,3,0.6666666666666666,8000,6000,14000,9.666666666666666,200,200,0.5,2,3,0\n"),
+      csv.find(
+          "\npaper,bug,3,0.6666666666666666,8000,6000,14000,9.666666666666666,200,200,0.5,2,3,0,16000\n"),
       std::string::npos)
       << csv;
 }

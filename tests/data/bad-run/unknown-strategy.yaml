@@ -1,3 +1,3 @@
-# expect: 3: strategy.name: unknown name 'pso'
+# expect: 3: strategy.name: unknown name 'bees'
 map: {bounds: {min: [0, 0], max: [300, 300]}, obstacles: [{rect: {min: [100, 100], max: [200, 200]}}]}
-strategy: {name: pso}
+strategy: {name: bees}

@@ -13,10 +13,13 @@
 namespace rbso {
 
 /// What a strategy sees at the start of an iteration.
+/// Rows are the live robots (all of them unless some failed: scenario `faults`).
 struct SwarmView {
-  std::vector<Vec2> pbestPositions;  ///< by robot
-  std::vector<double> pbestFitness;  ///< by robot
-  std::vector<Vec2> positions;       ///< current robot positions
+  std::vector<Vec2> pbestPositions;  ///< by row
+  std::vector<double> pbestFitness;  ///< by row
+  std::vector<Vec2> positions;       ///< current robot positions, by row
+  std::vector<double> fitness;       ///< the latest reading at each robot's position, by row
+  std::vector<int> robots;           ///< the robot of each row (its index in the swarm)
   int iteration = 0;                 ///< k, from 0
   int iterationBudget = 40;          ///< K = T_g / m_s
 };
@@ -26,6 +29,9 @@ struct StrategyDecision {
   std::vector<std::vector<int>> groups;  ///< robot indices, in split order (may be empty)
   std::vector<int> centers;              ///< robot index per group
   std::vector<Vec2> goals;
+  /// Goal k is row k's own (a coverage plan, a particle's next position): the engine plans it for
+  /// that robot without asking the allocator. False: the allocator matches goals to robots.
+  bool assigned = false;
 };
 
 class Strategy {
@@ -40,6 +46,9 @@ struct StrategyContext {
   const CollisionChecker* collision = nullptr;  ///< outlives the strategy
   double robotRadius = 5.0;
   ParamEntries params;  ///< the scenario's strategy.* entries (no name)
+  /// How far a robot can drive in one iteration: speed x dt x max_steps_per_iteration, units.
+  double reachPerIteration = 5000.0;
+  double captureDistance = 10.0;  ///< epsilon, units
 };
 
 using StrategyRegistry = Registry<Strategy, StrategyContext>;

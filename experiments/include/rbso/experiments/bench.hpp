@@ -54,6 +54,9 @@ struct BenchSummaryRow {
   double planningTimeMean = 0.0, wallTimeMean = 0.0;  ///< s per run
   long long collisions = 0;                           ///< robot-robot + robot-obstacle, over all runs
   int failedRuns = 0;  ///< runs that failed (not counted in `runs` or in any statistic)
+  /// Expected running time to find all targets: the steps of all runs over the runs that found
+  /// all (COCO's ERT); infinity when none did.
+  double ertSteps = 0.0;
 };
 
 /// A run that failed: runs.jsonl holds its error instead of its results.
