@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The test suite under sanitizers (gcc's): every ctest test built with AddressSanitizer +
 # UndefinedBehaviorSanitizer in build-asan/, and the threaded tests (parallel loop, planner rows and
-# pairs on worker threads, concurrent collision queries, missions and bench jobs on two threads)
-# under ThreadSanitizer in build-tsan/. Any report fails the run. Benchmarks and the Python module
-# (loaded by an uninstrumented interpreter) are not built.
+# pairs on worker threads, concurrent collision queries, Bug missions planning pairs on two
+# threads, bench jobs on two threads) under ThreadSanitizer in build-tsan/. Any report fails the
+# run. Benchmarks and the Python module (loaded by an uninstrumented interpreter) are not built.
 #   scripts/sanitizers.sh [asan|tsan|all]   (default all)
 # scripts/test.sh runs it after the Release suite (RBSO_SANITIZERS=0 skips it).
 set -euo pipefail
@@ -36,6 +36,7 @@ if [[ $which == all || $which == tsan ]]; then
   threaded='ParallelFor.*:ThreadBudget.*:GeodesicRows.*:OmplPlanner.PairsDoNotDependOnTheThreadCount'
   threaded+=':OmplPlanner.MatrixRowsEqualRowByRowAnswersWhateverTheThreadCount:FreeSpace.ConcurrentQueriesAgree'
   threaded+=':CollisionWorld.ConcurrentQueriesAgreeWithSequentialOnes:StopCondition.*:PlannerContract.*'
-  threaded+=':CostModelGeodesic.*:BenchFailures.*:PaperSeeds/LazyMissions.*bug*'
+  threaded+=':CostModelGeodesic.*:BenchFailures.*:Faults.*'
+  threaded+=':Baselines/EveryStrategy.RunsAShortPaperMissionWithEveryKindOfPlanner/rbso_bug'
   build-tsan/tests/rbso_unit_tests --gtest_filter="$threaded"
 fi

@@ -7,6 +7,7 @@
 #include "rbso/strategy/builtin_strategies.hpp"
 
 #include <algorithm>
+#include <mutex>
 #include <optional>
 
 namespace rbso {
@@ -16,10 +17,15 @@ constexpr std::uint64_t kPlannerStream = 0x706c616e6e657273ULL;
 
 }  // namespace
 
+// Once per process: MissionSetup calls it from bench jobs and Python threads at once, and a
+// component a user registered under a built-in name must not be replaced by the next mission.
 void registerBuiltins() {
-  registerBuiltinPlanners();
-  registerBuiltinAllocation();
-  registerBuiltinStrategies();
+  static std::once_flag once;
+  std::call_once(once, [] {
+    registerBuiltinPlanners();
+    registerBuiltinAllocation();
+    registerBuiltinStrategies();
+  });
 }
 
 MissionSetup::MissionSetup(Scenario scenario) : scenario_(std::move(scenario)) {

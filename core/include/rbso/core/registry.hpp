@@ -8,12 +8,14 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 namespace rbso {
 
-/// A registry of factories `std::unique_ptr<T>(const Context&)` by lowercase name.
+/// A registry of factories `std::unique_ptr<T>(const Context&)` by lowercase name. Thread-safe:
+/// bench jobs and Python threads build components while others may register theirs.
 template <class T, class Context>
 class Registry {
  public:
@@ -21,27 +23,41 @@ class Registry {
 
   /// Registers (or replaces) a factory under `name`.
   void add(const std::string& name, Factory factory, std::string summary = "") {
+    const std::lock_guard<std::mutex> lock(mutex_);
     entries_[name] = {std::move(factory), std::move(summary)};
   }
-  bool has(const std::string& name) const { return entries_.count(name) != 0; }
+  bool has(const std::string& name) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return entries_.count(name) != 0;
+  }
   /// Registered names in alphabetical order.
   std::vector<std::string> names() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
     std::vector<std::string> out;
     for (const auto& kv : entries_) out.push_back(kv.first);
     return out;
   }
-  const std::string& summary(const std::string& name) const { return entries_.at(name).summary; }
-  /// Builds the component registered under `name`.
+  std::string summary(const std::string& name) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return entries_.at(name).summary;
+  }
+  /// Builds the component registered under `name` (the factory runs outside the lock, so that it
+  /// may create components itself).
   /// @throws UnknownNameError at `where` with `key`, listing the registered names.
   std::unique_ptr<T> create(const std::string& name, const Context& context, const SourceLocation& where,
                             const std::string& key) const {
-    auto it = entries_.find(name);
-    if (it == entries_.end()) {
-      std::string known;
-      for (const auto& kv : entries_) known += (known.empty() ? "" : ", ") + kv.first;
-      throw UnknownNameError(where, key, "unknown name '" + name + "' (known: " + known + ")");
+    Factory factory;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      auto it = entries_.find(name);
+      if (it == entries_.end()) {
+        std::string known;
+        for (const auto& kv : entries_) known += (known.empty() ? "" : ", ") + kv.first;
+        throw UnknownNameError(where, key, "unknown name '" + name + "' (known: " + known + ")");
+      }
+      factory = it->second.factory;
     }
-    return it->second.factory(context);
+    return factory(context);
   }
 
  private:
@@ -49,6 +65,7 @@ class Registry {
     Factory factory;
     std::string summary;
   };
+  mutable std::mutex mutex_;
   std::map<std::string, Entry> entries_;
 };
 

@@ -13,7 +13,8 @@
 
 namespace rbso {
 
-/// Registers every built-in planner, cost model, assigner and strategy. Idempotent.
+/// Registers every built-in planner, cost model, assigner and strategy, once per process (later
+/// calls do nothing, so a component registered under a built-in name stays). Thread-safe.
 void registerBuiltins();
 
 /// A scenario with all its components built and checked.
