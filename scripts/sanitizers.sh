@@ -12,8 +12,8 @@ which=${1:-all}
 jobs=$(nproc 2>/dev/null || echo 2)
 
 configure() {  # configure DIR SANITIZERS
-  # Release's flags at -O2 with line tables, NDEBUG included: with assertions on (CGAL, Boost,
-  # Eigen) the instrumented geometry tests ran about 25 times slower than in Release.
+  # Release's flags at -O2 with line tables, NDEBUG included. The instrumented suite is still
+  # slow: the geodesic missions take about 17 times their Release time.
   cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O2 -g1 -DNDEBUG" \
     -DRBSO_SANITIZE="$2" -DRBSO_BUILD_BENCH=OFF -DRBSO_BUILD_PYTHON=OFF >/dev/null
 }

@@ -457,7 +457,12 @@ TEST(CollisionWorld, MatchesExactGeometryOnShippedMaps) {
         std::cout << "[ skip    ] " << entry.path().filename() << ": a scenario, not a map\n";
         continue;
       }
-      compareWithExact(world, kQueries, 16 + maps);
+      // The exact oracle is linear in the obstacles: the large generated swarm maps (up to 2,000
+      // rectangles) get fewer queries, at least 5,000 each, so that the suite stays quick under the
+      // sanitizers (this test took 705 s under ASan at 100,000 queries per map).
+      const std::size_t obstacles = std::max<std::size_t>(50, world.obstacles.size());
+      const int queries = std::max(5000, static_cast<int>(kQueries * 50 / obstacles));
+      compareWithExact(world, queries, 16 + maps);
       ++maps;
     }
   }
