@@ -331,18 +331,17 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
 
   while (!allFound() && step < maxSteps && liveRobots > 0) {
     // Decide, for the live robots only (row k of the decision is robot live[k]).
-    std::vector<int> live;
     SwarmView view;
     for (int i = 0; i < n; ++i) {
       const Robot& robot = robots[i];
       if (robot.failed) continue;
-      live.push_back(i);
+      view.robots.push_back(i);
       view.pbestPositions.push_back(robot.pbestPos);
       view.pbestFitness.push_back(robot.pbest.value);
       view.positions.push_back(robot.pos);
       view.fitness.push_back(robot.reading);
     }
-    view.robots = live;
+    const std::vector<int>& live = view.robots;
     const int rows = static_cast<int>(live.size());
     view.iteration = record.iterations;
     view.iterationBudget = iterationBudget;
@@ -360,8 +359,8 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
       allocation.plans.resize(live.size());  // no costs: the trace's `costs` is empty
     } else {
       allocation = allocator.allocate(view.positions, decision.goals, r);
+      checkAllocation(allocation, rows, static_cast<int>(decision.goals.size()));
     }
-    if (!decision.assigned) checkAllocation(allocation, rows, static_cast<int>(decision.goals.size()));
     const std::vector<int>& assignment = allocation.assignment;
     record.planningQueries += allocation.queries;
     record.planningFailures += allocation.failures;
