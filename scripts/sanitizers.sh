@@ -32,7 +32,8 @@ fi
 if [[ $which == all || $which == tsan ]]; then
   configure build-tsan thread
   cmake --build build-tsan -j"$jobs" --target rbso_unit_tests
-  export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+  # Races TSan cannot judge inside uninstrumented OMPL are suppressed: tests/sanitizers/tsan.supp.
+  export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/sanitizers/tsan.supp
   threaded='ParallelFor.*:ThreadBudget.*:GeodesicRows.*:OmplPlanner.PairsDoNotDependOnTheThreadCount'
   threaded+=':OmplPlanner.MatrixRowsEqualRowByRowAnswersWhateverTheThreadCount:FreeSpace.ConcurrentQueriesAgree'
   threaded+=':CollisionWorld.ConcurrentQueriesAgreeWithSequentialOnes:StopCondition.*:PlannerContract.*'
