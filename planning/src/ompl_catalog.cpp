@@ -110,6 +110,22 @@ class PlaneTaskSpace : public og::TaskSpaceConfig {
   mutable ompl::RNG rng_;  // created under the seeding lock
 };
 
+// OMPL 1.5.2's LBT-RRT never initialises the start motion's lower-bound cost (LBTRRT.h: `double
+// costLb_;`, set for every other motion from its parent's), so its children's costs start from
+// whatever the heap held and two runs with the same seed differ. One solve that stops at once
+// adds the start; it then gets its true cost, 0, and the real solve goes on from there.
+class InitialisedLbtRrt : public og::LBTRRT {
+ public:
+  using LBTRRT::LBTRRT;
+  ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+    if (idToMotionMap_.empty()) {
+      LBTRRT::solve(ob::PlannerTerminationCondition([] { return true; }));
+      for (Motion* start : idToMotionMap_) start->costLb_ = 0.0;
+    }
+    return LBTRRT::solve(ptc);
+  }
+};
+
 template <class P>
 PlannerSpec::MakeFn plain() {
   return [](const ob::SpaceInformationPtr& si) { return std::make_shared<P>(si); };
@@ -200,7 +216,7 @@ std::vector<PlannerSpec> buildCatalog() {
   c.back().defaultIterations = kAnytimeIterations;
   c.push_back(single("lbtrrt", kTree, true, true,
                      "LBT-RRT, near-optimal (Salzman & Halperin 2014); one tree per row",
-                     plain<og::LBTRRT>()));
+                     plain<InitialisedLbtRrt>()));
   c.back().defaultIterations = kAnytimeIterations;
   c.push_back(single("sst", kTree, true, true,
                      "SST, near-optimal sparse tree (Li, Littlefield & Bekris 2016); one tree per row",

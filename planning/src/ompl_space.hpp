@@ -188,7 +188,11 @@ class LengthObjective : public ob::PathLengthOptimizationObjective {
 };
 
 // A tree row's goal: never satisfied (the tree grows for the whole budget), but sampleable at the
-// row's goals so goal-biased planners grow towards them.
+// row's goals so goal-biased planners grow towards them. Each sample is moved off its goal by a
+// fixed pseudo-random offset below 1e-6 units (the k-th sample's, by k): RRT* and its kin add a
+// new motion every time a goal already in the tree is sampled again, and OMPL's GNAT breaks the
+// exact distance ties among such duplicates by pointer address, so runs with the same seed
+// differed. Routes still end exactly at the goals (LazyGraph::routes connects them).
 class RowGoal : public ob::GoalSampleableRegion {
  public:
   RowGoal(const ob::SpaceInformationPtr& si, std::vector<Vec2> goals)
@@ -203,7 +207,13 @@ class RowGoal : public ob::GoalSampleableRegion {
     if (distance != nullptr) *distance = distanceGoal(state);
     return false;
   }
-  void sampleGoal(ob::State* state) const override { fromVec(goals_[next_++ % goals_.size()], state); }
+  void sampleGoal(ob::State* state) const override {
+    const std::size_t k = next_++;
+    const std::uint64_t h = mixSeed(0x676f616c, k);
+    const double jx = (static_cast<double>(h & 0xffffffu) / 16777216.0 - 0.5) * 1e-6;
+    const double jy = (static_cast<double>((h >> 24) & 0xffffffu) / 16777216.0 - 0.5) * 1e-6;
+    fromVec(goals_[k % goals_.size()] + Vec2(jx, jy), state);
+  }
   unsigned int maxSampleCount() const override { return static_cast<unsigned int>(goals_.size()); }
 
  private:

@@ -191,6 +191,54 @@ TEST_P(EveryPlanner, PlanManyAnswersARowHonestly) {
   EXPECT_GE(solved, 3);
 }
 
+// Leaves the heap's free lists holding `blocks` small chunks of `value`, freed in a scrambled order,
+// so that what a planner allocates next starts from other bytes and other addresses.
+void scrambleHeap(int blocks, double value) {
+  std::vector<double*> chunks;
+  for (int i = 0; i < blocks; ++i) {
+    const std::size_t n = 4 + static_cast<std::size_t>(i % 13);
+    double* chunk = new double[n];
+    std::fill(chunk, chunk + n, value);
+    chunks.push_back(chunk);
+  }
+  for (int i = 0; i < blocks; ++i) delete[] chunks[static_cast<std::size_t>((i * 7919) % blocks)];
+}
+
+// A planner that calls itself deterministic gives the same rows every time, from fresh objects on
+// differently used heaps, with clocks out of reach. Before InitialisedLbtRrt (ompl_catalog.cpp) it
+// failed for lbtrrt in about half the runs (OMPL 1.5.2 reads an uninitialised cost). RRT*'s ties
+// by pointer address (RowGoal, ompl_space.hpp) showed only in missions: EveryStrategyEveryPlanner.
+TEST_P(EveryPlanner, DeterministicPlannersRepeatTheirRows) {
+  const World world = loadMap(std::string(RBSO_SOURCE_DIR) + "/maps/paper-map.yaml");
+  const CollisionWorld collision(world);
+  ParamEntries unclocked;
+  {
+    const auto probe = makePlanner(GetParam(), collision);
+    if (!probe->caps().deterministic) GTEST_SKIP() << "not deterministic by its own account";
+    for (const char* key : {"time_limit", "roadmap_time"}) {
+      if (declares(*probe, key)) unclocked.push_back({key, "60", {"test", 0}});
+    }
+  }
+  // Robots and goals of a short paper mission's first iteration (one goal on the map's edge).
+  const std::vector<Vec2> starts{{693.0, 18.8}, {33.8, 104.5}, {41.5, 308.8}, {646.4, 962.0}};
+  const std::vector<Vec2> goals{{183.2, 29.5}, {469.8, 234.9}, {5.0, 113.3}, {264.7, 410.6}};
+  std::vector<std::vector<PlanResult>> first;
+  for (int round = 0; round < 4; ++round) {
+    scrambleHeap(997 * round + 101, 1e3 * round - 7.0);
+    const auto rows =
+        makePlanner(GetParam(), collision, unclocked)->planRows({starts, goals, kRadius}, StopCondition{});
+    if (round == 0) {
+      first = rows;
+      continue;
+    }
+    for (std::size_t r = 0; r < starts.size(); ++r) {
+      for (std::size_t g = 0; g < goals.size(); ++g) {
+        EXPECT_EQ(rows[r][g].path, first[r][g].path) << "round " << round << " row " << r << " goal " << g;
+      }
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Registered, EveryPlanner, ::testing::ValuesIn(registeredPlanners()),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
