@@ -324,6 +324,7 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
   Allocator& allocator = c.allocator != nullptr ? *c.allocator : *fullAllocator;
 
   int step = 0;
+  c.strategy->reset();
   applyFailures(0);
   recordPositions();
   for (int i = 0; i < n; ++i) sense(i, 0);

@@ -179,7 +179,8 @@ def register_strategy(name, cls):
     decide(view, rng) returns one goal per live robot (N x 2), each free for the robot radius.
     view: positions, pbest_positions, pbest_fitness, iteration, iteration_budget, bounds,
     robot_radius, is_free(point, radius=None). rng: the engine's generator, uniform(lo, hi),
-    normal(mean, sd), index(n): draws from it keep missions reproducible."""
+    normal(mean, sd), index(n): draws from it keep missions reproducible. An optional reset() is
+    called before each mission's first decision (forget state kept between decisions)."""
     if not callable(cls):
         raise TypeError("register_strategy needs a class (or factory) whose instances have decide()")
     _rbso._register_strategy(str(name), cls)

@@ -198,6 +198,10 @@ class PythonStrategy : public Strategy {
     return d;
   }
   std::vector<ParamInfo> params() const override { return {}; }
+  void reset() override {
+    py::gil_scoped_acquire gil;
+    if (py::hasattr(instance_, "reset")) instance_.attr("reset")();
+  }
 
  private:
   std::string name_;

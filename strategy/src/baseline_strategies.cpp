@@ -92,6 +92,8 @@ PsoStrategy::PsoStrategy(const StrategyContext& context)
   clamp_ = params_.maxStep > 0.0 ? params_.maxStep : context.reachPerIteration;
 }
 
+void PsoStrategy::reset() { velocity_.clear(); }
+
 StrategyDecision PsoStrategy::decide(const SwarmView& view, Rng& rng) {
   const std::size_t n = view.positions.size();
   StrategyDecision out;
@@ -137,6 +139,11 @@ GsoStrategy::GsoStrategy(const StrategyContext& context)
   gsoParamSet(params_).bind(context.params);
   range_ = params_.sensorRange > 0.0 ? params_.sensorRange : context.reachPerIteration;
   step_ = params_.step > 0.0 ? params_.step : 0.5 * context.reachPerIteration;
+}
+
+void GsoStrategy::reset() {
+  luciferin_.clear();
+  decisionRange_.clear();
 }
 
 StrategyDecision GsoStrategy::decide(const SwarmView& view, Rng& rng) {
@@ -245,6 +252,11 @@ SweepStrategy::Lanes SweepStrategy::lanesFor(int strip, int strips) const {
     up = !up;
   }
   return lanes;
+}
+
+void SweepStrategy::reset() {
+  swarmSize_ = -1;
+  lanes_.clear();
 }
 
 StrategyDecision SweepStrategy::decide(const SwarmView& view, Rng&) {

@@ -2,6 +2,7 @@
 // step with a generator seeded as the strategy's (same draws, same order), and every strategy in a
 // mission with every kind of planner.
 #include "rbso/collision/collision_world.hpp"
+#include "rbso/core/planner.hpp"
 #include "rbso/setup/mission_setup.hpp"
 #include "rbso/strategy/baseline_strategies.hpp"
 
@@ -199,6 +200,59 @@ INSTANTIATE_TEST_SUITE_P(
     Baselines, EveryStrategy,
     ::testing::Combine(::testing::Values("pso", "gso", "levy", "sweep", "random_walk", "rbso"),
                        ::testing::Values("bug", "bug1", "tangent", "geodesic", "prm", "rrtconnect")),
+    [](const auto& info) { return std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param); });
+
+// Every baseline with every registered planner (Bug variants, tangent, geodesic and each OMPL
+// planner): a short mission of 4 robots and 3 targets on the paper map, collision-free, inside the
+// bounds, the robots moving; the same run twice where the planner is deterministic.
+std::vector<std::string> everyPlanner() {
+  registerBuiltins();
+  return plannerRegistry().names();
+}
+
+class EveryStrategyEveryPlanner : public ::testing::TestWithParam<std::tuple<const char*, std::string>> {};
+
+TEST_P(EveryStrategyEveryPlanner, RunsACollisionFreeMission) {
+  const auto& [strategy, planner] = GetParam();
+  std::vector<ParamEntry> overrides{
+      {"strategy.name", strategy, {"test", 0}},  {"planner.name", planner, {"test", 0}},
+      {"swarm.robots", "4", {"test", 0}},        {"targets.random", "3", {"test", 0}},
+      {"mission.max_steps", "300", {"test", 0}}, {"mission.max_steps_per_iteration", "100", {"test", 0}}};
+  const std::string scenario = std::string(RBSO_SOURCE_DIR) + "/maps/paper.yaml";
+  bool deterministic = false;
+  {
+    MissionSetup probe(loadScenario(scenario, overrides));
+    deterministic = probe.planner().caps().deterministic;
+    // A deterministic planner is so while its iteration or roadmap budget, not a clock, ends its
+    // runs: small budgets, and clocks far out of reach so that slow (sanitized) builds compare the
+    // same runs. The others get 10 ms per query (anytime planners use all of it).
+    for (const ParamInfo& info : probe.planner().params()) {
+      std::string value;
+      if (info.key == "time_limit" || info.key == "roadmap_time") value = deterministic ? "60" : "0.01";
+      if (info.key == "iterations" && deterministic) value = "200";
+      if (info.key == "roadmap_vertices") value = "300";
+      if (!value.empty()) overrides.push_back({"planner." + info.key, value, {"test", 0}});
+    }
+  }
+  MissionSetup setup(loadScenario(scenario, overrides));
+  const RunRecord r = setup.run();
+  EXPECT_EQ(r.robotRobotCollisions, 0);
+  EXPECT_EQ(r.robotObstacleCollisions, 0);
+  EXPECT_GT(r.pathLengthTotal, 0.0);
+  for (const Vec2& p : r.trajectory) {
+    ASSERT_TRUE(p.x() >= 5.0 - 1e-9 && p.x() <= 995.0 + 1e-9 && p.y() >= 5.0 - 1e-9 && p.y() <= 995.0 + 1e-9);
+  }
+  // The same setup twice (Strategy::reset() between missions) and a fresh one: the same run.
+  if (deterministic) {
+    EXPECT_EQ(setup.run().trajectory, r.trajectory);
+    EXPECT_EQ(MissionSetup(loadScenario(scenario, overrides)).run().trajectory, r.trajectory);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Baselines, EveryStrategyEveryPlanner,
+    ::testing::Combine(::testing::Values("pso", "gso", "levy", "sweep", "random_walk", "rbso"),
+                       ::testing::ValuesIn(everyPlanner())),
     [](const auto& info) { return std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param); });
 
 }  // namespace

@@ -40,6 +40,10 @@ class Strategy {
   /// Decides the next goals. Every goal is inside the bounds and free for the robot radius.
   virtual StrategyDecision decide(const SwarmView& view, Rng& rng) = 0;
   virtual std::vector<ParamInfo> params() const = 0;
+  /// Forgets whatever earlier missions left behind (velocities, luciferin, lanes), so that one
+  /// object serves many missions and each runs as with a fresh one. The engine calls it before a
+  /// mission's first decision; stateless strategies keep the default, which does nothing.
+  virtual void reset() {}
 };
 
 struct StrategyContext {

@@ -67,6 +67,7 @@ class PsoStrategy : public Strategy {
   explicit PsoStrategy(const StrategyContext& context);
   StrategyDecision decide(const SwarmView& view, Rng& rng) override;
   std::vector<ParamInfo> params() const override;
+  void reset() override;
 
  private:
   PsoParams params_;
@@ -91,6 +92,7 @@ class GsoStrategy : public Strategy {
   explicit GsoStrategy(const StrategyContext& context);
   StrategyDecision decide(const SwarmView& view, Rng& rng) override;
   std::vector<ParamInfo> params() const override;
+  void reset() override;
 
  private:
   GsoParams params_;
@@ -126,6 +128,7 @@ class SweepStrategy : public Strategy {
   explicit SweepStrategy(const StrategyContext& context);
   StrategyDecision decide(const SwarmView& view, Rng& rng) override;
   std::vector<ParamInfo> params() const override;
+  void reset() override;
 
  private:
   struct Lanes {
