@@ -51,6 +51,23 @@ Vec2 GoalGenerator::clamp(const Vec2& p) const {
   return out;
 }
 
+Vec2 GoalGenerator::intoBounds(const Vec2& p) const {
+  if (params_.boundary == BoundaryRule::Clamp) return clamp(p);
+  const Rect& b = collision_->world().bounds;
+  Vec2 out;
+  for (int a = 0; a < 2; ++a) {
+    const double lo = b.min[a] + radius_, hi = b.max[a] - radius_, w = hi - lo;
+    if (!(w > 0.0)) {
+      out[a] = lo <= hi ? lo : 0.5 * (b.min[a] + b.max[a]);
+      continue;
+    }
+    double f = std::fmod(p[a] - lo, 2.0 * w);  // in (-2w, 2w)
+    if (f < 0.0) f += 2.0 * w;
+    out[a] = std::clamp(lo + (f <= w ? f : 2.0 * w - f), lo, hi);  // the clamp only absorbs rounding
+  }
+  return out;
+}
+
 std::optional<Vec2> GoalGenerator::nearestFreePoint(const Vec2& p) const {
   if (collision_->discFree(p, radius_)) return p;
   const Rect& b = collision_->world().bounds;
@@ -119,7 +136,7 @@ GoalDraw GoalGenerator::draw(const std::vector<std::vector<int>>& groups, const 
     const double nx = rng.normal();
     const double ny = rng.normal();
     out.step = out.xi * params_.stepScale * Vec2(nx, ny);
-    out.goal = clamp(out.base + out.step);
+    out.goal = intoBounds(out.base + out.step);
     out.redraws = attempt;
     if (collision_->discFree(out.goal, radius_)) return out;
     if (attempt >= params_.redraws) break;

@@ -39,6 +39,7 @@ GenerationParams generationParams(const RbsoParams& p, const World& world) {
                     : kDefaultStepScaleFactor * std::max(world.bounds.width(), world.bounds.height());
   g.slope = p.slope;
   g.redraws = p.redraws;
+  g.boundary = p.boundary == "reflect" ? BoundaryRule::Reflect : BoundaryRule::Clamp;
   return g;
 }
 
@@ -64,7 +65,9 @@ ParamSet rbsoParamSet(RbsoParams& p) {
       .add("slope", p.slope, Interval::positive(),
            "slope of the logsig step-size schedule, iterations, > 0; larger decays more gently")
       .add("redraws", p.redraws, Interval::nonNegative(),
-           "noise redraws for a goal in an obstacle, >= 0, before moving it to the nearest free point");
+           "noise redraws for a goal in an obstacle, >= 0, before moving it to the nearest free point")
+      .add("boundary", p.boundary, {"clamp", "reflect"},
+           "a generated goal beyond the bounds: clamp onto the edge (paper) or reflect back inside");
   return set;
 }
 

@@ -285,6 +285,37 @@ TEST(Generation, ClampsToTheBoundsShrunkByTheRadius) {
   EXPECT_EQ(GoalGenerator(narrowChecker, 5.0, {}).clamp({-3, 7}), Vec2(5, 4));
 }
 
+TEST(Generation, ReflectsOffTheBoundsShrunkByTheRadius) {
+  const ExactChecker checker(openWorld(100.0));
+  GenerationParams p = genParams(1.0, 1.0, 1e6);
+  p.boundary = BoundaryRule::Reflect;
+  const GoalGenerator gen(checker, 5.0, p);
+  // [lo, hi] = [5, 95], w = 90, by hand: inside unchanged; 2 below lo -> 2 above it; 10 past hi ->
+  // 10 below it; w + 10 past hi (two bounces) -> 10 above lo; 100 below lo -> 105 -> 85; 2w past
+  // lo, either way -> lo.
+  EXPECT_EQ(gen.intoBounds({50, 50}), Vec2(50, 50));
+  EXPECT_EQ(gen.intoBounds({3, 105}), Vec2(7, 85));
+  EXPECT_EQ(gen.intoBounds({195, -95}), Vec2(15, 85));
+  EXPECT_EQ(gen.intoBounds({185, -175}), Vec2(5, 5));
+  EXPECT_EQ(gen.intoBounds({5, 95}), Vec2(5, 95));
+  // The clamp rule is the default and unchanged.
+  EXPECT_EQ(GoalGenerator(checker, 5.0, genParams(1.0, 1.0, 1e6)).intoBounds({3, 105}), Vec2(5, 95));
+  // With huge steps clamping puts goals on the edge; reflection spreads them over the inside.
+  Rng rng(1);
+  int onEdge = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const Vec2 g = gen.draw({{0}}, {0}, {Vec2(50, 50)}, 0, 40, rng).goal;
+    ASSERT_TRUE(g.x() >= 5.0 && g.x() <= 95.0 && g.y() >= 5.0 && g.y() <= 95.0) << g.transpose();
+    onEdge += (g.x() == 5.0 || g.x() == 95.0 || g.y() == 5.0 || g.y() == 95.0) ? 1 : 0;
+  }
+  EXPECT_LE(onEdge, 5);
+  // An axis narrower than the robot: the middle, as clamp(); the other axis reflects (-3 -> 13).
+  World narrow = openWorld(100.0);
+  narrow.bounds.max.y() = 8.0;
+  const ExactChecker narrowChecker(narrow);
+  EXPECT_EQ(GoalGenerator(narrowChecker, 5.0, p).intoBounds({-3, 7}), Vec2(13, 4));
+}
+
 TEST(Generation, RepairMovesAGoalOutOfALargeObstacle) {
   World w = openWorld(1000.0);
   w.obstacles.push_back(Rect{{100, 100}, {900, 900}});

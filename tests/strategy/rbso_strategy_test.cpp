@@ -164,8 +164,10 @@ TEST(RbsoStrategy, DescribesItsParameters) {
   std::vector<std::string> keys;
   for (const ParamInfo& info : s.params()) keys.push_back(info.key);
   EXPECT_EQ(keys, (std::vector<std::string>{"p_one", "p_center", "max_groups", "group_distance", "grouping",
-                                            "stop_rule", "step_scale", "slope", "redraws"}));
+                                            "stop_rule", "step_scale", "slope", "redraws", "boundary"}));
   EXPECT_EQ(std::stod(s.params()[0].value), 0.3);
+  EXPECT_EQ(s.params()[9].value, "clamp");
+  EXPECT_EQ(s.params()[9].range, "clamp|reflect");
   EXPECT_EQ(s.params()[0].range, "[0, 1]");
   EXPECT_EQ(s.params()[4].range, "diana|farthest_pair");
 }
@@ -178,6 +180,9 @@ TEST(RbsoStrategy, ResolvesDefaults) {
   EXPECT_DOUBLE_EQ(s.generator().params().stepScale, 700.0);  // 0.7 x the larger side (1000)
   EXPECT_EQ(s.settings().pOne, 0.4);
   EXPECT_EQ(s.settings().pCenter, 0.8);
+  EXPECT_EQ(s.generator().params().boundary, BoundaryRule::Clamp);
+  EXPECT_EQ(RbsoStrategy(context(checker, {set("boundary", "reflect")})).generator().params().boundary,
+            BoundaryRule::Reflect);
   // m_g = N / 4, at least 2 (m_d large so that only m_g stops the split loop).
   const ExactChecker big(paperLikeWorld());
   const RbsoStrategy far(context(big, {set("group_distance", "1e9")}));

@@ -15,7 +15,8 @@
 ///  5. Members only: index(size) per chosen group, in group order (first, then second).
 ///  6. Two groups only: w = uniform(); base = w x1 + (1 - w) x2.
 ///  7. The step: xi = stepFactor(k, K, slope) * uniform(), then normal() for x and for y;
-///     candidate = base + xi * step_scale * (nx, ny), clamped to the bounds shrunk by the radius.
+///     candidate = base + xi * step_scale * (nx, ny), brought into the bounds shrunk by the radius:
+///     clamped onto their edge (the paper's rule), or reflected off it (GenerationParams::boundary).
 ///  8. While the candidate is not free (CollisionChecker::discFree(candidate, radius)) and fewer than
 ///     `redraws` redraws were made, step 7 is repeated (xi's uniform and the normal pair are drawn
 ///     anew; the base stays).
@@ -31,6 +32,12 @@
 
 namespace rbso {
 
+/// How a candidate outside the bounds (shrunk by the robot radius) is brought back in.
+enum class BoundaryRule {
+  Clamp,    ///< onto the nearest point of the bounds (the paper's rule: such goals sit on the edge)
+  Reflect,  ///< mirrored off the edge it crossed, repeatedly until inside (a step keeps its length)
+};
+
 /// Parameters of new-position generation (docs/algorithm.md §5).
 struct GenerationParams {
   double pOne = 0.4;       ///< probability of a one-group base, [0, 1]
@@ -38,6 +45,7 @@ struct GenerationParams {
   double stepScale = 500;  ///< step_scale: the noise's standard deviation at xi = 1, units, >= 0
   double slope = 20;       ///< the logsig's slope (BSO's k), iterations, > 0
   int redraws = 20;        ///< noise redraws for a goal that is not free, >= 0
+  BoundaryRule boundary = BoundaryRule::Clamp;  ///< candidates outside the bounds
 };
 
 /// Where a goal's base came from.
@@ -102,6 +110,10 @@ class GoalGenerator {
   /// `p` clamped to the bounds shrunk by the robot radius (to their middle on an axis narrower
   /// than the robot's diameter).
   Vec2 clamp(const Vec2& p) const;
+  /// `p` brought into the bounds shrunk by the robot radius by params().boundary: clamp(), or per
+  /// axis the mirror image folded into [lo, hi] (x -> lo + f, f = (x - lo) mod 2w folded back past
+  /// w = hi - lo), so a point inside is unchanged and one just outside lands just inside.
+  Vec2 intoBounds(const Vec2& p) const;
 
   /// The nearest free point to `p`, by a bounded search: `p` itself, then rings of radius m h
   /// (m = 1, 2, ...; h = r / 4, or 1/4000 of the larger map side when r = 0) around it, each with

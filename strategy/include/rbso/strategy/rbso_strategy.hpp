@@ -43,10 +43,14 @@ struct RbsoParams {
   double slope = 20;
   /// redraws: noise redraws for a goal in an obstacle, >= 0, before the nearest-free-point repair.
   int redraws = 20;
+  /// boundary: clamp (the paper: goals beyond the bounds sit on their edge) | reflect (mirrored
+  /// back inside; README "Variants beyond the paper" has the evidence).
+  std::string boundary = "clamp";
 };
 
 /// The ParamSet "strategy" declaring every key of RbsoParams, bound to `params` (which must outlive
-/// it): p_one, p_center, max_groups, group_distance, grouping, stop_rule, step_scale, slope, redraws.
+/// it): p_one, p_center, max_groups, group_distance, grouping, stop_rule, step_scale, slope, redraws,
+/// boundary.
 ParamSet rbsoParamSet(RbsoParams& params);
 
 /// A decision with everything behind it, for traces and tests.
