@@ -26,7 +26,12 @@ if [[ $which == all || $which == asan ]]; then
   export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1
   export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  (cd build-asan && ctest --output-on-failure -j"$jobs" --timeout 1800)
+  # Every test, except repeats of the longest sweeps, whose code the kept ones already run under
+  # ASan (all of them run in the Release suite): the lazy-vs-full mission comparisons for
+  # geodesic and PRM keep their first block of five paper seeds (the others took ~110 s and ~70 s
+  # each here), and the CLI paper runs their first three seeds (~23 s each).
+  asan_skip='LazyMissions[.].*/(geodesic|prm)_seeds(6to10|11to15|16to20)|Seeds/PaperRuns[.].*/[3-9]$'
+  (cd build-asan && ctest --output-on-failure -j"$jobs" --timeout 1800 -E "$asan_skip")
 fi
 
 if [[ $which == all || $which == tsan ]]; then
