@@ -6,7 +6,7 @@
 # the reproducer is left in build-fuzz/findings/<target>/.
 #   scripts/fuzz.sh [SECONDS]        env: RBSO_FUZZ_BUILD (build folder), RBSO_FUZZ_JOBS (make -j, 2),
 #                                         RBSO_FUZZ_PARALLEL (targets at a time, one per core)
-# scripts/test.sh runs it after the unit and integration tests (RBSO_FUZZ_SECONDS, default 40).
+# scripts/test.sh runs it after the unit and integration tests (RBSO_FUZZ_SECONDS, default 30).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)

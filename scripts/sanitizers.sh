@@ -29,8 +29,10 @@ if [[ $which == all || $which == asan ]]; then
   # Every test, except repeats of the longest sweeps, whose code the kept ones already run under
   # ASan (all of them run in the Release suite): the lazy-vs-full mission comparisons for
   # geodesic and PRM keep their first block of five paper seeds (the others took ~110 s and ~70 s
-  # each here), and the CLI paper runs their first three seeds (~23 s each).
+  # each here), the CLI paper runs their first three seeds (~23 s each), and the every-strategy x
+  # every-planner missions the rbso strategy's 46 (the other strategies call the planners alike).
   asan_skip='LazyMissions[.].*/(geodesic|prm)_seeds(6to10|11to15|16to20)|Seeds/PaperRuns[.].*/[3-9]$'
+  asan_skip+='|EveryStrategyEveryPlanner[.].*/(pso|gso|levy|sweep|random_walk)_'
   (cd build-asan && ctest --output-on-failure -j"$jobs" --timeout 1800 -E "$asan_skip")
 fi
 
