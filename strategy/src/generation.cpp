@@ -52,15 +52,12 @@ Vec2 GoalGenerator::clamp(const Vec2& p) const {
 }
 
 Vec2 GoalGenerator::intoBounds(const Vec2& p) const {
-  if (params_.boundary == BoundaryRule::Clamp) return clamp(p);
+  Vec2 out = clamp(p);  // also the answer on an axis with no room to reflect in
+  if (params_.boundary == BoundaryRule::Clamp) return out;
   const Rect& b = collision_->world().bounds;
-  Vec2 out;
   for (int a = 0; a < 2; ++a) {
     const double lo = b.min[a] + radius_, hi = b.max[a] - radius_, w = hi - lo;
-    if (!(w > 0.0)) {
-      out[a] = lo <= hi ? lo : 0.5 * (b.min[a] + b.max[a]);
-      continue;
-    }
+    if (!(w > 0.0)) continue;
     double f = std::fmod(p[a] - lo, 2.0 * w);  // in (-2w, 2w)
     if (f < 0.0) f += 2.0 * w;
     out[a] = std::clamp(lo + (f <= w ? f : 2.0 * w - f), lo, hi);  // the clamp only absorbs rounding

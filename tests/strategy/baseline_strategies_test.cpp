@@ -173,9 +173,15 @@ TEST(Sweep, StripsLanesAndWaypointsInBoustrophedonOrder) {
   }
 }
 
-// Every baseline with every kind of planner: a short paper mission, collision-free, with the
+// Every registered strategy (rbso, random_walk and the baselines).
+std::vector<std::string> everyStrategy() {
+  registerBuiltins();
+  return strategyRegistry().names();
+}
+
+// Every strategy with every kind of planner: a short paper mission, collision-free, with the
 // robots inside the bounds, and the same run twice.
-class EveryStrategy : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
+class EveryStrategy : public ::testing::TestWithParam<std::tuple<std::string, const char*>> {};
 
 TEST_P(EveryStrategy, RunsAShortPaperMissionWithEveryKindOfPlanner) {
   const auto [strategy, planner] = GetParam();
@@ -198,11 +204,11 @@ TEST_P(EveryStrategy, RunsAShortPaperMissionWithEveryKindOfPlanner) {
 
 INSTANTIATE_TEST_SUITE_P(
     Baselines, EveryStrategy,
-    ::testing::Combine(::testing::Values("pso", "gso", "levy", "sweep", "random_walk", "rbso"),
+    ::testing::Combine(::testing::ValuesIn(everyStrategy()),
                        ::testing::Values("bug", "bug1", "tangent", "geodesic", "prm", "rrtconnect")),
     [](const auto& info) { return std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param); });
 
-// Every baseline with every registered planner (Bug variants, tangent, geodesic and each OMPL
+// Every strategy with every registered planner (Bug variants, tangent, geodesic and each OMPL
 // planner): a short mission of 4 robots and 3 targets on the paper map, collision-free, inside the
 // bounds, the robots moving; the same run twice where the planner is deterministic.
 std::vector<std::string> everyPlanner() {
@@ -210,7 +216,7 @@ std::vector<std::string> everyPlanner() {
   return plannerRegistry().names();
 }
 
-class EveryStrategyEveryPlanner : public ::testing::TestWithParam<std::tuple<const char*, std::string>> {};
+class EveryStrategyEveryPlanner : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
 
 TEST_P(EveryStrategyEveryPlanner, RunsACollisionFreeMission) {
   const auto& [strategy, planner] = GetParam();
@@ -249,11 +255,12 @@ TEST_P(EveryStrategyEveryPlanner, RunsACollisionFreeMission) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Baselines, EveryStrategyEveryPlanner,
-    ::testing::Combine(::testing::Values("pso", "gso", "levy", "sweep", "random_walk", "rbso"),
-                       ::testing::ValuesIn(everyPlanner())),
-    [](const auto& info) { return std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param); });
+INSTANTIATE_TEST_SUITE_P(Baselines, EveryStrategyEveryPlanner,
+                         ::testing::Combine(::testing::ValuesIn(everyStrategy()),
+                                            ::testing::ValuesIn(everyPlanner())),
+                         [](const auto& info) {
+                           return std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param);
+                         });
 
 }  // namespace
 }  // namespace rbso
