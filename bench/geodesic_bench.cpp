@@ -83,8 +83,9 @@ void costMatrix(benchmark::State& state, bool warm) {
     solved = 0;
     length = 0.0;
     for (const Vec2& r : robots) {
-      for (const rbso::PlanResult& result :
-           planner.planRows({{r}, goals, kRadius}, rbso::StopCondition{}).front()) {
+      // Kept by name: a range-for over .front() of the temporary would read freed memory.
+      const auto rows = planner.planRows({{r}, goals, kRadius}, rbso::StopCondition{});
+      for (const rbso::PlanResult& result : rows.front()) {
         solved += result.solved() ? 1 : 0;
         length += result.length;
       }

@@ -10,6 +10,7 @@
 #include <boost/geometry/index/rtree.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <limits>
 #include <functional>
@@ -77,10 +78,13 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
   std::vector<char> bends;
   std::vector<std::array<Vec2, 2>> neighbours;
   std::vector<std::pair<std::size_t, std::size_t>> edges;
+  std::vector<double> turning;                             // exterior angle, > 0 for a right turn
+  std::vector<std::pair<std::size_t, std::size_t>> rings;  // first point, count
   for (const auto& ring : space.rings()) {
     const std::size_t n = ring.size();
     if (n < 3) continue;
     const std::size_t first = ringPoints.size();
+    rings.emplace_back(first, n);
     for (std::size_t i = 0; i < n; ++i) {
       ringPoints.emplace_back(ring[i].x(), ring[i].y());
       // A shortest path bends only where the boundary turns away from the free space (a right turn:
@@ -88,6 +92,7 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
       const Vec2 in = ring[i] - ring[(i + n - 1) % n];
       const Vec2 out = ring[(i + 1) % n] - ring[i];
       bends.push_back(cross(in, out) <= 1e-9 * in.norm() * out.norm() ? 1 : 0);
+      turning.push_back(std::atan2(-cross(in, out), in.dot(out)));
       neighbours.push_back({ring[(i + n - 1) % n], ring[(i + 1) % n]});
       if (ring[i] != ring[(i + 1) % n]) edges.emplace_back(first + i, first + (i + 1) % n);
     }
@@ -100,6 +105,7 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
     bool bend = false;
     int count = 0;
     std::array<Vec2, 2> neighbours{};
+    int id = -1;
   };
   struct PairHash {
     std::size_t operator()(const std::pair<double, double>& p) const {
@@ -132,10 +138,65 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
     // A vertex CGAL created where two constraints cross lies on the boundary: keep it as a corner
     // that allows every turn.
     const bool known = it != at.end();
+    if (known) it->second.id = v->info();
     corner_.push_back(!known || it->second.bend ? 1 : 0);
     touching_.push_back(!known || it->second.count > 1 ? 1 : 0);
     ringNeighbours_.push_back(known ? it->second.neighbours : std::array<Vec2, 2>{});
   }
+  // Rings as vertex ids, for the chains; a vertex on several rings (or twice on one) gets none.
+  vertexRing_.assign(points_.size(), -1);
+  vertexPos_.assign(points_.size(), -1);
+  runForward_.assign(points_.size(), 0);
+  runBackward_.assign(points_.size(), 0);
+  ringStart_.push_back(0);
+  ringLength_.clear();
+  std::vector<std::size_t> lengthStart;
+  for (const auto& [first, n] : rings) {
+    const int r = static_cast<int>(ringStart_.size() - 1);
+    lengthStart.push_back(ringLength_.size());
+    ringLength_.push_back(0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Kernel::Point_2& p = ringPoints[first + i];
+      const Occurrence& o = at.at({p.x(), p.y()});
+      ringIds_.push_back(o.id);
+      if (o.count == 1) {
+        vertexRing_[static_cast<std::size_t>(o.id)] = r;
+        vertexPos_[static_cast<std::size_t>(o.id)] = static_cast<int>(i);
+      }
+      const Kernel::Point_2& q = ringPoints[first + (i + 1) % n];
+      ringLength_.push_back(ringLength_.back() + std::hypot(q.x() - p.x(), q.y() - p.y()));
+    }
+    ringStart_.push_back(static_cast<int>(ringIds_.size()));
+  }
+  // Chain runs: the bend vertices after each vertex, in each direction, while the turning after it
+  // stays within kChainTurning (135 degrees: a polygonised quarter circle with the corners of the
+  // straight sides next to it). The rays leaving a run then sweep less than a full turn (the first
+  // vertex adds less than half a turn), so they never cross.
+  constexpr double kChainTurning = 0.75 * 3.141592653589793;
+  for (std::size_t r = 0; r + 1 < ringStart_.size(); ++r) {
+    const std::size_t first = rings[r].first, n = rings[r].second;
+    for (std::size_t i = 0; i < n; ++i) {
+      const int v = ringIds_[static_cast<std::size_t>(ringStart_[r]) + i];
+      if (vertexRing_[static_cast<std::size_t>(v)] < 0) continue;
+      for (const int dir : {1, -1}) {
+        double turned = 0.0;
+        int run = 0;
+        for (std::size_t m = 1; m + 2 <= n; ++m) {
+          const int ni = static_cast<int>(n);
+          const auto j =
+              static_cast<std::size_t>(((static_cast<int>(i) + dir * static_cast<int>(m)) % ni + ni) % ni);
+          const int w = ringIds_[static_cast<std::size_t>(ringStart_[r]) + j];
+          turned += turning[first + j];
+          if (vertexRing_[static_cast<std::size_t>(w)] < 0 || !bends[first + j] || turned > kChainTurning)
+            break;
+          run = static_cast<int>(m);
+        }
+        (dir > 0 ? runForward_ : runBackward_)[static_cast<std::size_t>(v)] = run;
+      }
+    }
+  }
+  ringLengthStart_ = std::vector<int>(lengthStart.begin(), lengthStart.end());
+
   int count = 0;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     if (f->info().nesting % 2 == 1) f->info().id = count++;
@@ -168,6 +229,38 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
 }
 
 NavMesh::~NavMesh() = default;
+
+int NavMesh::chainVertex(int v, int dir, int k) const {
+  const auto vi = static_cast<std::size_t>(v);
+  const int r = vertexRing_[vi];
+  const int n = ringStart_[static_cast<std::size_t>(r) + 1] - ringStart_[static_cast<std::size_t>(r)];
+  const int j = ((vertexPos_[vi] + dir * k) % n + n) % n;
+  return ringIds_[static_cast<std::size_t>(ringStart_[static_cast<std::size_t>(r)] + j)];
+}
+
+double NavMesh::chainLength(int v, int dir, int k) const {
+  const auto vi = static_cast<std::size_t>(v);
+  const auto r = static_cast<std::size_t>(vertexRing_[vi]);
+  const int n = ringStart_[r + 1] - ringStart_[r];
+  const double* prefix = ringLength_.data() + ringLengthStart_[r];  // prefix[j]: edges 0 .. j - 1
+  const int p = vertexPos_[vi];
+  const double total = prefix[n];
+  if (dir > 0) {
+    const int q = p + k;
+    return q <= n ? prefix[q] - prefix[p] : total - prefix[p] + prefix[q - n];
+  }
+  const int q = p - k;
+  return q >= 0 ? prefix[p] - prefix[q] : prefix[p] + total - prefix[q + n];
+}
+
+int NavMesh::chainOffset(int v, int dir, int w) const {
+  const auto vi = static_cast<std::size_t>(v), wi = static_cast<std::size_t>(w);
+  const int r = vertexRing_[vi];
+  if (r < 0 || vertexRing_[wi] != r) return -1;
+  const int n = ringStart_[static_cast<std::size_t>(r) + 1] - ringStart_[static_cast<std::size_t>(r)];
+  const int k = (((vertexPos_[wi] - vertexPos_[vi]) * dir) % n + n) % n;
+  return k <= chainRun(v, dir) ? k : -1;
+}
 
 bool NavMesh::tautTurn(int v, const Vec2& direction, bool left) const {
   const auto i = static_cast<std::size_t>(v);

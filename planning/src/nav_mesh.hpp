@@ -51,6 +51,23 @@ class NavMesh {
   /// Points closer than this coincide, units (FreeSpace::tolerance()).
   double tolerance() const { return tolerance_; }
 
+  // Chains: a path that turns round corner v and hugs the boundary from there follows v's ring in
+  // direction dir (+1: the rings' stored order, obstacle on the path's right, a right turn; -1: a
+  // left turn). The chain from v is v and the bend vertices that follow it, as long as none is
+  // shared by two rings and the turning after v stays below kChainTurning: on such a convex run
+  // the straight rays leaving it tangentially never cross, so one search root can stand for the
+  // whole run (polyanya.cpp).
+  /// The last offset of the chain from v in direction dir (0: v alone, or v not on one ring).
+  int chainRun(int v, int dir) const {
+    return (dir > 0 ? runForward_ : runBackward_)[static_cast<std::size_t>(v)];
+  }
+  /// The vertex k steps from v along its ring in direction dir (k <= chainRun(v, dir) + 1).
+  int chainVertex(int v, int dir, int k) const;
+  /// The boundary length from v to chainVertex(v, dir, k).
+  double chainLength(int v, int dir, int k) const;
+  /// The offset of vertex w in the chain from v in direction dir, or -1 when w is not on it.
+  int chainOffset(int v, int dir, int w) const;
+
  private:
   struct Index;
   std::vector<Vec2> points_;
@@ -58,6 +75,16 @@ class NavMesh {
   std::vector<std::array<Vec2, 2>> ringNeighbours_;  // the previous and next ring vertex
   std::vector<char> touching_;                       // the vertex occurs more than once in the rings
   std::vector<Triangle> triangles_;
+  // Rings as vertex ids: ring r occupies ringIds_[ringStart_[r], ringStart_[r + 1]); ringLength_
+  // holds, per ring, the prefix sums of its edge lengths (one more entry than vertices).
+  std::vector<int> ringStart_;
+  std::vector<int> ringIds_;
+  std::vector<double> ringLength_;
+  std::vector<int> ringLengthStart_;
+  std::vector<int> vertexRing_;  // -1: on no ring or on several (no chain)
+  std::vector<int> vertexPos_;
+  std::vector<int> runForward_;
+  std::vector<int> runBackward_;
   std::unique_ptr<Index> index_;
   double tolerance_ = 0.0;
 };

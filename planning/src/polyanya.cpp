@@ -79,6 +79,7 @@ MeshSearch::MeshSearch(const NavMesh& mesh, double bandReach, BandTest bandTest)
       rootStamp_(mesh.points().size(), 0),
       rootG_(mesh.points().size(), kInf),
       rootNode_(mesh.points().size(), -1),
+      rootLeave_(mesh.points().size(), 0),
       faceStamp_(mesh.triangles().size(), 0),
       faceGoals_(mesh.triangles().size(), -1) {}
 
@@ -86,14 +87,78 @@ const Vec2& MeshSearch::rootPoint(int root) const {
   return root < 0 ? start_ : mesh_.points()[static_cast<std::size_t>(root)];
 }
 
+const Vec2& MeshSearch::chainPoint(const Node& node, int k) const {
+  if (k == 0) return rootPoint(node.root);
+  return mesh_.points()[static_cast<std::size_t>(mesh_.chainVertex(node.root, node.dir, k))];
+}
+
+double MeshSearch::chainG(const Node& node, int k) const {
+  return k == 0 ? node.g : node.g + mesh_.chainLength(node.root, node.dir, k);
+}
+
+MeshSearch::Ray MeshSearch::ray(const Node& node, bool left) const {
+  const Vec2& end = left ? node.left : node.right;
+  if (node.dir == 0) return {rootPoint(node.root), end};
+  const int k = left ? node.kLeft : node.kRight;
+  if (left ? node.onLeft : node.onRight) return {chainPoint(node, k), chainPoint(node, k + 1)};
+  return {chainPoint(node, k), end};
+}
+
+int MeshSearch::tangent(const Node& node, const Vec2& q, int lo, int hi) const {
+  // q lies beyond the ring edge after offset k (on its obstacle side) for k below the answer and
+  // not from it on: the edges of a convex run turn one way.
+  while (lo < hi) {
+    const int mid = lo + (hi - lo) / 2;
+    if (node.dir * orientation(chainPoint(node, mid), chainPoint(node, mid + 1), q) < 0) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
+}
+
+void MeshSearch::classify(Node& node, bool left, int vertex, int rayK, int lo, int hi) const {
+  int& k = left ? node.kLeft : node.kRight;
+  bool& on = left ? node.onLeft : node.onRight;
+  k = 0;
+  on = false;
+  if (node.dir == 0) return;
+  if (vertex >= 0) {
+    const int j = mesh_.chainOffset(node.root, node.dir, vertex);
+    if (j >= 0) {
+      k = j;
+      on = true;
+      return;
+    }
+  }
+  k = rayK >= 0 ? rayK : tangent(node, left ? node.left : node.right, lo, hi);
+}
+
+MeshSearch::Node MeshSearch::rootedAt(int vertex, bool leftTurn, double g, int leave, int parent) const {
+  Node node;
+  node.parent = parent;
+  node.root = vertex;
+  node.g = g;
+  node.leave = leave;
+  // A left turn keeps the obstacle on the path's left: the ring against its stored order.
+  const int dir = leftTurn ? -1 : 1;
+  node.dir = mesh_.chainRun(vertex, dir) > 0 ? dir : 0;
+  return node;
+}
+
 double MeshSearch::priority(const Node& node) const {
-  const Vec2& r = rootPoint(node.root);
-  if (unsettled_.size() > kHeuristicGoals) return node.g + distanceToSegment(r, node.left, node.right);
+  // A path through the interval leaves the chain at an offset between the ends' offsets, so it is
+  // no shorter than the path from the lower one's vertex straight through the interval.
+  const int k = std::min(node.kLeft, node.kRight);
+  const Vec2& r = chainPoint(node, k);
+  const double g = chainG(node, k);
+  if (unsettled_.size() > kHeuristicGoals) return g + distanceToSegment(r, node.left, node.right);
   double h = kInf;
   for (const int goal : unsettled_) {
     h = std::min(h, throughInterval(r, (*goals_)[static_cast<std::size_t>(goal)], node.left, node.right));
   }
-  return node.g + (std::isfinite(h) ? h : distanceToSegment(r, node.left, node.right));
+  return g + (std::isfinite(h) ? h : distanceToSegment(r, node.left, node.right));
 }
 
 bool MeshSearch::admit(const Node& node, int index) {
@@ -106,12 +171,31 @@ bool MeshSearch::admit(const Node& node, int index) {
   rootStamp_[v] = run_;
   rootG_[v] = node.g;
   rootNode_[v] = index;
+  rootLeave_[v] = 0;
   return true;
+}
+
+void MeshSearch::recordChain(const Node& node, int index) {
+  // The chain vertices the interval's ends are seen from are reached too: a root there with a
+  // larger g is pruned as if it were a root of its own (as the point search would). (The vertices
+  // between them are ends of other nodes of the chain; recording every one costs more than it saves.)
+  if (node.dir == 0) return;
+  for (const int j : {node.kLeft, node.kRight}) {
+    if (j == 0) continue;
+    const auto v = static_cast<std::size_t>(mesh_.chainVertex(node.root, node.dir, j));
+    const double g = chainG(node, j);
+    if (rootStamp_[v] == run_ && rootG_[v] <= g) continue;
+    rootStamp_[v] = run_;
+    rootG_[v] = g;
+    rootNode_[v] = index;
+    rootLeave_[v] = j;
+  }
 }
 
 void MeshSearch::push(const Node& node) {
   if (node.face < 0 || !admit(node, static_cast<int>(nodes_.size()))) return;
   nodes_.push_back(node);
+  recordChain(node, static_cast<int>(nodes_.size() - 1));
   open_.push_back({priority(node), order_++, static_cast<int>(nodes_.size() - 1), false, settledCount_});
   std::push_heap(open_.begin(), open_.end(), std::greater<>());
 }
@@ -132,11 +216,13 @@ void MeshSearch::process(int index) {
       // Same root: the node moves on in place (its parent, hence its route, is unchanged).
       next.parent = nodes_[static_cast<std::size_t>(index)].parent;
       nodes_[static_cast<std::size_t>(index)] = next;
+      recordChain(next, index);
       continue;
     }
     const int at = static_cast<int>(nodes_.size());
     if (!admit(next, at)) return;
     nodes_.push_back(next);
+    recordChain(next, at);
     index = at;
   }
   for (const Node& s : successors_) push(s);
@@ -166,20 +252,27 @@ void MeshSearch::queueGoals(int index) {
   const Node& n = nodes_[static_cast<std::size_t>(index)];
   const auto f = static_cast<std::size_t>(n.face);
   if (faceStamp_[f] != run_) return;
-  const Vec2& r = rootPoint(n.root);
+  const Ray left = ray(n, true), right = ray(n, false);
+  // A point root on the interval's line sees everything straight.
+  const bool flat = n.dir == 0 && (left.a == n.left || left.a == n.right);
   for (int k = faceGoals_[f]; k >= 0; k = registrations_[static_cast<std::size_t>(k)].next) {
     const Registration& reg = registrations_[static_cast<std::size_t>(k)];
     const int goal = reg.goal;
     if (settled_[static_cast<std::size_t>(goal)]) continue;
     const Vec2& q = (*goals_)[static_cast<std::size_t>(goal)];
-    Final fin{goal, index, r, 0.0};
-    if (r != n.left && r != n.right && orientation(r, n.left, q) > 0) {
+    Final fin{goal, index, left.a, 0.0, n.kLeft};
+    if (!flat && orientation(left.a, left.b, q) > 0) {
       fin.via = n.left;
-    } else if (r != n.left && r != n.right && orientation(r, n.right, q) < 0) {
+    } else if (!flat && orientation(right.a, right.b, q) < 0) {
       fin.via = n.right;
+      fin.leave = n.kRight;
+    } else {
+      fin.leave = n.dir == 0 ? 0 : tangent(n, q, std::min(n.kLeft, n.kRight), std::max(n.kLeft, n.kRight));
+      fin.via = chainPoint(n, fin.leave);
     }
     if (reg.edge >= 0 && !leavesThrough(n.face, reg.edge, fin.via, q)) continue;
-    fin.length = n.g + (fin.via - r).norm() + (q - fin.via).norm();
+    const Vec2& from = chainPoint(n, fin.leave);
+    fin.length = chainG(n, fin.leave) + (fin.via - from).norm() + (q - fin.via).norm();
     finals_.push_back(fin);
     open_.push_back({fin.length, order_++, static_cast<int>(finals_.size() - 1), true});
     std::push_heap(open_.begin(), open_.end(), std::greater<>());
@@ -205,71 +298,97 @@ void MeshSearch::expand(int index) {
   const Vec2& t3 = points[static_cast<std::size_t>(v3)];
   const int next12 = t.next[static_cast<std::size_t>(e12)];
   const int next23 = t.next[static_cast<std::size_t>(e23)];
-  const Vec2& r = rootPoint(n.root);
   const Vec2& L = n.left;
   const Vec2& R = n.right;
+  const Ray lr = ray(n, true), rr = ray(n, false);
+  const int lo = std::min(n.kLeft, n.kRight), hi = std::max(n.kLeft, n.kRight);
 
-  // Successors on edge t1-t2 (left end towards t2) and t2-t3 (left end towards t3).
-  auto on12 = [&](const Vec2& left, const Vec2& right, int root, double g) {
-    successors_.push_back({index, root, left, right, v2, v1, next12, g});
+  // An end of a successor: its point, the mesh vertex it is (-1: none) and the offset of the ray
+  // it lies on (-1: none; found by the tangent search).
+  struct End {
+    Vec2 p;
+    int vertex;
+    int rayK;
   };
-  auto on23 = [&](const Vec2& left, const Vec2& right, int root, double g) {
-    successors_.push_back({index, root, left, right, v3, v2, next23, g});
+  // A successor on edge t1-t2 (left end towards t2) or t2-t3 (left end towards t3) with the root
+  // of `base` (this node's, or a new one).
+  auto add = [&](const Node& base, bool on12, const End& left, const End& right, int from, int to) {
+    Node s = base;
+    s.parent = index;
+    s.left = left.p;
+    s.right = right.p;
+    s.leftVertex = on12 ? v2 : v3;
+    s.rightVertex = on12 ? v1 : v2;
+    s.face = on12 ? next12 : next23;
+    if (s.face < 0) return;
+    classify(s, true, left.vertex, left.rayK, from, to);
+    classify(s, false, right.vertex, right.rayK, from, to);
+    successors_.push_back(s);
   };
-  // Turns happen only round corners, and only taut ones (the obstacle on the inner side).
-  const bool turnLeft = L == t3 && mesh_.corner(v3) && mesh_.tautTurn(v3, t3 - r, true);
-  const bool turnRight = R == t1 && mesh_.corner(v1) && mesh_.tautTurn(v1, t1 - r, false);
-  const double gLeft = n.g + (t3 - r).norm();
-  const double gRight = n.g + (t1 - r).norm();
+  auto same = [&](bool on12, const End& left, const End& right) { add(n, on12, left, right, lo, hi); };
+  // Turns happen only round corners, and only taut ones (the obstacle on the inner side); a chain's
+  // own vertices need none (its rays already run along the ring).
+  const bool turnLeft = L == t3 && !n.onLeft && mesh_.corner(v3) && mesh_.tautTurn(v3, t3 - lr.a, true);
+  const bool turnRight = R == t1 && !n.onRight && mesh_.corner(v1) && mesh_.tautTurn(v1, t1 - rr.a, false);
+  auto turned = [&](bool left) {
+    return left ? rootedAt(v3, true, chainG(n, n.kLeft) + (t3 - lr.a).norm(), n.kLeft, index)
+                : rootedAt(v1, false, chainG(n, n.kRight) + (t1 - rr.a).norm(), n.kRight, index);
+  };
+  auto fresh = [&](const Node& root, bool on12, const End& left, const End& right) {
+    add(root, on12, left, right, 0, mesh_.chainRun(root.root, root.dir == 0 ? 1 : root.dir));
+  };
+  const End T1{t1, v1, -1}, T2{t2, v2, -1}, T3{t3, v3, -1};
 
-  if (r == L || r == R || orientation(r, L, R) == 0) {
-    // The root is on the interval's line: no cone to push; turn round the nearer end if it is a
+  if (n.dir == 0 && (lr.a == L || lr.a == R || orientation(lr.a, L, R) == 0)) {
+    // A point root on the interval's line: no cone to push; turn round the nearer end if it is a
     // corner, seeing the whole triangle from there.
+    const Vec2& r = lr.a;
     const bool left = r == L || (r != R && (L - r).squaredNorm() < (R - r).squaredNorm());
     if (left ? !turnLeft : !turnRight) return;
-    const int root = left ? v3 : v1;
-    const double g = left ? gLeft : gRight;
-    on12(t2, t1, root, g);
-    on23(t3, t2, root, g);
+    const Node root = turned(left);
+    fresh(root, true, T2, T1);
+    fresh(root, false, T3, T2);
     return;
   }
-  switch (orientation(r, L, t2)) {
+  switch (orientation(lr.a, lr.b, t2)) {
     case 1: {  // the left ray meets t1-t2
-      const Vec2 li = onLine(t1, t2, r, L);
-      const Vec2 ri = R == t1 ? t1 : onLine(t1, t2, r, R);
-      on12(li, ri, n.root, n.g);
+      const End li{onLine(t1, t2, lr.a, lr.b), -1, n.kLeft};
+      const End ri = R == t1 ? End{t1, v1, n.kRight} : End{onLine(t1, t2, rr.a, rr.b), -1, n.kRight};
+      same(true, li, ri);
       if (turnLeft) {
-        on12(t2, li, v3, gLeft);
-        on23(t3, t2, v3, gLeft);
+        const Node root = turned(true);
+        fresh(root, true, T2, {li.p, -1, 0});
+        fresh(root, false, T3, T2);
       }
       return;
     }
     case 0: {  // the left ray passes through t2
-      const Vec2 ri = R == t1 ? t1 : onLine(t1, t2, r, R);
-      on12(t2, ri, n.root, n.g);
-      if (turnLeft) on23(t3, t2, v3, gLeft);
+      const End ri = R == t1 ? End{t1, v1, n.kRight} : End{onLine(t1, t2, rr.a, rr.b), -1, n.kRight};
+      same(true, {t2, v2, n.kLeft}, ri);
+      if (turnLeft) fresh(turned(true), false, T3, {t2, v2, 0});
       return;
     }
     default: {  // the left ray meets t2-t3
-      const Vec2 li = L == t3 ? t3 : onLine(t2, t3, r, L);
-      switch (orientation(r, R, t2)) {
+      const End li = L == t3 ? End{t3, v3, n.kLeft} : End{onLine(t2, t3, lr.a, lr.b), -1, n.kLeft};
+      switch (orientation(rr.a, rr.b, t2)) {
         case -1: {  // the right ray meets t2-t3 too
-          const Vec2 ri = onLine(t2, t3, r, R);
+          const End ri{onLine(t2, t3, rr.a, rr.b), -1, n.kRight};
           if (turnRight) {
-            on12(t2, t1, v1, gRight);
-            on23(ri, t2, v1, gRight);
+            const Node root = turned(false);
+            fresh(root, true, T2, T1);
+            fresh(root, false, {ri.p, -1, 0}, T2);
           }
-          on23(li, ri, n.root, n.g);
+          same(false, li, ri);
           return;
         }
         case 0:  // the right ray passes through t2
-          if (turnRight) on12(t2, t1, v1, gRight);
-          on23(li, t2, n.root, n.g);
+          if (turnRight) fresh(turned(false), true, {t2, v2, 0}, T1);
+          same(false, li, {t2, v2, n.kRight});
           return;
         default: {  // the cone holds t2
-          const Vec2 ri = R == t1 ? t1 : onLine(t1, t2, r, R);
-          on12(t2, ri, n.root, n.g);
-          on23(li, t2, n.root, n.g);
+          const End ri = R == t1 ? End{t1, v1, n.kRight} : End{onLine(t1, t2, rr.a, rr.b), -1, n.kRight};
+          same(true, T2, ri);
+          same(false, li, T2);
           return;
         }
       }
@@ -277,15 +396,22 @@ void MeshSearch::expand(int index) {
   }
 }
 
-std::vector<Vec2> MeshSearch::route(int node, const Vec2& last) const {
+std::vector<Vec2> MeshSearch::route(int node, int leave, const Vec2& last) const {
   std::vector<Vec2> reversed{last};
-  int previousRoot = -2;
-  for (int i = node; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent) {
-    const int root = nodes_[static_cast<std::size_t>(i)].root;
-    if (root != previousRoot) reversed.push_back(rootPoint(root));
-    previousRoot = root;
+  int k = leave;
+  for (int i = node; i >= 0;) {
+    const Node& n = nodes_[static_cast<std::size_t>(i)];
+    for (int j = k; j >= 0; --j) reversed.push_back(chainPoint(n, j));
+    // Up to the first node with this root: it knows where the path reached the root from.
+    int first = i;
+    while (nodes_[static_cast<std::size_t>(first)].parent >= 0 &&
+           nodes_[static_cast<std::size_t>(nodes_[static_cast<std::size_t>(first)].parent)].root == n.root) {
+      first = nodes_[static_cast<std::size_t>(first)].parent;
+    }
+    k = nodes_[static_cast<std::size_t>(first)].leave;
+    if (nodes_[static_cast<std::size_t>(first)].parent < 0 && n.root != -1) reversed.push_back(start_);
+    i = nodes_[static_cast<std::size_t>(first)].parent;
   }
-  if (previousRoot != -1) reversed.push_back(start_);
   std::vector<Vec2> path;
   for (auto it = reversed.rbegin(); it != reversed.rend(); ++it) {
     if (path.empty() || *it != path.back()) path.push_back(*it);
@@ -340,7 +466,7 @@ bool MeshSearch::run(const Vec2& start, const std::vector<Vec2>& goals, const St
     if (fin.node < 0) {
       out.path = {start};
     } else {
-      out.path = route(fin.node, fin.via);
+      out.path = route(fin.node, fin.leave, fin.via);
     }
     if (out.path.back() != q) out.path.push_back(q);
     settled_[static_cast<std::size_t>(fin.goal)] = 1;
@@ -433,7 +559,10 @@ bool MeshSearch::run(const Vec2& start, const std::vector<Vec2>& goals, const St
         to = static_cast<int>(v);
       }
     }
-    if (to >= 0) routes[k].path = route(rootNode_[static_cast<std::size_t>(to)], rootPoint(to));
+    if (to >= 0)
+      routes[k].path =
+          route(rootNode_[static_cast<std::size_t>(to)], rootLeave_[static_cast<std::size_t>(to)],
+                mesh_.points()[static_cast<std::size_t>(to)]);
   }
   return true;
 }

@@ -11,6 +11,14 @@
 // found is a polyline start -> corners -> goal inside the mesh, and the first time a goal is popped
 // its length is optimal (the priorities never overestimate).
 //
+// Chain roots (written for rbso; not in the paper): a corner of the grown obstacles is a polygonised
+// arc of many vertices, and as point roots each would get its own thin wedge of the map behind it,
+// searched separately (the cost grew as the square of circle_segments). Instead a root is a vertex
+// and the convex run of its ring the path may hug from there (NavMesh::chainRun): each end of an
+// interval is seen tangentially from one vertex of the run, and the path's length there is the
+// boundary length along the run plus the tangent. The lengths are those of the point search on the
+// same mesh; one root covers what its run's vertices covered, so far fewer nodes are generated.
+//
 // One search answers a whole row: every goal is registered in the triangles containing it, and a
 // node entering such a triangle queues the goal with its exact length through the node. The
 // priority is g plus Polyanya's heuristic (the distance from the root through the interval to the
@@ -74,14 +82,30 @@ class MeshSearch {
     Vec2 right{0.0, 0.0};
     int leftVertex = -1;  // the edge's end vertices; the next triangle holds edge leftVertex -> rightVertex
     int rightVertex = -1;
-    int face = -1;  // the triangle the node expands into
-    double g = 0.0;
+    int face = -1;   // the triangle the node expands into
+    double g = 0.0;  // to the root
+    // The root as a chain (NavMesh::chainRun): dir 0, the root alone; +-1, the root and the convex
+    // run of its ring after it, the path hugging the ring from the root on. Each end of the
+    // interval is seen tangentially from the chain vertex at offset kLeft / kRight, or IS that
+    // vertex (onLeft / onRight), its ray then running along the ring edge after it.
+    int dir = 0;
+    int kLeft = 0;
+    int kRight = 0;
+    bool onLeft = false;
+    bool onRight = false;
+    int leave = 0;  // the offset in the parent's chain from which the path reaches this root
   };
   struct Final {
     int goal = -1;
     int node = -1;       // the node whose roots lead here; -1: seen directly from the start
-    Vec2 via{0.0, 0.0};  // the last point before the goal: the node's root or an end of its interval
+    Vec2 via{0.0, 0.0};  // the last point before the goal: a chain vertex or an end of the interval
     double length = 0.0;
+    int leave = 0;  // the offset in the node's chain from which the path goes to `via`
+  };
+  // A ray through an end of an interval: from a, through b.
+  struct Ray {
+    Vec2 a;
+    Vec2 b;
   };
   struct Entry {
     double f = 0.0;
@@ -93,9 +117,19 @@ class MeshSearch {
   };
 
   const Vec2& rootPoint(int root) const;
+  const Vec2& chainPoint(const Node& node, int k) const;
+  double chainG(const Node& node, int k) const;
+  Ray ray(const Node& node, bool left) const;
+  // The offset in [lo, hi] of the chain vertex from which q is seen tangentially.
+  int tangent(const Node& node, const Vec2& q, int lo, int hi) const;
+  // Sets a new node's end (left or right) from the vertex it is (-1: none) or the offset of the
+  // ray it lies on (-1: none), else by the tangent search in [lo, hi].
+  void classify(Node& node, bool left, int vertex, int rayK, int lo, int hi) const;
+  Node rootedAt(int vertex, bool leftTurn, double g, int leave, int parent) const;
   double priority(const Node& node) const;
   // Root pruning: false when the node's root was reached with a shorter g; records the root's best.
   bool admit(const Node& node, int index);
+  void recordChain(const Node& node, int index);
   void push(const Node& node);
   // The successors of node `index` into successors_ (not yet admitted).
   void expand(int index);
@@ -103,7 +137,8 @@ class MeshSearch {
   // "intermediate pruning"), and queues what branches.
   void process(int index);
   void queueGoals(int index);
-  std::vector<Vec2> route(int node, const Vec2& last) const;
+  // start, roots (chains walked from their first vertex to the offset left), `last`.
+  std::vector<Vec2> route(int node, int leave, const Vec2& last) const;
 
   void registerGoal(int goal, int face, int edge);
   // True when the segment from `from` (in triangle `face`) to q (beyond its boundary edge `edge`)
@@ -121,6 +156,7 @@ class MeshSearch {
   std::vector<std::uint32_t> rootStamp_;
   std::vector<double> rootG_;
   std::vector<int> rootNode_;
+  std::vector<int> rootLeave_;  // the offset of the vertex in rootNode_'s chain
   std::vector<std::uint32_t> faceStamp_;
   std::vector<int> faceGoals_;  // first registration of a triangle's goals
   struct Registration {
