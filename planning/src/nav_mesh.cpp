@@ -143,59 +143,70 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
     touching_.push_back(!known || it->second.count > 1 ? 1 : 0);
     ringNeighbours_.push_back(known ? it->second.neighbours : std::array<Vec2, 2>{});
   }
-  // Rings as vertex ids, for the chains; a vertex on several rings (or twice on one) gets none.
-  vertexRing_.assign(points_.size(), -1);
-  vertexPos_.assign(points_.size(), -1);
+  // Rings as vertex ids, for the chains, each stored twice over (so that walking k < n steps either
+  // way from a vertex in the first copy needs no wrap-around), with prefix sums of the edge lengths
+  // over both copies. A vertex on several rings (or twice on one) gets no slot and no chain.
+  slot_.assign(points_.size(), ChainSlot{});
   runForward_.assign(points_.size(), 0);
   runBackward_.assign(points_.size(), 0);
-  ringStart_.push_back(0);
-  ringLength_.clear();
-  std::vector<std::size_t> lengthStart;
-  for (const auto& [first, n] : rings) {
-    const int r = static_cast<int>(ringStart_.size() - 1);
-    lengthStart.push_back(ringLength_.size());
-    ringLength_.push_back(0.0);
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    const auto [first, n] = rings[r];
+    const int ids = static_cast<int>(loopIds_.size()), lengths = static_cast<int>(loopLength_.size());
     for (std::size_t i = 0; i < n; ++i) {
       const Kernel::Point_2& p = ringPoints[first + i];
       const Occurrence& o = at.at({p.x(), p.y()});
-      ringIds_.push_back(o.id);
+      loopIds_.push_back(o.id);
       if (o.count == 1) {
-        vertexRing_[static_cast<std::size_t>(o.id)] = r;
-        vertexPos_[static_cast<std::size_t>(o.id)] = static_cast<int>(i);
+        slot_[static_cast<std::size_t>(o.id)] = {static_cast<int>(r), static_cast<int>(i),
+                                                 static_cast<int>(n), ids + static_cast<int>(i),
+                                                 lengths + static_cast<int>(i)};
       }
-      const Kernel::Point_2& q = ringPoints[first + (i + 1) % n];
-      ringLength_.push_back(ringLength_.back() + std::hypot(q.x() - p.x(), q.y() - p.y()));
     }
-    ringStart_.push_back(static_cast<int>(ringIds_.size()));
+    loopIds_.insert(loopIds_.end(), loopIds_.begin() + ids, loopIds_.begin() + ids + static_cast<int>(n));
+    loopLength_.push_back(0.0);
+    for (std::size_t i = 0; i < 2 * n; ++i) {
+      const Kernel::Point_2& p = ringPoints[first + i % n];
+      const Kernel::Point_2& q = ringPoints[first + (i + 1) % n];
+      const double dx = q.x() - p.x(), dy = q.y() - p.y();
+      loopLength_.push_back(loopLength_.back() + std::sqrt(dx * dx + dy * dy));
+    }
   }
   // Chain runs: the bend vertices after each vertex, in each direction, while the turning after it
   // stays within kChainTurning (135 degrees: a polygonised quarter circle with the corners of the
   // straight sides next to it). The rays leaving a run then sweep less than a full turn (the first
   // vertex adds less than half a turn), so they never cross.
   constexpr double kChainTurning = 0.75 * 3.141592653589793;
-  for (std::size_t r = 0; r + 1 < ringStart_.size(); ++r) {
-    const std::size_t first = rings[r].first, n = rings[r].second;
+  std::size_t ids = 0;  // the ring's first copy in loopIds_
+  for (const auto& [first, n] : rings) {
+    const int size = static_cast<int>(n);
+    std::vector<char> ok(n);  // a chainable bend vertex
     for (std::size_t i = 0; i < n; ++i) {
-      const int v = ringIds_[static_cast<std::size_t>(ringStart_[r]) + i];
-      if (vertexRing_[static_cast<std::size_t>(v)] < 0) continue;
-      for (const int dir : {1, -1}) {
-        double turned = 0.0;
-        int run = 0;
-        for (std::size_t m = 1; m + 2 <= n; ++m) {
-          const int ni = static_cast<int>(n);
-          const auto j =
-              static_cast<std::size_t>(((static_cast<int>(i) + dir * static_cast<int>(m)) % ni + ni) % ni);
-          const int w = ringIds_[static_cast<std::size_t>(ringStart_[r]) + j];
-          turned += turning[first + j];
-          if (vertexRing_[static_cast<std::size_t>(w)] < 0 || !bends[first + j] || turned > kChainTurning)
-            break;
-          run = static_cast<int>(m);
+      ok[i] = bends[first + i] != 0 && slot_[static_cast<std::size_t>(loopIds_[ids + i])].ring >= 0;
+    }
+    // Per direction, a window (i, end] of steps from position i (both ends move forward only, so
+    // O(n) per ring) holding chainable bends whose turning stays within the cap.
+    for (const int dir : {1, -1}) {
+      auto position = [&](int step) { return static_cast<std::size_t>(((dir * step) % size + size) % size); };
+      std::vector<int>& runs = dir > 0 ? runForward_ : runBackward_;
+      int end = 0;
+      double turned = 0.0;  // over the window
+      for (int i = 0; i < size; ++i) {
+        if (end < i) {
+          end = i;
+          turned = 0.0;
         }
-        (dir > 0 ? runForward_ : runBackward_)[static_cast<std::size_t>(v)] = run;
+        while (end + 1 <= i + size - 2 && ok[position(end + 1)] &&
+               turned + turning[first + position(end + 1)] <= kChainTurning) {
+          ++end;
+          turned += turning[first + position(end)];
+        }
+        const int v = loopIds_[ids + position(i)];
+        if (slot_[static_cast<std::size_t>(v)].ring >= 0) runs[static_cast<std::size_t>(v)] = end - i;
+        if (end >= i + 1) turned -= turning[first + position(i + 1)];
       }
     }
+    ids += 2 * n;
   }
-  ringLengthStart_ = std::vector<int>(lengthStart.begin(), lengthStart.end());
 
   int count = 0;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
@@ -231,34 +242,22 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
 NavMesh::~NavMesh() = default;
 
 int NavMesh::chainVertex(int v, int dir, int k) const {
-  const auto vi = static_cast<std::size_t>(v);
-  const int r = vertexRing_[vi];
-  const int n = ringStart_[static_cast<std::size_t>(r) + 1] - ringStart_[static_cast<std::size_t>(r)];
-  const int j = ((vertexPos_[vi] + dir * k) % n + n) % n;
-  return ringIds_[static_cast<std::size_t>(ringStart_[static_cast<std::size_t>(r)] + j)];
+  const ChainSlot& at = slot_[static_cast<std::size_t>(v)];
+  return loopIds_[static_cast<std::size_t>(at.ids + (dir > 0 ? k : at.n - k))];
 }
 
 double NavMesh::chainLength(int v, int dir, int k) const {
-  const auto vi = static_cast<std::size_t>(v);
-  const auto r = static_cast<std::size_t>(vertexRing_[vi]);
-  const int n = ringStart_[r + 1] - ringStart_[r];
-  const double* prefix = ringLength_.data() + ringLengthStart_[r];  // prefix[j]: edges 0 .. j - 1
-  const int p = vertexPos_[vi];
-  const double total = prefix[n];
-  if (dir > 0) {
-    const int q = p + k;
-    return q <= n ? prefix[q] - prefix[p] : total - prefix[p] + prefix[q - n];
-  }
-  const int q = p - k;
-  return q >= 0 ? prefix[p] - prefix[q] : prefix[p] + total - prefix[q + n];
+  const ChainSlot& at = slot_[static_cast<std::size_t>(v)];
+  const double* prefix = loopLength_.data() + at.lengths;  // prefix[j] - prefix[0]: v to j steps on
+  return dir > 0 ? prefix[k] - prefix[0] : prefix[at.n] - prefix[at.n - k];
 }
 
 int NavMesh::chainOffset(int v, int dir, int w) const {
-  const auto vi = static_cast<std::size_t>(v), wi = static_cast<std::size_t>(w);
-  const int r = vertexRing_[vi];
-  if (r < 0 || vertexRing_[wi] != r) return -1;
-  const int n = ringStart_[static_cast<std::size_t>(r) + 1] - ringStart_[static_cast<std::size_t>(r)];
-  const int k = (((vertexPos_[wi] - vertexPos_[vi]) * dir) % n + n) % n;
+  const ChainSlot& a = slot_[static_cast<std::size_t>(v)];
+  const ChainSlot& b = slot_[static_cast<std::size_t>(w)];
+  if (a.ring < 0 || b.ring != a.ring) return -1;
+  int k = dir > 0 ? b.pos - a.pos : a.pos - b.pos;
+  if (k < 0) k += a.n;
   return k <= chainRun(v, dir) ? k : -1;
 }
 

@@ -75,14 +75,17 @@ class NavMesh {
   std::vector<std::array<Vec2, 2>> ringNeighbours_;  // the previous and next ring vertex
   std::vector<char> touching_;                       // the vertex occurs more than once in the rings
   std::vector<Triangle> triangles_;
-  // Rings as vertex ids: ring r occupies ringIds_[ringStart_[r], ringStart_[r + 1]); ringLength_
-  // holds, per ring, the prefix sums of its edge lengths (one more entry than vertices).
-  std::vector<int> ringStart_;
-  std::vector<int> ringIds_;
-  std::vector<double> ringLength_;
-  std::vector<int> ringLengthStart_;
-  std::vector<int> vertexRing_;  // -1: on no ring or on several (no chain)
-  std::vector<int> vertexPos_;
+  // The rings for the chains (see the constructor): each vertex's place in them.
+  struct ChainSlot {
+    int ring = -1;    // -1: on no ring or on several (no chain)
+    int pos = 0;      // position in its ring
+    int n = 0;        // the ring's size
+    int ids = 0;      // index of the vertex in loopIds_ (first copy of its ring)
+    int lengths = 0;  // index of the same place in loopLength_
+  };
+  std::vector<ChainSlot> slot_;
+  std::vector<int> loopIds_;
+  std::vector<double> loopLength_;
   std::vector<int> runForward_;
   std::vector<int> runBackward_;
   std::unique_ptr<Index> index_;

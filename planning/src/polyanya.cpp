@@ -214,9 +214,11 @@ void MeshSearch::process(int index) {
     Node next = successors_.front();
     if (next.root == nodes_[static_cast<std::size_t>(index)].root) {
       // Same root: the node moves on in place (its parent, hence its route, is unchanged).
-      next.parent = nodes_[static_cast<std::size_t>(index)].parent;
-      nodes_[static_cast<std::size_t>(index)] = next;
-      recordChain(next, index);
+      Node& here = nodes_[static_cast<std::size_t>(index)];
+      const bool seenFromElsewhere = next.kLeft != here.kLeft || next.kRight != here.kRight;
+      next.parent = here.parent;
+      here = next;
+      if (seenFromElsewhere) recordChain(next, index);
       continue;
     }
     const int at = static_cast<int>(nodes_.size());
