@@ -141,9 +141,14 @@ MeshSearch::Node MeshSearch::rootedAt(int vertex, bool leftTurn, double g, int l
   node.root = vertex;
   node.g = g;
   node.leave = leave;
-  // A left turn keeps the obstacle on the path's left: the ring against its stored order.
+  // A left turn keeps the obstacle on the path's left: the ring against its stored order. Chains
+  // pay where the search is goal-directed (the wedges behind a run's vertices are not searched one
+  // by one); a flood for many goals enters every triangle anyway, and point roots cost less per
+  // node there (measured on maps/swarm-1000-map.yaml, rows of 1,000 goals: 1.5 s per row with point
+  // roots, 2.2 s with chains). Both give the same lengths.
   const int dir = leftTurn ? -1 : 1;
-  node.dir = mesh_.chainRun(vertex, dir) > 0 ? dir : 0;
+  const bool directed = unsettled_.size() <= kHeuristicGoals;
+  node.dir = directed && mesh_.chainRun(vertex, dir) > 0 ? dir : 0;
   return node;
 }
 
