@@ -5,6 +5,7 @@ target_sources(rbso_unit_tests PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/ompl_planner_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/geodesic_planner_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/geodesic_reference_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/planning/nav_mesh_chain_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/cancel_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/radius_zero_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/obstacle_raster_test.cpp)

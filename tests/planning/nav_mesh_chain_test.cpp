@@ -1,0 +1,100 @@
+// The chains of the navigation mesh (NavMesh::chainRun and friends, private to planning/), which
+// Polyanya's chain roots walk: checked against the FreeSpace rings they come from, computed here
+// from the ring points alone.
+#include "nav_mesh.hpp"
+
+#include "rbso/core/geometry.hpp"
+#include "rbso/core/world.hpp"
+#include "rbso/planning/free_space.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace rbso {
+namespace {
+
+constexpr double kPi = 3.141592653589793;
+constexpr double kChainTurning = 0.75 * kPi;  // the cap the mesh documents
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+World chainWorld() {
+  World w;
+  w.bounds = Rect{{0.0, 0.0}, {400.0, 300.0}};
+  w.obstacles.push_back(Rect{{40.0, 40.0}, {120.0, 90.0}});
+  w.obstacles.push_back(Rect{{100.0, 70.0}, {150.0, 160.0}});  // overlaps the first
+  w.obstacles.push_back(Circle{{250.0, 80.0}, 30.0});
+  w.obstacles.push_back(Polygon({{300.0, 150.0}, {360.0, 170.0}, {330.0, 230.0}}));
+  return w;
+}
+
+TEST(NavMeshChains, RunsWalkTheRingsWithTheirLengthsAndStopWhereTheyMust) {
+  const World world = chainWorld();
+  const FreeSpace space(world, 5.0, 32);
+  const planning_detail::NavMesh mesh(space);
+  std::map<std::pair<double, double>, int> idOf;
+  std::map<std::pair<double, double>, int> occurrences;
+  for (std::size_t v = 0; v < mesh.points().size(); ++v)
+    idOf[{mesh.points()[v].x(), mesh.points()[v].y()}] = int(v);
+  for (const auto& ring : space.rings()) {
+    for (const Vec2& p : ring) ++occurrences[{p.x(), p.y()}];
+  }
+  int chains = 0, longest = 0;
+  for (const auto& ring : space.rings()) {
+    const int n = static_cast<int>(ring.size());
+    if (n < 3) continue;
+    auto at = [&](int i) -> const Vec2& { return ring[static_cast<std::size_t>(((i % n) + n) % n)]; };
+    auto turning = [&](int i) {  // exterior angle at ring position i, > 0 for a right turn
+      const Vec2 in = at(i) - at(i - 1), out = at(i + 1) - at(i);
+      return std::atan2(-cross(in, out), in.dot(out));
+    };
+    auto bend = [&](int i) {
+      const Vec2 in = at(i) - at(i - 1), out = at(i + 1) - at(i);
+      return cross(in, out) <= 1e-9 * in.norm() * out.norm();
+    };
+    auto shared = [&](int i) { return occurrences[{at(i).x(), at(i).y()}] > 1; };
+    for (int i = 0; i < n; ++i) {
+      const int v = idOf.at({at(i).x(), at(i).y()});
+      for (const int dir : {1, -1}) {
+        const int run = mesh.chainRun(v, dir);
+        if (shared(i)) {
+          EXPECT_EQ(run, 0) << "a vertex on two rings has no chain";
+          continue;
+        }
+        ASSERT_LE(run, n - 2);
+        double length = 0.0, turned = 0.0;
+        for (int k = 0; k <= run + 1; ++k) {
+          const int w = mesh.chainVertex(v, dir, k);
+          EXPECT_EQ(mesh.points()[static_cast<std::size_t>(w)], at(i + dir * k)) << "offset " << k;
+          EXPECT_NEAR(mesh.chainLength(v, dir, k), length, 1e-9 * (1.0 + length));
+          EXPECT_EQ(mesh.chainOffset(v, dir, w), k <= run ? k : -1);
+          length += (at(i + dir * (k + 1)) - at(i + dir * k)).norm();
+          if (k >= 1 && k <= run) {
+            EXPECT_TRUE(bend(i + dir * k)) << "a run holds bend vertices only";
+            turned += turning(i + dir * k);
+          }
+        }
+        EXPECT_LE(turned, kChainTurning + 1e-9);
+        // Maximal: the next vertex is not a bend, is shared, would pass the cap (up to rounding: the
+        // mesh sums the turning in a sliding window), or the ring ends.
+        const int next = i + dir * (run + 1);
+        EXPECT_TRUE(run == n - 2 || !bend(next) || shared(next) ||
+                    turned + turning(next) > kChainTurning - 1e-9)
+            << "ring vertex " << i << " dir " << dir << " run " << run;
+        if (run > 0) ++chains;
+        longest = std::max(longest, run);
+      }
+    }
+  }
+  EXPECT_GT(chains, 0);
+  // A polygonised quarter circle (32 segments per circle: 8 per quarter) is one run at least.
+  EXPECT_GE(longest, 8);
+}
+
+}  // namespace
+}  // namespace rbso
