@@ -14,7 +14,7 @@
 #include <deque>
 #include <limits>
 #include <functional>
-#include <unordered_map>
+#include <numeric>
 #include <utility>
 
 namespace rbso {
@@ -30,7 +30,13 @@ struct FaceInfo {
 };
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
+// The group of coinciding ring points a vertex stands for (-1: created by CGAL where constraints
+// cross), then its id in NavMesh::points_.
+struct VertexInfo {
+  int group = -1;
+  int id = -1;
+};
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, Kernel>;
 using FaceInfoBase = CGAL::Triangulation_face_base_with_info_2<FaceInfo, Kernel>;
 using FaceBase = CGAL::Constrained_triangulation_face_base_2<Kernel, FaceInfoBase>;
 using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
@@ -97,28 +103,42 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
       if (ring[i] != ring[(i + 1) % n]) edges.emplace_back(first + i, first + (i + 1) % n);
     }
   }
-  Cdt cdt;
-  cdt.insert_constraints(ringPoints.begin(), ringPoints.end(), edges.begin(), edges.end());
-  // Per position: bend flag (a merged point bends when any of its occurrences does), ring
-  // neighbours and the number of occurrences.
+  // Coinciding ring points (rings may touch) form one group, found by sorting: per group the bend
+  // flag (a merged point bends when any of its occurrences does), ring neighbours and the number of
+  // occurrences.
   struct Occurrence {
     bool bend = false;
     int count = 0;
     std::array<Vec2, 2> neighbours{};
     int id = -1;
   };
-  struct PairHash {
-    std::size_t operator()(const std::pair<double, double>& p) const {
-      return std::hash<double>()(p.first) * 1000003u ^ std::hash<double>()(p.second);
+  std::vector<std::size_t> order(ringPoints.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto key = [&](std::size_t i) { return std::make_pair(ringPoints[i].x(), ringPoints[i].y()); };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  std::vector<int> group(ringPoints.size());
+  std::vector<Occurrence> groups;
+  std::vector<std::pair<Kernel::Point_2, VertexInfo>> unique;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t i = order[k];
+    if (k == 0 || key(order[k - 1]) != key(i)) {
+      unique.emplace_back(ringPoints[i], VertexInfo{static_cast<int>(groups.size()), -1});
+      groups.emplace_back();
     }
-  };
-  std::unordered_map<std::pair<double, double>, Occurrence, PairHash> at;
-  at.reserve(ringPoints.size());
-  for (std::size_t i = 0; i < ringPoints.size(); ++i) {
-    Occurrence& o = at[{ringPoints[i].x(), ringPoints[i].y()}];
+    group[i] = static_cast<int>(groups.size() - 1);
+    Occurrence& o = groups.back();
     o.bend = o.bend || bends[i] != 0;
     ++o.count;
     o.neighbours = neighbours[i];
+  }
+  // One spatially sorted batch of points, then the ring edges between their vertices.
+  Cdt cdt;
+  cdt.insert(unique.begin(), unique.end());
+  std::vector<Cdt::Vertex_handle> handle(groups.size());
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) handle[v->info().group] = v;
+  for (const auto& [a, b] : edges) {
+    cdt.insert_constraint(handle[static_cast<std::size_t>(group[a])],
+                          handle[static_cast<std::size_t>(group[b])]);
   }
   for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
   std::deque<Cdt::Edge> border;
@@ -132,16 +152,16 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
 
   // Vertex ids in the triangulation's (deterministic) order.
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
-    v->info() = static_cast<int>(points_.size());
+    v->info().id = static_cast<int>(points_.size());
     points_.emplace_back(v->point().x(), v->point().y());
-    const auto it = at.find({v->point().x(), v->point().y()});
     // A vertex CGAL created where two constraints cross lies on the boundary: keep it as a corner
     // that allows every turn.
-    const bool known = it != at.end();
-    if (known) it->second.id = v->info();
-    corner_.push_back(!known || it->second.bend ? 1 : 0);
-    touching_.push_back(!known || it->second.count > 1 ? 1 : 0);
-    ringNeighbours_.push_back(known ? it->second.neighbours : std::array<Vec2, 2>{});
+    const int g = v->info().group;
+    Occurrence* o = g >= 0 ? &groups[static_cast<std::size_t>(g)] : nullptr;
+    if (o) o->id = v->info().id;
+    corner_.push_back(!o || o->bend ? 1 : 0);
+    touching_.push_back(!o || o->count > 1 ? 1 : 0);
+    ringNeighbours_.push_back(o ? o->neighbours : std::array<Vec2, 2>{});
   }
   // Rings as vertex ids, for the chains, each stored twice over (so that walking k < n steps either
   // way from a vertex in the first copy needs no wrap-around), with prefix sums of the edge lengths
@@ -153,8 +173,7 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
     const auto [first, n] = rings[r];
     const int ids = static_cast<int>(loopIds_.size()), lengths = static_cast<int>(loopLength_.size());
     for (std::size_t i = 0; i < n; ++i) {
-      const Kernel::Point_2& p = ringPoints[first + i];
-      const Occurrence& o = at.at({p.x(), p.y()});
+      const Occurrence& o = groups[static_cast<std::size_t>(group[first + i])];
       loopIds_.push_back(o.id);
       if (o.count == 1) {
         slot_[static_cast<std::size_t>(o.id)] = {static_cast<int>(r), static_cast<int>(i),
@@ -221,7 +240,7 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
     Triangle& t = triangles_[static_cast<std::size_t>(id)];
     Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
     for (int i = 0; i < 3; ++i) {
-      t.v[static_cast<std::size_t>(i)] = f->vertex(i)->info();
+      t.v[static_cast<std::size_t>(i)] = f->vertex(i)->info().id;
       // Edge i runs from vertex i to vertex i + 1: CGAL's edge opposite vertex i + 2.
       const int opposite = (i + 2) % 3;
       const FaceHandle n = f->neighbor(opposite);
