@@ -3,10 +3,11 @@
 //   fresh planner, per circle_segments; counters vertices, triangles.
 // - BM_GeodesicCostMatrix: one 20 x 20 cost matrix on the paper map (20 rows) with the mesh
 //   built; new robot and goal positions every iteration (`fresh_points`) or the same (`warm`).
-// - BM_GeodesicFirstQuery/<map>: a fresh planner's first query (structure build + search) on real
-//   maps (maps/real), between two free points drawn with a fixed seed; `reference` variants run the
-//   visibility-graph planner this one replaced (tests/support) on the same query, in the same
-//   process, for the ratio.
+// - BM_GeodesicFirstQuery/<map>/<segments>: a fresh planner's first query (structure build + search)
+//   on real maps (maps/real), between two free points drawn with a fixed seed (segments 0: the
+//   default circle_segments; 64 and 32 on the 194 x 194 maps show what coarser corners save); `reference`
+//   variants run the visibility-graph planner this one replaced (tests/support) on the same query, in the
+//   same process, for the ratio.
 // - BM_GeodesicLaterQueries/<map>: 200 queries between free points (fixed seed) on a built mesh;
 //   counters median_ms and p90_ms per query.
 // - BM_GeodesicMatrix1000: rows of the 1,000 x 1,000 cost matrix on maps/swarm-1000-map.yaml (robots
@@ -139,13 +140,15 @@ void firstQuery(benchmark::State& state) {
   const std::size_t i = static_cast<std::size_t>(state.range(0));
   const rbso::World& world = realWorld(i);
   const double r = kRealMaps[i].radius;
+  const int segments =
+      state.range(1) > 0 ? static_cast<int>(state.range(1)) : rbso::GeodesicParams{}.circleSegments;
   const rbso::CollisionWorld collision(world);
   const std::vector<Vec2> q = freePoints(world, 2, r, 1);
   double length = 0.0;
   for (auto _ : state) {
     Planner planner = [&] {
       if constexpr (std::is_same_v<Planner, rbso::GeodesicPlanner>) {
-        return rbso::GeodesicPlanner(context(collision, rbso::GeodesicParams{}.circleSegments));
+        return rbso::GeodesicPlanner(context(collision, segments));
       } else {
         return rbso::reference::VisibilityGraphPlanner(collision);
       }
@@ -156,12 +159,21 @@ void firstQuery(benchmark::State& state) {
   state.SetLabel(kRealMaps[i].file);
 }
 
+// Arguments: the map (kRealMaps), and circle_segments (0: the default).
 void BM_GeodesicFirstQuery(benchmark::State& state) { firstQuery<rbso::GeodesicPlanner>(state); }
-BENCHMARK(BM_GeodesicFirstQuery)->DenseRange(0, 7)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GeodesicFirstQuery)
+    ->ArgsProduct({benchmark::CreateDenseRange(0, 7, 1), {0}})
+    ->Unit(benchmark::kMillisecond);
+// The price of the polygonised corners: the 194 x 194 maps with coarser circles.
+BENCHMARK(BM_GeodesicFirstQuery)->ArgsProduct({{0, 1}, {64, 32}})->Unit(benchmark::kMillisecond);
 void BM_GeodesicFirstQueryReference(benchmark::State& state) {
   firstQuery<rbso::reference::VisibilityGraphPlanner>(state);
 }
-BENCHMARK(BM_GeodesicFirstQueryReference)->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_GeodesicFirstQueryReference)
+    ->Args({0, 0})
+    ->Args({2, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 void BM_GeodesicLaterQueries(benchmark::State& state) {
   const std::size_t i = static_cast<std::size_t>(state.range(0));

@@ -112,17 +112,21 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
     std::array<Vec2, 2> neighbours{};
     int id = -1;
   };
-  std::vector<std::size_t> order(ringPoints.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  auto key = [&](std::size_t i) { return std::make_pair(ringPoints[i].x(), ringPoints[i].y()); };
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  struct Keyed {  // a ring point by value, for a cache-friendly sort
+    double x, y;
+    std::size_t index;
+    bool operator<(const Keyed& o) const { return x != o.x ? x < o.x : y < o.y; }
+  };
+  std::vector<Keyed> sorted(ringPoints.size());
+  for (std::size_t i = 0; i < sorted.size(); ++i) sorted[i] = {ringPoints[i].x(), ringPoints[i].y(), i};
+  std::sort(sorted.begin(), sorted.end());
   std::vector<int> group(ringPoints.size());
   std::vector<Occurrence> groups;
-  std::vector<std::pair<Kernel::Point_2, VertexInfo>> unique;
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const std::size_t i = order[k];
-    if (k == 0 || key(order[k - 1]) != key(i)) {
-      unique.emplace_back(ringPoints[i], VertexInfo{static_cast<int>(groups.size()), -1});
+  std::vector<Keyed> groupPoint;  // one per group, ascending
+  for (std::size_t k = 0; k < sorted.size(); ++k) {
+    const std::size_t i = sorted[k].index;
+    if (k == 0 || sorted[k - 1] < sorted[k]) {
+      groupPoint.push_back(sorted[k]);
       groups.emplace_back();
     }
     group[i] = static_cast<int>(groups.size() - 1);
@@ -131,14 +135,16 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
     ++o.count;
     o.neighbours = neighbours[i];
   }
-  // One spatially sorted batch of points, then the ring edges between their vertices.
+  // One batch in ring order (spatially coherent, which CGAL's incremental insertion likes: sorted
+  // by coordinates it took twice as long); CGAL merges the points that coincide.
   Cdt cdt;
-  cdt.insert(unique.begin(), unique.end());
-  std::vector<Cdt::Vertex_handle> handle(groups.size());
-  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) handle[v->info().group] = v;
-  for (const auto& [a, b] : edges) {
-    cdt.insert_constraint(handle[static_cast<std::size_t>(group[a])],
-                          handle[static_cast<std::size_t>(group[b])]);
+  cdt.insert_constraints(ringPoints.begin(), ringPoints.end(), edges.begin(), edges.end());
+  // Each vertex's group, by binary search among the groups' points (sorted by coordinates); a
+  // vertex CGAL created where constraints cross matches none and keeps group -1.
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
+    const Keyed p{v->point().x(), v->point().y(), 0};
+    const auto at = std::lower_bound(groupPoint.begin(), groupPoint.end(), p);
+    if (at != groupPoint.end() && !(p < *at)) v->info().group = static_cast<int>(at - groupPoint.begin());
   }
   for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
   std::deque<Cdt::Edge> border;
