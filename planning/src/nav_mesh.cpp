@@ -14,7 +14,6 @@
 #include <deque>
 #include <limits>
 #include <functional>
-#include <numeric>
 #include <utility>
 
 namespace rbso {
@@ -195,21 +194,14 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
       const double dx = q.x() - p.x(), dy = q.y() - p.y();
       loopLength_.push_back(loopLength_.back() + std::sqrt(dx * dx + dy * dy));
     }
-  }
-  // Chain runs: the bend vertices after each vertex, in each direction, while the turning after it
-  // stays within kChainTurning (135 degrees: a polygonised quarter circle with the corners of the
-  // straight sides next to it). The rays leaving a run then sweep less than a full turn (the first
-  // vertex adds less than half a turn), so they never cross.
-  constexpr double kChainTurning = 0.75 * 3.141592653589793;
-  std::size_t ids = 0;  // the ring's first copy in loopIds_
-  for (const auto& [first, n] : rings) {
+    // Chain runs: the bend vertices after each vertex, in each direction, while the turning after
+    // it stays within kChainTurning (see the header). Per direction, a window (i, end] of steps
+    // from position i (both ends move forward only, so O(n) per ring) holding chainable bends.
     const int size = static_cast<int>(n);
-    std::vector<char> ok(n);  // a chainable bend vertex
+    std::vector<char> ok(n);  // a chainable bend vertex (only this ring's slots decide it)
     for (std::size_t i = 0; i < n; ++i) {
       ok[i] = bends[first + i] != 0 && slot_[static_cast<std::size_t>(loopIds_[ids + i])].ring >= 0;
     }
-    // Per direction, a window (i, end] of steps from position i (both ends move forward only, so
-    // O(n) per ring) holding chainable bends whose turning stays within the cap.
     for (const int dir : {1, -1}) {
       auto position = [&](int step) { return static_cast<std::size_t>(((dir * step) % size + size) % size); };
       std::vector<int>& runs = dir > 0 ? runForward_ : runBackward_;
@@ -230,9 +222,7 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
         if (end >= i + 1) turned -= turning[first + position(i + 1)];
       }
     }
-    ids += 2 * n;
   }
-
   int count = 0;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     if (f->info().nesting % 2 == 1) f->info().id = count++;

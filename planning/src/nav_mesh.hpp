@@ -57,6 +57,10 @@ class NavMesh {
   // shared by two rings and the turning after v stays below kChainTurning: on such a convex run
   // the straight rays leaving it tangentially never cross, so one search root can stand for the
   // whole run (polyanya.cpp).
+  /// The turning cap of a chain after its first vertex, radians: 135 degrees, a polygonised quarter
+  /// circle with the corners of the straight sides next to it. The rays leaving a run then sweep
+  /// less than a full turn (the first vertex adds less than half a turn), so they never cross.
+  static constexpr double kChainTurning = 0.75 * 3.141592653589793;
   /// The last offset of the chain from v in direction dir (0: v alone, or v not on one ring).
   int chainRun(int v, int dir) const {
     return (dir > 0 ? runForward_ : runBackward_)[static_cast<std::size_t>(v)];

@@ -220,10 +220,10 @@ void MeshSearch::process(int index) {
     if (next.root == nodes_[static_cast<std::size_t>(index)].root) {
       // Same root: the node moves on in place (its parent, hence its route, is unchanged).
       Node& here = nodes_[static_cast<std::size_t>(index)];
-      const bool seenFromElsewhere = next.kLeft != here.kLeft || next.kRight != here.kRight;
+      const bool offsetsChanged = next.kLeft != here.kLeft || next.kRight != here.kRight;
       next.parent = here.parent;
       here = next;
-      if (seenFromElsewhere) recordChain(next, index);
+      if (offsetsChanged) recordChain(next, index);
       continue;
     }
     const int at = static_cast<int>(nodes_.size());
@@ -342,7 +342,7 @@ void MeshSearch::expand(int index) {
                 : rootedAt(v1, false, chainG(n, n.kRight) + (t1 - rr.a).norm(), n.kRight, index);
   };
   auto fresh = [&](const Node& root, bool on12, const End& left, const End& right) {
-    add(root, on12, left, right, 0, mesh_.chainRun(root.root, root.dir == 0 ? 1 : root.dir));
+    add(root, on12, left, right, 0, root.dir == 0 ? 0 : mesh_.chainRun(root.root, root.dir));
   };
   const End T1{t1, v1, -1}, T2{t2, v2, -1}, T3{t3, v3, -1};
 

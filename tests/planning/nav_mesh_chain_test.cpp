@@ -18,8 +18,7 @@
 namespace rbso {
 namespace {
 
-constexpr double kPi = 3.141592653589793;
-constexpr double kChainTurning = 0.75 * kPi;  // the cap the mesh documents
+constexpr double kChainTurning = planning_detail::NavMesh::kChainTurning;
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
