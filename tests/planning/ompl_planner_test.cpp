@@ -374,8 +374,12 @@ TEST(OmplPlanner, MatrixRowsEqualRowByRowAnswersWhateverTheThreadCount) {
   const std::vector<Vec2> goals{{180.0, 180.0}, {20.0, 180.0}, {185.0, 30.0}, {100.0, 20.0}};
   for (const char* name : {"rrtstar", "rrtconnect", "prm"}) {
     const bool roadmap = std::string(name) == "prm";
-    auto one = makePlanner(name, collision, roadmap ? ParamEntries{} : ParamEntries{{"threads", "1", {}}}, 4);
-    auto two = makePlanner(name, collision, roadmap ? ParamEntries{} : ParamEntries{{"threads", "2", {}}}, 4);
+    // The clock out of reach (a sanitizer build runs ~10x slower): the search alone ends a query.
+    auto tree = [](const char* threads) {
+      return ParamEntries{{"threads", threads, {}}, {"time_limit", "600", {}}};
+    };
+    auto one = makePlanner(name, collision, roadmap ? ParamEntries{} : tree("1"), 4);
+    auto two = makePlanner(name, collision, roadmap ? ParamEntries{} : tree("2"), 4);
     const auto matrix = two->planRows({starts, goals, kRadius}, StopCondition{});
     ASSERT_EQ(matrix.size(), starts.size()) << name;
     for (std::size_t r = 0; r < starts.size(); ++r) {
