@@ -2,6 +2,8 @@
 // (maps/paper-map.yaml: 1000 x 1000, 20 rectangles of side 40-160, gaps >= 30), robot radius 5,
 // FCL collision world. Reported: wall time per 400-query matrix (ms_per_matrix) with the planner's
 // free space already built (the mission keeps one planner), and separately the free-space build.
+// BM_BugScaleQueries: bug2 queries between random free points of the 1,000-robot scale map
+// (maps/swarm-1000-map.yaml: 10,000 x 10,000, 2,000 rectangles), one thread: us_per_query.
 #include "paper_world.hpp"
 #include "rbso/collision/collision_world.hpp"
 #include "rbso/formats/map_generator.hpp"
@@ -12,6 +14,8 @@
 #include "rbso/planning/free_space.hpp"
 
 #include <benchmark/benchmark.h>
+
+#include "rbso/formats/map_io.hpp"
 
 #include <chrono>
 #include <string>
@@ -65,6 +69,31 @@ BENCHMARK_CAPTURE(BM_BugCostMatrix, bug2, "bug2")->Unit(benchmark::kMillisecond)
 BENCHMARK_CAPTURE(BM_BugCostMatrix, bug1, "bug1")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BugCostMatrix, bug0, "bug0")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BugCostMatrix, tangent, "tangent")->Unit(benchmark::kMillisecond);
+
+void BM_BugScaleQueries(benchmark::State& state) {
+  const rbso::World world = rbso::loadMap(std::string(RBSO_SOURCE_DIR) + "/maps/swarm-1000-map.yaml");
+  rbso::Rng rng(11);
+  const std::vector<Vec2> starts = rbso::sampleFreePoints(world, 400, kRadius, 0.0, rng);
+  const std::vector<Vec2> goals = rbso::sampleFreePoints(world, 400, kRadius, 0.0, rng);
+  const rbso::CollisionWorld collision(world);
+  rbso::registerBuiltinPlanners();
+  rbso::PlannerContext context;
+  context.collision = &collision;
+  auto bug = rbso::plannerRegistry().create("bug2", context, {"bench", 0}, "planner.name");
+  bug->plan({starts[0], goals[0], kRadius}, rbso::StopCondition{});  // builds the free space
+  double length = 0.0;
+  std::size_t queries = 0;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+      length += bug->plan({starts[i], goals[i], kRadius}, rbso::StopCondition{}).length;
+    }
+    queries += starts.size();
+  }
+  benchmark::DoNotOptimize(length);
+  state.counters["us_per_query"] = benchmark::Counter(
+      static_cast<double>(queries) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_BugScaleQueries)->Unit(benchmark::kMillisecond);
 
 void BM_FreeSpaceBuild(benchmark::State& state) {
   for (auto _ : state) {

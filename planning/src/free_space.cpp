@@ -1,5 +1,7 @@
 #include "rbso/planning/free_space.hpp"
 
+#include "edge_grid.hpp"
+
 #include "rbso/core/error.hpp"
 
 #include <boost/geometry.hpp>
@@ -207,8 +209,9 @@ struct FreeSpace::Impl {
   std::vector<double> perimeters;
   int componentCount = 0;
   std::vector<CObstacle> cObstacles;
-  std::vector<std::pair<int, int>> edgeIds;  // global id -> (ring, edge)
-  EdgeTree tree;
+  std::vector<std::pair<int, int>> edgeIds;       // global id -> (ring, edge)
+  EdgeTree tree;                                  // box queries (edgesNear)
+  std::optional<planning_detail::EdgeGrid> grid;  // segment and nearest queries (see edge_grid.hpp)
 
   const Vec2& vertex(int ring, int index) const {
     const auto& r = rings[static_cast<std::size_t>(ring)];
@@ -237,35 +240,52 @@ struct FreeSpace::Impl {
   }
 
   // The edges nearest to p: every edge whose distance to p is within `slack` of the smallest,
-  // with that distance, in ascending id order. Grows a k-nearest query on the edge boxes (whose
-  // distances never exceed the edges') until the k-th box is farther than the best edge + slack.
+  // with that distance, in ascending id order (p finite).
   std::vector<std::pair<int, double>> nearestEdges(const Vec2& p, double slack) const {
     std::vector<std::pair<int, double>> out;
-    const std::size_t total = edgeIds.size();
-    if (total == 0) return out;
-    const BgPoint q = toBg(p);
-    std::vector<EdgeValue> found;
-    for (std::size_t k = 8;; k *= 2) {
-      k = std::min(k, total);
-      found.clear();
-      tree.query(bgi::nearest(q, static_cast<unsigned>(k)), std::back_inserter(found));
-      double best = kInfinity, farthestBox = 0.0;
-      out.clear();
-      for (const EdgeValue& v : found) {
-        farthestBox = std::max(farthestBox, static_cast<double>(bg::distance(q, v.first)));
-        const auto [ring, index] = edgeIds[static_cast<std::size_t>(v.second)];
-        const double d = pointSegmentDistance(p, vertex(ring, index), vertex(ring, index + 1));
-        best = std::min(best, d);
-        out.emplace_back(v.second, d);
+    double best = kInfinity;
+    grid->around(
+        p,
+        [&](int id) {
+          const auto [ring, index] = edgeIds[static_cast<std::size_t>(id)];
+          const double d = pointSegmentDistance(p, vertex(ring, index), vertex(ring, index + 1));
+          if (d > best + slack) return;
+          best = std::min(best, d);
+          out.emplace_back(id, d);
+        },
+        [&](double unseen) { return best + slack < unseen; });
+    out.erase(std::remove_if(out.begin(), out.end(), [&](const auto& e) { return e.second > best + slack; }),
+              out.end());
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+  // componentOf(p) for a finite p, from the boundary features nearest to p. The side of the
+  // nearest feature decides: the open segment from p to its nearest boundary point crosses no
+  // boundary, so p is free iff it lies on the free side of that feature (left of an edge, or inside
+  // a vertex's free cone). Every feature at the nearest distance gives the same answer except at a
+  // vertex where a ring touches itself, hence "any says free".
+  int componentNear(const Vec2& p) const {
+    for (const auto& [id, d] : nearestEdges(p, tol)) {
+      const auto [ring, index] = edgeIds[static_cast<std::size_t>(id)];
+      const Vec2& a = vertex(ring, index);
+      const Vec2& b = vertex(ring, index + 1);
+      const Vec2 e = b - a;
+      const Vec2 c = a + std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0) * e;
+      bool free;
+      if (d <= tol) {
+        free = true;  // on the boundary
+      } else if ((c - a).norm() <= tol) {
+        free = inFreeCone(ring, index, p - a);
+      } else if ((c - b).norm() <= tol) {
+        free = inFreeCone(ring, index + 1, p - b);
+      } else {
+        free = cross(e, p - a) >= 0.0;
       }
-      if (k == total || best + slack <= farthestBox) {
-        out.erase(
-            std::remove_if(out.begin(), out.end(), [&](const auto& e) { return e.second > best + slack; }),
-            out.end());
-        std::sort(out.begin(), out.end());
-        return out;
-      }
+      if (free) return componentOfRing[static_cast<std::size_t>(ring)];
     }
+    return -1;
   }
 
   void build(const World& world, double r, int n);
@@ -369,6 +389,7 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
   }
 
   std::vector<EdgeValue> values;
+  std::vector<std::pair<Vec2, Vec2>> segments;
   for (std::size_t k = 0; k < rings.size(); ++k) {
     const auto& ring = rings[k];
     double length = 0.0;
@@ -378,10 +399,13 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
       length += (b - a).norm();
       values.emplace_back(BgBox(toBg(a.cwiseMin(b)), toBg(a.cwiseMax(b))), static_cast<int>(edgeIds.size()));
       edgeIds.emplace_back(static_cast<int>(k), static_cast<int>(i));
+      segments.emplace_back(a, b);
     }
     perimeters.push_back(length);
   }
   tree = EdgeTree(values.begin(), values.end());
+  grid.emplace(segments, tol);
+  grid->labelEdgeFreeCells([this](const Vec2& p) { return componentNear(p); });
 }
 
 FreeSpace::FreeSpace(const World& world, double robotRadius, int circleSegments)
@@ -414,31 +438,10 @@ std::pair<Vec2, Vec2> FreeSpace::edge(int ring, int edge) const {
 }
 
 int FreeSpace::componentOf(const Vec2& p) const {
-  // The side of the nearest boundary feature decides: the open segment from p to its nearest
-  // boundary point crosses no boundary, so p is free iff it lies on the free side of that feature
-  // (left of an edge, or inside a vertex's free cone). Every feature at the nearest distance gives
-  // the same answer except at a vertex where a ring touches itself, hence "any says free".
   const Impl& m = *impl_;
   if (!finite(p)) return -1;
-  for (const auto& [id, d] : m.nearestEdges(p, m.tol)) {
-    const auto [ring, index] = m.edgeIds[static_cast<std::size_t>(id)];
-    const Vec2& a = m.vertex(ring, index);
-    const Vec2& b = m.vertex(ring, index + 1);
-    const Vec2 e = b - a;
-    const Vec2 c = a + std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0) * e;
-    bool free;
-    if (d <= m.tol) {
-      free = true;  // on the boundary
-    } else if ((c - a).norm() <= m.tol) {
-      free = m.inFreeCone(ring, index, p - a);
-    } else if ((c - b).norm() <= m.tol) {
-      free = m.inFreeCone(ring, index + 1, p - b);
-    } else {
-      free = cross(e, p - a) >= 0.0;
-    }
-    if (free) return m.componentOfRing[static_cast<std::size_t>(ring)];
-  }
-  return -1;
+  if (const auto known = m.grid->edgeFreeValue(p)) return *known;
+  return m.componentNear(p);
 }
 
 bool FreeSpace::blocked(const Vec2& p) const { return componentOf(p) < 0; }
@@ -447,14 +450,16 @@ std::optional<BoundaryHit> FreeSpace::firstEntry(const Vec2& a, const Vec2& b) c
   const Impl& m = *impl_;
   const Vec2 s = b - a;
   const double length = s.norm();
-  if (!(length > m.tol)) return std::nullopt;
+  if (!(length > m.tol) || !std::isfinite(length)) return std::nullopt;
   const double tolT = m.tol / length;
 
   std::optional<BoundaryHit> best;
-  auto consider = [&](double t, int ring, int index, double u) {
+  int bestId = -1;
+  // The least t wins; an exact tie goes to the lower edge id, whatever the order edges come in.
+  auto consider = [&](double t, int ring, int index, double u, int id) {
     t = std::max(t, 0.0);
     if (t >= 1.0 - tolT) return;  // at b: reached, not entered
-    if (best && best->t <= t) return;
+    if (best && (best->t < t || (best->t == t && bestId <= id))) return;
     BoundaryHit hit;
     hit.t = t;
     hit.where.ring = ring;
@@ -463,78 +468,66 @@ std::optional<BoundaryHit> FreeSpace::firstEntry(const Vec2& a, const Vec2& b) c
     const auto [p, q] = edge(ring, index);
     hit.where.point = p + u * (q - p);
     best = hit;
+    bestId = id;
   };
-  auto vertexEvent = [&](double t, int ring, int index) {
+  auto vertexEvent = [&](double t, int ring, int index, int id) {
     if (!m.inFreeCone(ring, index, s)) {
       const int n = static_cast<int>(m.rings[static_cast<std::size_t>(ring)].size());
-      consider(t, ring, ((index % n) + n) % n, 0.0);
+      consider(t, ring, ((index % n) + n) % n, 0.0, id);
     }
   };
 
-  std::vector<EdgeValue> found;
   // A start on the boundary may lie a few ulps on either side of its edge, where an exact
   // intersection test would miss the edge: edges within the tolerance of `a` decide at t = 0.
-  m.tree.query(bgi::intersects(BgBox(toBg(a - Vec2(m.tol, m.tol)), toBg(a + Vec2(m.tol, m.tol)))),
-               std::back_inserter(found));
-  for (const EdgeValue& value : found) {
-    const auto [ring, index] = m.edgeIds[static_cast<std::size_t>(value.second)];
+  auto atStart = [&](int id) {
+    const auto [ring, index] = m.edgeIds[static_cast<std::size_t>(id)];
     const Vec2& p = m.vertex(ring, index);
     const Vec2& q = m.vertex(ring, index + 1);
     if ((a - p).norm() <= m.tol) {
-      vertexEvent(0.0, ring, index);
+      vertexEvent(0.0, ring, index, id);
     } else if ((a - q).norm() <= m.tol) {
-      vertexEvent(0.0, ring, index + 1);
+      vertexEvent(0.0, ring, index + 1, id);
     } else if (pointSegmentDistance(a, p, q) <= m.tol && m.intoEdge(ring, index, s)) {
       const Vec2 e = q - p;
-      consider(0.0, ring, index, std::clamp((a - p).dot(e) / e.squaredNorm(), 0.0, 1.0));
+      consider(0.0, ring, index, std::clamp((a - p).dot(e) / e.squaredNorm(), 0.0, 1.0), id);
     }
-  }
+  };
+  m.grid->around(a, atStart, [&](double unseen) { return m.tol < unseen; });
   if (best) return best;
-  // The edges along the segment, nearest part first: a prefix of the segment (1/16 of it, then
-  // 1/4, then all) is queried, and a hit well inside the prefix is the first hit of the whole
-  // segment, because every edge met before it lies within the prefix. The prefix's candidates are
-  // the whole query's in the same tree order (a depth-first walk of the same tree, pruned), so ties
-  // resolve as they would. Bug2 walks long m-lines past many obstacles: this keeps each step's
-  // query near the robot instead of along the whole remaining line.
-  double window = 1.0 / 16.0;
-  for (;;) {
-    const Vec2 end = window >= 1.0 ? b : Vec2(a + window * s);
-    found.clear();
-    best.reset();
-    m.tree.query(bgi::intersects(BgSegment(toBg(a), toBg(end))), std::back_inserter(found));
-    for (const EdgeValue& value : found) {
-      const auto [ring, index] = m.edgeIds[static_cast<std::size_t>(value.second)];
-      const Vec2& p = m.vertex(ring, index);
-      const Vec2& q = m.vertex(ring, index + 1);
-      const Vec2 e = q - p;
-      const double elen = e.norm();
-      const double denom = cross(s, e);
-      if (std::abs(denom) <= kAngleTolerance * length * elen) {
-        // Parallel: only a collinear overlap matters, and only at its vertices.
-        if (std::abs(cross(s, p - a)) > m.tol * length) continue;
-        for (int k = 0; k < 2; ++k) {
-          const Vec2& v = k == 0 ? p : q;
-          const double t = s.dot(v - a) / (length * length);
-          if (t >= -tolT && t <= 1.0 + tolT) vertexEvent(t, ring, index + k);
-        }
-        continue;
+  // The edges along the segment, cell by cell from a: once the walk has passed the best hit, no
+  // edge met later can be hit earlier. Bug2 walks long m-lines past many obstacles; this keeps each
+  // step's search near the robot instead of along the whole remaining line.
+  auto along = [&](int id) {
+    const auto [ring, index] = m.edgeIds[static_cast<std::size_t>(id)];
+    const Vec2& p = m.vertex(ring, index);
+    const Vec2& q = m.vertex(ring, index + 1);
+    const Vec2 e = q - p;
+    const double elen = e.norm();
+    const double denom = cross(s, e);
+    if (std::abs(denom) <= kAngleTolerance * length * elen) {
+      // Parallel: only a collinear overlap matters, and only at its vertices.
+      if (std::abs(cross(s, p - a)) > m.tol * length) return;
+      for (int k = 0; k < 2; ++k) {
+        const Vec2& v = k == 0 ? p : q;
+        const double t = s.dot(v - a) / (length * length);
+        if (t >= -tolT && t <= 1.0 + tolT) vertexEvent(t, ring, index + k, id);
       }
-      const Vec2 w = p - a;
-      const double t = cross(w, e) / denom;
-      const double u = cross(w, s) / denom;
-      const double tolU = m.tol / elen;
-      if (t < -tolT || t > 1.0 + tolT || u < -tolU || u > 1.0 + tolU) continue;
-      if (u * elen <= m.tol) {
-        vertexEvent(t, ring, index);
-      } else if ((1.0 - u) * elen <= m.tol) {
-        vertexEvent(t, ring, index + 1);
-      } else if (m.intoEdge(ring, index, s)) {
-        consider(t, ring, index, u);
-      }
+      return;
     }
-    if (window >= 1.0 || (best && best->t < window - 4.0 * tolT)) break;
-    window = std::min(1.0, 4.0 * window);
-  }
+    const Vec2 w = p - a;
+    const double t = cross(w, e) / denom;
+    const double u = cross(w, s) / denom;
+    const double tolU = m.tol / elen;
+    if (t < -tolT || t > 1.0 + tolT || u < -tolU || u > 1.0 + tolU) return;
+    if (u * elen <= m.tol) {
+      vertexEvent(t, ring, index, id);
+    } else if ((1.0 - u) * elen <= m.tol) {
+      vertexEvent(t, ring, index + 1, id);
+    } else if (m.intoEdge(ring, index, s)) {
+      consider(t, ring, index, u, id);
+    }
+  };
+  m.grid->walk(a, b, along, [&](double passed) { return best && best->t < passed - 4.0 * tolT; });
   return best;
 }
 

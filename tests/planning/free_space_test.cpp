@@ -357,6 +357,96 @@ TEST(FreeSpace, ConcurrentQueriesAgree) {
   EXPECT_EQ(b, alone);
 }
 
+// The indexed queries (firstEntry, nearestBoundaryPoint, blocked) against brute force over every
+// ring edge, computed here from the rings alone: the first crossing into a blocked side (free is on
+// the left of every edge), the least distance, and the winding number (free iff 1: inside an outer
+// ring and no hole). Segments and points reach past the map and the grid the queries use; a quarter
+// of the segments are axis-parallel, which the cell walk steps through differently. Cases within
+// 1e-6 of a vertex or an edge (where the queries' tolerances decide) are left out and counted.
+TEST(FreeSpace, IndexedQueriesEqualBruteForceOverEveryEdge) {
+  RectMapSpec spec;
+  spec.bounds = {{0.0, 0.0}, {2000.0, 2000.0}};
+  spec.count = 80;
+  Rng mapRng(31);
+  for (const World& w : {generateRectMap(spec, mapRng), mixedWorld()}) {
+    const FreeSpace fs(w, 5.0);
+    std::vector<std::pair<Vec2, Vec2>> edges;
+    for (const auto& ring : fs.rings()) {
+      for (std::size_t k = 0; k < ring.size(); ++k) edges.emplace_back(ring[k], ring[(k + 1) % ring.size()]);
+    }
+    const Vec2 pad = 0.15 * (w.bounds.max - w.bounds.min);
+    const Vec2 lo = w.bounds.min - pad, hi = w.bounds.max + pad;
+    Rng rng(32);
+    auto sample = [&] { return Vec2(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y())); };
+    auto cross2 = [](const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); };
+    int compared = 0, hits = 0, skipped = 0;
+    for (int i = 0; i < 4000; ++i) {
+      const Vec2 a = sample();
+      Vec2 b = sample();
+      if (i % 8 == 1) b.x() = a.x();
+      if (i % 8 == 2) b.y() = a.y();
+      const Vec2 s = b - a;
+      double first = kInf;
+      bool degenerate = false;
+      for (const auto& [p, q] : edges) {
+        const Vec2 e = q - p;
+        const double denom = cross2(s, e);
+        if (std::abs(denom) < 1e-9 * s.norm() * e.norm()) {
+          degenerate |= std::abs(cross2(s, p - a)) < 1e-6 * s.norm();
+          continue;
+        }
+        const double t = cross2(p - a, e) / denom, u = cross2(p - a, s) / denom;
+        const double nearT = 1e-6 / s.norm(), nearU = 1e-6 / e.norm();
+        if (t < -nearT || t > 1.0 + nearT || u < -nearU || u > 1.0 + nearU) continue;
+        if (t < nearT || t > 1.0 - nearT || u < nearU || u > 1.0 - nearU) {
+          degenerate = true;  // at an end of the segment or of the edge
+          continue;
+        }
+        if (cross2(e, s) < 0.0) first = std::min(first, t);  // into the edge's right: blocked
+      }
+      if (degenerate) {
+        ++skipped;
+        continue;
+      }
+      ++compared;
+      const auto hit = fs.firstEntry(a, b);
+      ASSERT_EQ(hit.has_value(), first < kInf) << "segment " << i;
+      if (hit) {
+        ++hits;
+        ASSERT_NEAR(hit->t, first, 1e-9) << "segment " << i;
+      }
+    }
+    EXPECT_GT(hits, 1000);
+    EXPECT_LT(skipped, compared / 20);
+
+    int points = 0, near = 0, free = 0;
+    for (int i = 0; i < 4000; ++i) {
+      const Vec2 p = sample();
+      double best = kInf;
+      int winding = 0;
+      for (const auto& [a, b] : edges) {
+        best = std::min(best, pointSegmentDistance(p, a, b));
+        // Crossings of the ray from p towards +x, signed by the edge's direction.
+        if ((a.y() <= p.y()) != (b.y() <= p.y())) {
+          const double x = a.x() + (p.y() - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
+          if (x > p.x()) winding += b.y() > a.y() ? 1 : -1;
+        }
+      }
+      ASSERT_NEAR((fs.nearestBoundaryPoint(p).point - p).norm(), best, 1e-9) << p.transpose();
+      if (best < 1e-6) {
+        ++near;
+        continue;
+      }
+      ++points;
+      free += winding == 1;
+      ASSERT_EQ(fs.blocked(p), winding != 1) << p.transpose();
+    }
+    EXPECT_GT(free, 1000);
+    EXPECT_GT(points - free, 1000);  // blocked: inside obstacles or outside the map
+    EXPECT_LT(near, 10);
+  }
+}
+
 TEST(FreeSpace, GridOfCellsSharingEdges) {
   // Grid maps become unit cells that share edges and corners: the hardest input for the union.
   Rng rng(5);

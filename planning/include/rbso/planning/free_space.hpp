@@ -19,8 +19,11 @@
 /// Construction: convex shapes are summed with the n-gon as the hull of the vertex sums; simple
 /// non-convex polygons are triangulated first (the sum of a union is the union of the sums); the
 /// pieces are united pairwise (divide and conquer) with Boost.Geometry and subtracted from the
-/// shrunk bounds. Queries use a Boost.Geometry R-tree over the boxes of the boundary edges and exact
-/// double arithmetic on the edges, with a length tolerance of 1e-10 of the scale (tolerance()).
+/// shrunk bounds. Queries use a uniform grid of the boundary edges (segment and nearest-point
+/// queries: the cells along a segment are visited in order, so a search ends at the first hit's
+/// cell; every cell that holds no edge knows its component) and a Boost.Geometry R-tree over the
+/// edges' boxes (box queries), with exact double arithmetic on the edges and a length tolerance of
+/// 1e-10 of the scale (tolerance()).
 ///
 /// Thread safety: immutable after construction; every const query may run concurrently.
 
@@ -108,7 +111,8 @@ class FreeSpace {
   const std::vector<CObstacle>& cObstacles() const;
 
   /// True when p is strictly inside a C-obstacle or outside the shrunk bounds; the boundary counts
-  /// as free (up to tolerance()). Decided by the side of the nearest boundary feature: O(log E).
+  /// as free (up to tolerance()). O(1) in a grid cell that holds no edge; elsewhere decided by the
+  /// side of the nearest boundary feature, found in the cells round p.
   bool blocked(const Vec2& p) const;
   /// The connected free component containing p, or -1 when p is blocked.
   int componentOf(const Vec2& p) const;
@@ -117,7 +121,9 @@ class FreeSpace {
   /// crossing an edge from its free side, or leaving a vertex in a direction outside its free cone.
   /// Sliding along an edge or grazing a vertex is not an entry; an entry at b itself is ignored (b
   /// is reached). `a` must be free (possibly on the boundary): an entry at a (t = 0) is reported
-  /// when the direction points into the obstacle there. O(log E + k) with k edges near the segment.
+  /// when the direction points into the obstacle there. Of two entries at exactly the same t, the
+  /// one on the edge listed first (ring by ring, edge by edge) is reported. O(c + k) for the c grid
+  /// cells from a to the entry and the k edges stored in them.
   std::optional<BoundaryHit> firstEntry(const Vec2& a, const Vec2& b) const;
   /// True when the robot centre can drive from a to b without entering a C-obstacle (a free).
   bool segmentFree(const Vec2& a, const Vec2& b) const { return !firstEntry(a, b).has_value(); }
@@ -126,7 +132,8 @@ class FreeSpace {
   /// points to the edge's right. Directions along an edge count as free.
   bool entersObstacle(const BoundaryPoint& at, const Vec2& direction) const;
 
-  /// The boundary point nearest to p (ring -1 when there is no boundary at all). O(log E).
+  /// The boundary point nearest to p (ring -1 when there is no boundary at all); searched in the
+  /// grid cells round p.
   BoundaryPoint nearestBoundaryPoint(const Vec2& p) const;
   /// p itself when it is free; otherwise its projection onto the nearest boundary point, which is
   /// free (goal repair). Returns p unchanged when there is no free space at all.
