@@ -121,8 +121,8 @@ class EdgeGrid {
     }
     if (t0 > t1) return;
     const Vec2 p = a + t0 * s;
-    int ix = std::clamp(static_cast<int>(std::floor((p.x() - origin_.x()) / cell_)), 0, nx_ - 1);
-    int iy = std::clamp(static_cast<int>(std::floor((p.y() - origin_.y()) / cell_)), 0, ny_ - 1);
+    int ix = index((p.x() - origin_.x()) / cell_, nx_);
+    int iy = index((p.y() - origin_.y()) / cell_, ny_);
     const int stepX = s.x() > 0.0 ? 1 : -1, stepY = s.y() > 0.0 ? 1 : -1;
     const double inf = std::numeric_limits<double>::infinity();
     auto crossing = [&](int axis, int index, int step) {
@@ -156,8 +156,8 @@ class EdgeGrid {
   void around(const Vec2& p, Visit&& visit, Done&& done) const {
     if (empty()) return;
     const Vec2 q = (p - origin_) / cell_;
-    const int cx = std::clamp(static_cast<int>(std::floor(q.x())), 0, nx_ - 1);
-    const int cy = std::clamp(static_cast<int>(std::floor(q.y())), 0, ny_ - 1);
+    const int cx = index(q.x(), nx_);
+    const int cy = index(q.y(), ny_);
     const double inf = std::numeric_limits<double>::infinity();
     for (int k = 0;; ++k) {
       const int x0 = cx - k, x1 = cx + k, y0 = cy - k, y1 = cy + k;
@@ -186,16 +186,18 @@ class EdgeGrid {
   }
 
  private:
+  // The cell index of grid coordinate x (in cells from the origin), clamped to [0, n - 1] before
+  // the conversion, so that points far outside the grid convert safely.
+  static int index(double x, int n) { return static_cast<int>(std::clamp(std::floor(x), 0.0, n - 1.0)); }
+
   template <class F>
   void forEachCell(const std::vector<std::pair<Vec2, Vec2>>& edges, double tol, F&& f) const {
     for (std::size_t id = 0; id < edges.size(); ++id) {
       const auto& [a, b] = edges[id];
       const Vec2 lo = (a.cwiseMin(b) - Vec2(tol, tol) - origin_) / cell_;
       const Vec2 hi = (a.cwiseMax(b) + Vec2(tol, tol) - origin_) / cell_;
-      const int x0 = std::clamp(static_cast<int>(std::floor(lo.x())), 0, nx_ - 1);
-      const int x1 = std::clamp(static_cast<int>(std::floor(hi.x())), 0, nx_ - 1);
-      const int y0 = std::clamp(static_cast<int>(std::floor(lo.y())), 0, ny_ - 1);
-      const int y1 = std::clamp(static_cast<int>(std::floor(hi.y())), 0, ny_ - 1);
+      const int x0 = index(lo.x(), nx_), x1 = index(hi.x(), nx_);
+      const int y0 = index(lo.y(), ny_), y1 = index(hi.y(), ny_);
       for (int y = y0; y <= y1; ++y) {
         for (int x = x0; x <= x1; ++x) f(static_cast<std::size_t>(y) * nx_ + x, static_cast<int>(id));
       }

@@ -360,9 +360,10 @@ TEST(FreeSpace, ConcurrentQueriesAgree) {
 // The indexed queries (firstEntry, nearestBoundaryPoint, blocked) against brute force over every
 // ring edge, computed here from the rings alone: the first crossing into a blocked side (free is on
 // the left of every edge), the least distance, and the winding number (free iff 1: inside an outer
-// ring and no hole). Segments and points reach past the map and the grid the queries use; a quarter
-// of the segments are axis-parallel, which the cell walk steps through differently. Cases within
-// 1e-6 of a vertex or an edge (where the queries' tolerances decide) are left out and counted.
+// ring and no hole). Segments and points reach past the map and the grid the queries use (some
+// points a billion times farther out, some segments start ten thousand times farther out); a
+// quarter of the segments are axis-parallel, which the cell walk steps through differently. Cases
+// within 1e-6 of a vertex or an edge (where the queries' tolerances decide) are left out, counted.
 TEST(FreeSpace, IndexedQueriesEqualBruteForceOverEveryEdge) {
   RectMapSpec spec;
   spec.bounds = {{0.0, 0.0}, {2000.0, 2000.0}};
@@ -381,7 +382,7 @@ TEST(FreeSpace, IndexedQueriesEqualBruteForceOverEveryEdge) {
     auto cross2 = [](const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); };
     int compared = 0, hits = 0, skipped = 0;
     for (int i = 0; i < 4000; ++i) {
-      const Vec2 a = sample();
+      const Vec2 a = i % 50 == 0 ? Vec2(sample() * 1e4) : sample();  // from far outside, at times
       Vec2 b = sample();
       if (i % 8 == 1) b.x() = a.x();
       if (i % 8 == 2) b.y() = a.y();
@@ -421,7 +422,8 @@ TEST(FreeSpace, IndexedQueriesEqualBruteForceOverEveryEdge) {
 
     int points = 0, near = 0, free = 0;
     for (int i = 0; i < 4000; ++i) {
-      const Vec2 p = sample();
+      // Every 50th point far outside the map (beyond the int range in grid cells).
+      const Vec2 p = i % 50 == 0 ? Vec2(sample() * 1e9) : sample();
       double best = kInf;
       int winding = 0;
       for (const auto& [a, b] : edges) {
@@ -432,7 +434,8 @@ TEST(FreeSpace, IndexedQueriesEqualBruteForceOverEveryEdge) {
           if (x > p.x()) winding += b.y() > a.y() ? 1 : -1;
         }
       }
-      ASSERT_NEAR((fs.nearestBoundaryPoint(p).point - p).norm(), best, 1e-9) << p.transpose();
+      ASSERT_NEAR((fs.nearestBoundaryPoint(p).point - p).norm(), best, 1e-9 * std::max(1.0, best))
+          << p.transpose();
       if (best < 1e-6) {
         ++near;
         continue;
