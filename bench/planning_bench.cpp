@@ -7,6 +7,7 @@
 #include "paper_world.hpp"
 #include "rbso/collision/collision_world.hpp"
 #include "rbso/formats/map_generator.hpp"
+#include "rbso/formats/map_io.hpp"
 #include "rbso/core/planner.hpp"
 #include "rbso/core/rng.hpp"
 #include "rbso/core/world.hpp"
@@ -14,8 +15,6 @@
 #include "rbso/planning/free_space.hpp"
 
 #include <benchmark/benchmark.h>
-
-#include "rbso/formats/map_io.hpp"
 
 #include <chrono>
 #include <string>

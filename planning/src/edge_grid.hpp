@@ -5,7 +5,7 @@
 // the first boundary edge along a segment, and the edges nearest to a point. Boost.Geometry's
 // R-tree (which FreeSpace keeps for its other queries) answers the first by collecting every edge
 // box the segment crosses, along the whole segment, and the second by a k-nearest search with a
-// heap; on the 1,000-robot map they were half the time of a mission. The grid visits the cells
+// heap; profiled on maps/swarm-300.yaml they were half the time of the mission. The grid visits the cells
 // along a segment in order, so the search stops at the cell of the first hit, and it finds the
 // nearest edges by rings of cells around the point.
 //
@@ -132,8 +132,7 @@ class EdgeGrid {
     };
     double nextX = crossing(0, ix, stepX), nextY = crossing(1, iy, stepY);
     for (;;) {
-      const std::size_t cell = static_cast<std::size_t>(iy) * nx_ + ix;
-      for (int k = start_[cell]; k < start_[cell + 1]; ++k) visit(ids_[static_cast<std::size_t>(k)]);
+      visitCell(ix, iy, visit);
       const double out = std::min({nextX, nextY, t1});
       if (done(out) || out >= t1) return;
       if (nextX <= nextY) {
@@ -161,18 +160,13 @@ class EdgeGrid {
     const double inf = std::numeric_limits<double>::infinity();
     for (int k = 0;; ++k) {
       const int x0 = cx - k, x1 = cx + k, y0 = cy - k, y1 = cy + k;
-      auto cellAt = [&](int x, int y) {
-        if (x < 0 || x >= nx_ || y < 0 || y >= ny_) return;
-        const std::size_t cell = static_cast<std::size_t>(y) * nx_ + x;
-        for (int i = start_[cell]; i < start_[cell + 1]; ++i) visit(ids_[static_cast<std::size_t>(i)]);
-      };
       for (int x = x0; x <= x1; ++x) {
-        cellAt(x, y0);
-        if (k > 0) cellAt(x, y1);
+        visitCell(x, y0, visit);
+        if (k > 0) visitCell(x, y1, visit);
       }
       for (int y = y0 + 1; y <= y1 - 1; ++y) {
-        cellAt(x0, y);
-        cellAt(x1, y);
+        visitCell(x0, y, visit);
+        visitCell(x1, y, visit);
       }
       // The cells not visited lie beyond a side of the square of rings 0..k that still has cells
       // beyond it: at least the distance from p to the nearest such side.
@@ -186,6 +180,14 @@ class EdgeGrid {
   }
 
  private:
+  // visit(id) for every edge of cell (x, y); nothing for a cell outside the grid.
+  template <class Visit>
+  void visitCell(int x, int y, Visit& visit) const {
+    if (x < 0 || x >= nx_ || y < 0 || y >= ny_) return;
+    const std::size_t cell = static_cast<std::size_t>(y) * nx_ + x;
+    for (int k = start_[cell]; k < start_[cell + 1]; ++k) visit(ids_[static_cast<std::size_t>(k)]);
+  }
+
   // The cell index of grid coordinate x (in cells from the origin), clamped to [0, n - 1] before
   // the conversion, so that points far outside the grid convert safely.
   static int index(double x, int n) { return static_cast<int>(std::clamp(std::floor(x), 0.0, n - 1.0)); }

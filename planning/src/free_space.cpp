@@ -24,7 +24,6 @@ namespace {
 using BgPoint = bg::model::point<double, 2, bg::cs::cartesian>;
 using BgPolygon = bg::model::polygon<BgPoint, /*ClockWise=*/false, /*Closed=*/true>;
 using BgMulti = bg::model::multi_polygon<BgPolygon>;
-using BgSegment = bg::model::segment<BgPoint>;
 using BgBox = bg::model::box<BgPoint>;
 using EdgeValue = std::pair<BgBox, int>;  // bounding box of an edge, global edge id
 using EdgeTree = bgi::rtree<EdgeValue, bgi::rstar<16>>;

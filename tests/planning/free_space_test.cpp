@@ -199,8 +199,8 @@ TEST(FreeSpace, FirstEntryIsWhereTheSegmentBecomesBlocked) {
   EXPECT_GT(clear, 100);
 }
 
-// Long segments across a map with hundreds of obstacles, where the query looks at growing
-// prefixes of the segment: the entry is still the first one (free before it, blocked after it).
+// Long segments across a map with hundreds of obstacles, where the query walks many grid cells and
+// stops early: the entry is still the first one (free before it, blocked after it).
 TEST(FreeSpace, FirstEntryOfLongSegmentsAcrossManyObstaclesIsTheFirst) {
   RectMapSpec spec;
   spec.bounds = {{0.0, 0.0}, {5000.0, 5000.0}};
@@ -224,7 +224,7 @@ TEST(FreeSpace, FirstEntryOfLongSegmentsAcrossManyObstaclesIsTheFirst) {
     }
     if (hit) {
       ++entries;
-      far += hit->t > 1.0 / 16.0;  // beyond the first prefix
+      far += hit->t > 1.0 / 16.0;  // far along the segment
       EXPECT_NEAR((hit->where.point - (a + hit->t * (b - a))).norm(), 0.0, 1e-6);
       EXPECT_TRUE(fs.blocked(a + std::min(1.0, hit->t + 1e-4 / len) * (b - a))) << "segment " << i;
     }
