@@ -1,14 +1,15 @@
 #include "rbso/planning/free_space.hpp"
 
-#include "edge_grid.hpp"
+#include "box_grid.hpp"
 
 #include "rbso/core/error.hpp"
+#include "rbso/core/parallel.hpp"
 
 #include <boost/geometry.hpp>
-#include <boost/geometry/index/rtree.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <iterator>
 #include <limits>
 #include <string>
@@ -16,7 +17,6 @@
 #include <variant>
 
 namespace bg = boost::geometry;
-namespace bgi = boost::geometry::index;
 
 namespace rbso {
 namespace {
@@ -24,9 +24,6 @@ namespace {
 using BgPoint = bg::model::point<double, 2, bg::cs::cartesian>;
 using BgPolygon = bg::model::polygon<BgPoint, /*ClockWise=*/false, /*Closed=*/true>;
 using BgMulti = bg::model::multi_polygon<BgPolygon>;
-using BgBox = bg::model::box<BgPoint>;
-using EdgeValue = std::pair<BgBox, int>;  // bounding box of an edge, global edge id
-using EdgeTree = bgi::rtree<EdgeValue, bgi::rstar<16>>;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -130,15 +127,72 @@ BgPolygon toBgPolygon(const std::vector<Vec2>& ring) {
   return poly;
 }
 
-// Pairwise union of pieces [lo, hi): O(total log count) merges instead of a quadratic fold.
+// Threads for building from `pieces` obstacle pieces: the budget, but one for small maps, where
+// starting a thread costs more than it saves (a 20-rectangle map builds in 0.2 ms).
+std::size_t threadsFor(std::size_t pieces) { return pieces >= 64 ? workerCount(0) : 1; }
+
+int roundSegments(int n) {
+  n = std::max(8, std::min(1024, n));
+  return (n + 3) / 4 * 4;
+}
+
+// The pieces of one grown obstacle, each convex and counter-clockwise (simple non-convex polygons
+// are triangulated first: the sum of a union is the union of the sums); raises `band` to the
+// widest blocked band a round part leaves.
+std::vector<std::vector<Vec2>> grownPieces(const Shape& shape, const std::vector<Vec2>& kernel, int segments,
+                                           double inflation, double r, double& band) {
+  std::vector<std::vector<Vec2>> pieces;
+  std::visit(
+      [&](const auto& s) {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, Rect>) {
+          validate(s);
+          pieces.push_back(convexSum({s.min, {s.max.x(), s.min.y()}, s.max, {s.min.x(), s.max.y()}}, kernel));
+        } else if constexpr (std::is_same_v<T, Circle>) {
+          validate(s);
+          // As many segments as keep the lost band about as thin as at a corner of radius r.
+          const double grown = s.radius + inflation;
+          const double ratio = std::sqrt(grown / std::max(inflation, 1e-12 * grown));
+          const int m = roundSegments(static_cast<int>(std::ceil(segments * std::min(ratio, 4.0))));
+          std::vector<Vec2> ring = regularPolygon(m, grown / std::cos(kPi / m));
+          band = std::max(band, grown / std::cos(kPi / m) - (s.radius + r));
+          for (Vec2& v : ring) v += s.center;
+          pieces.push_back(std::move(ring));
+        } else {
+          if (isConvex(s.vertices())) {
+            pieces.push_back(convexSum(s.vertices(), kernel));
+          } else {
+            for (const auto& t : triangulate(s)) pieces.push_back(convexSum({t[0], t[1], t[2]}, kernel));
+          }
+        }
+      },
+      shape);
+  return pieces;
+}
+
+// Pairwise union of pieces [lo, hi): O(total log count) merges instead of a quadratic fold. The two
+// halves run on the thread budget (the same merges in the same order whatever the threads, so the
+// same result).
 BgMulti uniteRange(const std::vector<BgPolygon>& pieces, std::size_t lo, std::size_t hi) {
   if (hi - lo == 1) return BgMulti{pieces[lo]};
   const std::size_t mid = lo + (hi - lo) / 2;
-  const BgMulti a = uniteRange(pieces, lo, mid);
-  const BgMulti b = uniteRange(pieces, mid, hi);
+  BgMulti a, b;
+  parallelFor(2, threadsFor(hi - lo), [&](std::size_t half) {
+    if (half == 0) {
+      a = uniteRange(pieces, lo, mid);
+    } else {
+      b = uniteRange(pieces, mid, hi);
+    }
+  });
   BgMulti out;
   try {
+    // g++ 12 warns, once this call is inlined here, that Boost 1.74's rescale policy may copy an
+    // unset `factor`: get_rescale_policy.hpp leaves it unset only when both inputs are empty, and
+    // then nothing is rescaled.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
     bg::union_(a, b, out);
+#pragma GCC diagnostic pop
   } catch (const bg::exception& e) {
     throw GeometryError(std::string("free space: union of grown obstacles failed: ") + e.what());
   }
@@ -186,11 +240,6 @@ double scaleOf(const World& world) {
   return scale;
 }
 
-int roundSegments(int n) {
-  n = std::max(8, std::min(1024, n));
-  return (n + 3) / 4 * 4;
-}
-
 }  // namespace
 
 struct FreeSpace::Impl {
@@ -208,9 +257,8 @@ struct FreeSpace::Impl {
   std::vector<double> perimeters;
   int componentCount = 0;
   std::vector<CObstacle> cObstacles;
-  std::vector<std::pair<int, int>> edgeIds;       // global id -> (ring, edge)
-  EdgeTree tree;                                  // box queries (edgesNear)
-  std::optional<planning_detail::EdgeGrid> grid;  // segment and nearest queries (see edge_grid.hpp)
+  std::vector<std::pair<int, int>> edgeIds;      // global id -> (ring, edge)
+  std::optional<planning_detail::BoxGrid> grid;  // segment, nearest and box queries (box_grid.hpp)
 
   const Vec2& vertex(int ring, int index) const {
     const auto& r = rings[static_cast<std::size_t>(ring)];
@@ -301,44 +349,34 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
   band = inflation / cosHalf - r;
   bounds = {world.bounds.min + Vec2(inflation, inflation), world.bounds.max - Vec2(inflation, inflation)};
 
-  // Grown obstacle pieces, each convex and counter-clockwise.
+  // Grown obstacle pieces, each convex and counter-clockwise, obstacle by obstacle on the thread
+  // budget; an obstacle's error is the one of the first bad obstacle, whatever the threads.
   const std::vector<Vec2> kernel = regularPolygon(segments, inflation / cosHalf);
+  const std::size_t shapes = world.obstacles.size();
+  std::vector<std::vector<std::vector<Vec2>>> grown(shapes);
+  std::vector<double> bands(shapes, band);
+  std::vector<std::exception_ptr> failures(shapes);
+  parallelFor(shapes, threadsFor(shapes), [&](std::size_t i) {
+    try {
+      grown[i] = grownPieces(world.obstacles[i], kernel, segments, inflation, r, bands[i]);
+    } catch (...) {
+      failures[i] = std::current_exception();
+    }
+  });
   std::vector<std::vector<Vec2>> pieces;
-  for (const Shape& shape : world.obstacles) {
-    std::visit(
-        [&](const auto& s) {
-          using T = std::decay_t<decltype(s)>;
-          if constexpr (std::is_same_v<T, Rect>) {
-            validate(s);
-            pieces.push_back(
-                convexSum({s.min, {s.max.x(), s.min.y()}, s.max, {s.min.x(), s.max.y()}}, kernel));
-          } else if constexpr (std::is_same_v<T, Circle>) {
-            validate(s);
-            // As many segments as keep the lost band about as thin as at a corner of radius r.
-            const double grown = s.radius + inflation;
-            const double ratio = std::sqrt(grown / std::max(inflation, 1e-12 * grown));
-            const int m = roundSegments(static_cast<int>(std::ceil(segments * std::min(ratio, 4.0))));
-            std::vector<Vec2> ring = regularPolygon(m, grown / std::cos(kPi / m));
-            band = std::max(band, grown / std::cos(kPi / m) - (s.radius + r));
-            for (Vec2& v : ring) v += s.center;
-            pieces.push_back(std::move(ring));
-          } else {
-            if (isConvex(s.vertices())) {
-              pieces.push_back(convexSum(s.vertices(), kernel));
-            } else {
-              for (const auto& t : triangulate(s)) pieces.push_back(convexSum({t[0], t[1], t[2]}, kernel));
-            }
-          }
-        },
-        shape);
+  for (std::size_t i = 0; i < shapes; ++i) {
+    if (failures[i]) std::rethrow_exception(failures[i]);
+    band = std::max(band, bands[i]);
+    for (auto& piece : grown[i]) pieces.push_back(std::move(piece));
   }
+  pieces.erase(std::remove_if(pieces.begin(), pieces.end(), [](const auto& p) { return p.size() < 3; }),
+               pieces.end());
   // Neighbouring pieces meet early in the pairwise union when sorted along x.
   std::stable_sort(pieces.begin(), pieces.end(),
                    [](const auto& a, const auto& b) { return a.front().x() < b.front().x(); });
-  std::vector<BgPolygon> bgPieces;
-  for (const auto& p : pieces) {
-    if (p.size() >= 3) bgPieces.push_back(toBgPolygon(p));
-  }
+  std::vector<BgPolygon> bgPieces(pieces.size());
+  parallelFor(pieces.size(), threadsFor(pieces.size()),
+              [&](std::size_t i) { bgPieces[i] = toBgPolygon(pieces[i]); });
   BgMulti united;
   if (!bgPieces.empty()) united = uniteRange(bgPieces, 0, bgPieces.size());
 
@@ -387,7 +425,6 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
     }
   }
 
-  std::vector<EdgeValue> values;
   std::vector<std::pair<Vec2, Vec2>> segments;
   for (std::size_t k = 0; k < rings.size(); ++k) {
     const auto& ring = rings[k];
@@ -396,13 +433,11 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
       const Vec2& a = ring[i];
       const Vec2& b = ring[(i + 1) % ring.size()];
       length += (b - a).norm();
-      values.emplace_back(BgBox(toBg(a.cwiseMin(b)), toBg(a.cwiseMax(b))), static_cast<int>(edgeIds.size()));
       edgeIds.emplace_back(static_cast<int>(k), static_cast<int>(i));
       segments.emplace_back(a, b);
     }
     perimeters.push_back(length);
   }
-  tree = EdgeTree(values.begin(), values.end());
   grid.emplace(segments, tol);
   grid->labelEdgeFreeCells([this](const Vec2& p) { return componentNear(p); });
 }
@@ -577,16 +612,23 @@ Vec2 FreeSpace::nearestFreePoint(const Vec2& p) const {
 }
 
 std::vector<std::pair<int, int>> FreeSpace::edgesNear(const Vec2& c, double radius) const {
-  std::vector<EdgeValue> found;
-  const BgBox box(toBg(c - Vec2(radius, radius)), toBg(c + Vec2(radius, radius)));
-  impl_->tree.query(bgi::intersects(box), std::back_inserter(found));
+  const Vec2 lo = c - Vec2(radius, radius), hi = c + Vec2(radius, radius);
   std::vector<int> ids;
-  ids.reserve(found.size());
-  for (const EdgeValue& v : found) ids.push_back(v.second);
+  impl_->grid->inBox(lo, hi, [&](int id) { ids.push_back(id); });
   std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   std::vector<std::pair<int, int>> out;
   out.reserve(ids.size());
-  for (int id : ids) out.push_back(impl_->edgeIds[static_cast<std::size_t>(id)]);
+  for (int id : ids) {
+    const auto [ring, index] = impl_->edgeIds[static_cast<std::size_t>(id)];
+    const Vec2& a = impl_->vertex(ring, index);
+    const Vec2& b = impl_->vertex(ring, index + 1);
+    // The cells hold the edges' boxes grown by the tolerance: keep those whose own box meets.
+    const Vec2 eLo = a.cwiseMin(b), eHi = a.cwiseMax(b);
+    if (eLo.x() <= hi.x() && lo.x() <= eHi.x() && eLo.y() <= hi.y() && lo.y() <= eHi.y()) {
+      out.emplace_back(ring, index);
+    }
+  }
   return out;
 }
 

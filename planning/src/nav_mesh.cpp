@@ -1,27 +1,25 @@
 #include "nav_mesh.hpp"
 
+#include "box_grid.hpp"
+
 #include "rbso/core/error.hpp"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
-#include <boost/geometry.hpp>
-#include <boost/geometry/index/rtree.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <optional>
 #include <functional>
 #include <utility>
 
 namespace rbso {
 namespace planning_detail {
 namespace {
-
-namespace bg = boost::geometry;
-namespace bgi = boost::geometry::index;
 
 struct FaceInfo {
   int nesting = -1;  // constraints crossed from the outside; odd: inside the free space
@@ -70,10 +68,24 @@ double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(
 
 }  // namespace
 
+// The triangles' boxes, padded by the tolerance, on a uniform grid (box_grid.hpp).
 struct NavMesh::Index {
-  using Box = bg::model::box<bg::model::point<double, 2, bg::cs::cartesian>>;
-  using Value = std::pair<Box, int>;
-  bgi::rtree<Value, bgi::rstar<16>> tree;
+  std::vector<std::pair<Vec2, Vec2>> boxes;  // per triangle: lower and upper corner
+  std::optional<BoxGrid> grid;
+
+  // The triangles whose box meets the closed box [lo, hi], ascending.
+  void meeting(const Vec2& lo, const Vec2& hi, std::vector<int>& out) const {
+    out.clear();
+    grid->inBox(lo, hi, [&](int id) { out.push_back(id); });
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    out.erase(std::remove_if(out.begin(), out.end(),
+                             [&](int id) {
+                               const auto& [a, b] = boxes[static_cast<std::size_t>(id)];
+                               return a.x() > hi.x() || lo.x() > b.x() || a.y() > hi.y() || lo.y() > b.y();
+                             }),
+              out.end());
+  }
 };
 
 NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), tolerance_(space.tolerance()) {
@@ -85,6 +97,13 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
   std::vector<std::pair<std::size_t, std::size_t>> edges;
   std::vector<double> turning;                             // exterior angle, > 0 for a right turn
   std::vector<std::pair<std::size_t, std::size_t>> rings;  // first point, count
+  std::size_t total = 0;
+  for (const auto& ring : space.rings()) total += ring.size();
+  ringPoints.reserve(total);
+  bends.reserve(total);
+  neighbours.reserve(total);
+  edges.reserve(total);
+  turning.reserve(total);
   for (const auto& ring : space.rings()) {
     const std::size_t n = ring.size();
     if (n < 3) continue;
@@ -156,6 +175,13 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
   }
 
   // Vertex ids in the triangulation's (deterministic) order.
+  const auto vertices = static_cast<std::size_t>(cdt.number_of_vertices());
+  points_.reserve(vertices);
+  corner_.reserve(vertices);
+  touching_.reserve(vertices);
+  ringNeighbours_.reserve(vertices);
+  loopIds_.reserve(2 * total);
+  loopLength_.reserve(2 * total + rings.size());
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
     v->info().id = static_cast<int>(points_.size());
     points_.emplace_back(v->point().x(), v->point().y());
@@ -228,8 +254,8 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
     if (f->info().nesting % 2 == 1) f->info().id = count++;
   }
   triangles_.resize(static_cast<std::size_t>(count));
-  std::vector<Index::Value> boxes;
-  boxes.reserve(triangles_.size());
+  std::vector<std::pair<Vec2, Vec2>>& boxes = index_->boxes;
+  boxes.resize(triangles_.size());
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     const int id = f->info().id;
     if (id < 0) continue;
@@ -248,10 +274,9 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
       hi = hi.cwiseMax(p);
     }
     const Vec2 pad = Vec2::Constant(tolerance_);
-    boxes.emplace_back(Index::Box({lo.x() - pad.x(), lo.y() - pad.y()}, {hi.x() + pad.x(), hi.y() + pad.y()}),
-                       id);
+    boxes[static_cast<std::size_t>(id)] = {lo - pad, hi + pad};
   }
-  index_->tree = decltype(index_->tree)(boxes.begin(), boxes.end());
+  index_->grid.emplace(boxes, tolerance_);
 }
 
 NavMesh::~NavMesh() = default;
@@ -294,9 +319,10 @@ bool NavMesh::tautTurn(int v, const Vec2& direction, bool left) const {
 
 void NavMesh::entries(const Vec2& p, double reach, std::vector<std::pair<int, int>>& out) const {
   out.clear();
-  const Index::Box box({p.x() - reach, p.y() - reach}, {p.x() + reach, p.y() + reach});
-  for (auto it = index_->tree.qbegin(bgi::intersects(box)); it != index_->tree.qend(); ++it) {
-    const Triangle& t = triangles_[static_cast<std::size_t>(it->second)];
+  std::vector<int> near;
+  index_->meeting(p - Vec2(reach, reach), p + Vec2(reach, reach), near);
+  for (const int id : near) {
+    const Triangle& t = triangles_[static_cast<std::size_t>(id)];
     for (int i = 0; i < 3; ++i) {
       if (t.next[static_cast<std::size_t>(i)] >= 0) continue;
       const Vec2& a = points_[static_cast<std::size_t>(t.v[static_cast<std::size_t>(i)])];
@@ -305,17 +331,17 @@ void NavMesh::entries(const Vec2& p, double reach, std::vector<std::pair<int, in
       const double len2 = ab.squaredNorm();
       if (len2 == 0.0 || cross(ab, p - a) >= 0.0) continue;  // not beyond the edge
       const double u = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
-      if ((a + u * ab - p).norm() <= reach) out.emplace_back(it->second, i);
+      if ((a + u * ab - p).norm() <= reach) out.emplace_back(id, i);  // ascending, as `near` is
     }
   }
-  std::sort(out.begin(), out.end());
 }
 
 void NavMesh::locate(const Vec2& p, std::vector<int>& out) const {
   out.clear();
-  const Index::Box box({p.x(), p.y()}, {p.x(), p.y()});
-  for (auto it = index_->tree.qbegin(bgi::intersects(box)); it != index_->tree.qend(); ++it) {
-    const Triangle& t = triangles_[static_cast<std::size_t>(it->second)];
+  std::vector<int> near;
+  index_->meeting(p, p, near);
+  for (const int id : near) {
+    const Triangle& t = triangles_[static_cast<std::size_t>(id)];
     bool inside = true;
     for (int i = 0; i < 3 && inside; ++i) {
       const Vec2& a = points_[static_cast<std::size_t>(t.v[static_cast<std::size_t>(i)])];
@@ -323,9 +349,8 @@ void NavMesh::locate(const Vec2& p, std::vector<int>& out) const {
       // Left of (or on) edge a -> b, up to the tolerance measured as a distance from its line.
       inside = cross(b - a, p - a) >= -tolerance_ * (b - a).norm();
     }
-    if (inside) out.push_back(it->second);
+    if (inside) out.push_back(id);
   }
-  std::sort(out.begin(), out.end());
 }
 
 }  // namespace planning_detail

@@ -42,11 +42,11 @@ class NavMesh {
   /// path cuts the turn. (A vertex where rings touch allows every turn.)
   bool tautTurn(int v, const Vec2& direction, bool left) const;
   /// The triangles whose closed region contains p (up to the length tolerance), ascending; empty
-  /// when p is outside the free space. O(log T + k).
+  /// when p is outside the free space. O(cells of p + k).
   void locate(const Vec2& p, std::vector<int>& out) const;
   /// The boundary edges (triangle, edge index) within `reach` of p that p lies strictly beyond (on
   /// the blocked side): where a point just outside the mesh, in the band the free space blocks but
-  /// the disc does not, enters it. Ascending. O(log T + k).
+  /// the disc does not, enters it. Ascending. O(cells the box of the reach meets + k).
   void entries(const Vec2& p, double reach, std::vector<std::pair<int, int>>& out) const;
   /// Points closer than this coincide, units (FreeSpace::tolerance()).
   double tolerance() const { return tolerance_; }

@@ -2,6 +2,7 @@
 
 #include "rbso/core/error.hpp"
 #include "rbso/core/geometry.hpp"
+#include "rbso/core/parallel.hpp"
 #include "rbso/formats/map_generator.hpp"
 #include "rbso/core/rng.hpp"
 #include "rbso/core/world.hpp"
@@ -448,6 +449,49 @@ TEST(FreeSpace, IndexedQueriesEqualBruteForceOverEveryEdge) {
     EXPECT_GT(points - free, 1000);  // blocked: inside obstacles or outside the map
     EXPECT_LT(near, 10);
   }
+}
+
+// The build runs obstacles and the halves of the union on the thread budget; the same merges in
+// the same order give the same rings, bit for bit. Box queries (the grid's cells) return exactly
+// the edges whose box meets the query box.
+TEST(FreeSpace, RingsDoNotDependOnTheThreadsAndBoxQueriesEqualBruteForce) {
+  RectMapSpec spec;
+  spec.bounds = {{0.0, 0.0}, {2000.0, 2000.0}};
+  spec.count = 120;  // enough pieces for the build to go parallel
+  Rng mapRng(41);
+  const World w = generateRectMap(spec, mapRng);
+  std::vector<std::vector<Vec2>> rings[2];
+  for (const std::size_t threads : {1, 2}) {
+    setThreadBudget(threads);
+    const FreeSpace fs(w, 5.0);
+    rings[threads - 1] = fs.rings();
+  }
+  setThreadBudget(0);
+  ASSERT_EQ(rings[0].size(), rings[1].size());
+  for (std::size_t k = 0; k < rings[0].size(); ++k) ASSERT_EQ(rings[0][k], rings[1][k]) << "ring " << k;
+
+  const FreeSpace fs(w, 5.0);
+  Rng rng(42);
+  int found = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec2 c(rng.uniform(-200.0, 2200.0), rng.uniform(-200.0, 2200.0));
+    const double radius = i % 100 == 0 ? 3000.0 : rng.uniform(0.0, 60.0);
+    std::vector<std::pair<int, int>> expected;
+    for (std::size_t k = 0; k < fs.rings().size(); ++k) {
+      const auto& ring = fs.rings()[k];
+      for (std::size_t e = 0; e < ring.size(); ++e) {
+        const Vec2 lo = ring[e].cwiseMin(ring[(e + 1) % ring.size()]);
+        const Vec2 hi = ring[e].cwiseMax(ring[(e + 1) % ring.size()]);
+        if (lo.x() <= c.x() + radius && c.x() - radius <= hi.x() && lo.y() <= c.y() + radius &&
+            c.y() - radius <= hi.y()) {
+          expected.emplace_back(static_cast<int>(k), static_cast<int>(e));
+        }
+      }
+    }
+    ASSERT_EQ(fs.edgesNear(c, radius), expected) << "box " << i;
+    found += !expected.empty();
+  }
+  EXPECT_GT(found, 500);
 }
 
 TEST(FreeSpace, GridOfCellsSharingEdges) {

@@ -4,6 +4,7 @@
 #include "nav_mesh.hpp"
 
 #include "rbso/core/geometry.hpp"
+#include "rbso/core/rng.hpp"
 #include "rbso/core/world.hpp"
 #include "rbso/planning/free_space.hpp"
 
@@ -93,6 +94,65 @@ TEST(NavMeshChains, RunsWalkTheRingsWithTheirLengthsAndStopWhereTheyMust) {
   EXPECT_GT(chains, 0);
   // A polygonised quarter circle (32 segments per circle: 8 per quarter) is one run at least.
   EXPECT_GE(longest, 8);
+}
+
+// Point location and band entries read the triangles through a grid of their boxes: the same
+// answers as the predicates applied to every triangle.
+TEST(NavMeshIndex, LocateAndEntriesEqualEveryTriangleTested) {
+  const World world = chainWorld();
+  const FreeSpace space(world, 5.0, 32);
+  const planning_detail::NavMesh mesh(space);
+  const double tol = space.tolerance();
+  const auto& pts = mesh.points();
+  auto corner = [&](const planning_detail::NavMesh::Triangle& t, int i) -> const Vec2& {
+    return pts[static_cast<std::size_t>(t.v[static_cast<std::size_t>(i % 3)])];
+  };
+  auto inBox = [&](const planning_detail::NavMesh::Triangle& t, const Vec2& lo, const Vec2& hi) {
+    const Vec2 a = corner(t, 0).cwiseMin(corner(t, 1)).cwiseMin(corner(t, 2)) - Vec2(tol, tol);
+    const Vec2 b = corner(t, 0).cwiseMax(corner(t, 1)).cwiseMax(corner(t, 2)) + Vec2(tol, tol);
+    return a.x() <= hi.x() && lo.x() <= b.x() && a.y() <= hi.y() && lo.y() <= b.y();
+  };
+  Rng rng(7);
+  int located = 0, entered = 0;
+  std::vector<int> where;
+  std::vector<std::pair<int, int>> entries;
+  for (int i = 0; i < 3000; ++i) {
+    // A third of the points a little off a boundary vertex (band points), the rest anywhere.
+    Vec2 p(rng.uniform(-20.0, 420.0), rng.uniform(-20.0, 320.0));
+    if (i % 3 == 0) {
+      p = pts[static_cast<std::size_t>(rng.index(pts.size()))] +
+          Vec2(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0));
+    }
+    const double reach = rng.uniform(0.0, 3.0);
+    std::vector<int> expectedWhere;
+    std::vector<std::pair<int, int>> expectedEntries;
+    for (std::size_t id = 0; id < mesh.triangles().size(); ++id) {
+      const auto& t = mesh.triangles()[id];
+      bool inside = inBox(t, p, p);
+      for (int k = 0; k < 3 && inside; ++k) {
+        const Vec2 e = corner(t, k + 1) - corner(t, k);
+        inside = cross(e, p - corner(t, k)) >= -tol * e.norm();
+      }
+      if (inside) expectedWhere.push_back(static_cast<int>(id));
+      if (!inBox(t, p - Vec2(reach, reach), p + Vec2(reach, reach))) continue;
+      for (int k = 0; k < 3; ++k) {
+        if (t.next[static_cast<std::size_t>(k)] >= 0) continue;
+        const Vec2& a = corner(t, k);
+        const Vec2 ab = corner(t, k + 1) - a;
+        if (ab.squaredNorm() == 0.0 || cross(ab, p - a) >= 0.0) continue;
+        const double u = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+        if ((a + u * ab - p).norm() <= reach) expectedEntries.emplace_back(static_cast<int>(id), k);
+      }
+    }
+    mesh.locate(p, where);
+    ASSERT_EQ(where, expectedWhere) << "point " << i;
+    mesh.entries(p, reach, entries);
+    ASSERT_EQ(entries, expectedEntries) << "point " << i;
+    located += !where.empty();
+    entered += !entries.empty();
+  }
+  EXPECT_GT(located, 1000);
+  EXPECT_GT(entered, 100);
 }
 
 }  // namespace

@@ -21,9 +21,9 @@
 /// pieces are united pairwise (divide and conquer) with Boost.Geometry and subtracted from the
 /// shrunk bounds. Queries use a uniform grid of the boundary edges (segment and nearest-point
 /// queries: the cells along a segment are visited in order, so a search ends at the first hit's
-/// cell; every cell that holds no edge knows its component) and a Boost.Geometry R-tree over the
-/// edges' boxes (box queries), with exact double arithmetic on the edges and a length tolerance of
-/// 1e-10 of the scale (tolerance()).
+/// cell; every cell that holds no edge knows its component; box queries read the cells the box
+/// meets), with exact double arithmetic on the edges and a length tolerance of 1e-10 of the scale
+/// (tolerance()).
 ///
 /// Thread safety: immutable after construction; every const query may run concurrently.
 
@@ -139,7 +139,7 @@ class FreeSpace {
   /// free (goal repair). Returns p unchanged when there is no free space at all.
   Vec2 nearestFreePoint(const Vec2& p) const;
   /// The edges (ring, edge) whose bounding box meets the axis-aligned box [c - radius, c + radius]
-  /// (a superset of those meeting the disc), in ascending order. O(log E + k).
+  /// (a superset of those meeting the disc), in ascending order. O(cells the box meets + k).
   std::vector<std::pair<int, int>> edgesNear(const Vec2& c, double radius) const;
   /// The same boundary point with u snapped to 0 or 1 (and `edge` moved accordingly) when the point
   /// is within tolerance() of a vertex; vertex points are reported as (edge = vertex, u = 0).

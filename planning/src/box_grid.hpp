@@ -1,17 +1,21 @@
 #pragma once
-// A uniform grid of a FreeSpace's boundary edges (private to planning/, used by free_space.cpp).
+// A uniform grid of boxes (private to planning/): FreeSpace's boundary edges (free_space.cpp) and
+// the navigation mesh's triangles (nav_mesh.cpp). An item is given by two points, its box being
+// theirs: an edge's end points, or the corners of a triangle's box.
 //
 // Written here rather than taken from a library because of the two queries every Bug step makes:
 // the first boundary edge along a segment, and the edges nearest to a point. Boost.Geometry's
-// R-tree (which FreeSpace keeps for its other queries) answers the first by collecting every edge
-// box the segment crosses, along the whole segment, and the second by a k-nearest search with a
-// heap; profiled on maps/swarm-300.yaml they were half the time of the mission. The grid visits the cells
-// along a segment in order, so the search stops at the cell of the first hit, and it finds the
-// nearest edges by rings of cells around the point.
+// R-tree (which FreeSpace used before) answers the first by collecting every edge box the segment
+// crosses, along the whole segment, and the second by a k-nearest search with a heap; profiled on
+// maps/swarm-300.yaml they were half the time of the mission. The grid visits the cells along a
+// segment in order, so the search stops at the cell of the first hit, and it finds the nearest
+// edges by rings of cells around the point. Box queries read the cells the box meets. The grid is
+// also built in a fraction of an R-tree's time, which a geodesic planner's first query pays for
+// its edges and its triangles.
 //
-// An edge is stored in every cell its bounding box, grown by `tol`, overlaps: a point within `tol`
-// of an edge lies in a cell that stores it. Cells are about twice the side of the square that holds
-// one edge on average (at most kMaxCells of them).
+// An item is stored in every cell its box, grown by `tol`, overlaps: a point within `tol` of an
+// item's box lies in a cell that stores it. Cells are about twice the side of the square that
+// holds one item on average (at most kMaxCells of them).
 
 #include "rbso/core/geometry.hpp"
 
@@ -24,33 +28,34 @@
 
 namespace rbso::planning_detail {
 
-class EdgeGrid {
+class BoxGrid {
  public:
   static constexpr double kMaxCells = 4.0e6;
 
-  /// The grid of `edges` (segment end points, indexed by edge id); `tol` > 0.
-  EdgeGrid(const std::vector<std::pair<Vec2, Vec2>>& edges, double tol) {
-    if (edges.empty()) return;
-    Vec2 lo = edges.front().first, hi = lo;
-    for (const auto& [a, b] : edges) {
+  /// The grid of `items` (two points each, indexed by item id: an edge's end points, a box's
+  /// corners); `tol` > 0.
+  BoxGrid(const std::vector<std::pair<Vec2, Vec2>>& items, double tol) {
+    if (items.empty()) return;
+    Vec2 lo = items.front().first, hi = lo;
+    for (const auto& [a, b] : items) {
       lo = lo.cwiseMin(a).cwiseMin(b);
       hi = hi.cwiseMax(a).cwiseMax(b);
     }
     origin_ = lo - Vec2(2.0 * tol, 2.0 * tol);
     const Vec2 extent = hi - lo + Vec2(4.0 * tol, 4.0 * tol);
     const double area = extent.x() * extent.y();
-    double side = 2.0 * std::sqrt(area / static_cast<double>(edges.size()));
+    double side = 2.0 * std::sqrt(area / static_cast<double>(items.size()));
     side = std::max({side, std::sqrt(area / kMaxCells), extent.maxCoeff() / 4096.0});
     cell_ = side;
     nx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / side)));
     ny_ = std::max(1, static_cast<int>(std::ceil(extent.y() / side)));
-    // Compressed rows: a count pass, then the edge ids of each cell in ascending order.
+    // Compressed rows: a count pass, then the item ids of each cell in ascending order.
     start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
-    forEachCell(edges, tol, [&](std::size_t cell, int) { ++start_[cell + 1]; });
+    forEachCell(items, tol, [&](std::size_t cell, int) { ++start_[cell + 1]; });
     for (std::size_t k = 1; k < start_.size(); ++k) start_[k] += start_[k - 1];
     ids_.resize(start_.back());
     std::vector<int> fill(start_.begin(), start_.end() - 1);
-    forEachCell(edges, tol, [&](std::size_t cell, int id) { ids_[fill[cell]++] = id; });
+    forEachCell(items, tol, [&](std::size_t cell, int id) { ids_[fill[cell]++] = id; });
   }
 
   bool empty() const { return ids_.empty(); }
@@ -97,7 +102,7 @@ class EdgeGrid {
     return v;
   }
 
-  /// Calls visit(id) for the edges of each cell the segment [a, b] meets, cell by cell in order
+  /// Calls visit(id) for the items of each cell the segment [a, b] meets, cell by cell in order
   /// along it (an edge in several cells is visited in each), and after each cell asks done(t): t is
   /// the segment parameter in [0, 1] where the segment leaves the cell; true ends the walk. Every
   /// edge within `tol` of a + t s has been visited once the walk has passed t.
@@ -147,7 +152,20 @@ class EdgeGrid {
     }
   }
 
-  /// Calls visit(id) for the edges of the cells around p, in square rings of cells of growing
+  /// Calls visit(id) for the items of every cell the closed box [lo, hi] meets (an item in several
+  /// cells is visited in each): every item whose box, grown by `tol`, meets [lo, hi] is visited.
+  template <class Visit>
+  void inBox(const Vec2& lo, const Vec2& hi, Visit&& visit) const {
+    if (empty() || !(lo.x() <= hi.x() && lo.y() <= hi.y())) return;
+    const Vec2 a = (lo - origin_) / cell_, b = (hi - origin_) / cell_;
+    const int x0 = index(a.x(), nx_), x1 = index(b.x(), nx_);
+    const int y0 = index(a.y(), ny_), y1 = index(b.y(), ny_);
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) visitCell(x, y, visit);
+    }
+  }
+
+  /// Calls visit(id) for the items of the cells around p, in square rings of cells of growing
   /// Chebyshev radius k = 0, 1, ... round p's cell (clamped to the grid; an edge in several cells is
   /// visited in each); after ring k asks done(d): every edge closer to p than d has been visited.
   /// True ends the search; it also ends once every cell was visited. p must be finite.
@@ -180,7 +198,7 @@ class EdgeGrid {
   }
 
  private:
-  // visit(id) for every edge of cell (x, y); nothing for a cell outside the grid.
+  // visit(id) for every item of cell (x, y); nothing for a cell outside the grid.
   template <class Visit>
   void visitCell(int x, int y, Visit& visit) const {
     if (x < 0 || x >= nx_ || y < 0 || y >= ny_) return;
@@ -193,9 +211,9 @@ class EdgeGrid {
   static int index(double x, int n) { return static_cast<int>(std::clamp(std::floor(x), 0.0, n - 1.0)); }
 
   template <class F>
-  void forEachCell(const std::vector<std::pair<Vec2, Vec2>>& edges, double tol, F&& f) const {
-    for (std::size_t id = 0; id < edges.size(); ++id) {
-      const auto& [a, b] = edges[id];
+  void forEachCell(const std::vector<std::pair<Vec2, Vec2>>& items, double tol, F&& f) const {
+    for (std::size_t id = 0; id < items.size(); ++id) {
+      const auto& [a, b] = items[id];
       const Vec2 lo = (a.cwiseMin(b) - Vec2(tol, tol) - origin_) / cell_;
       const Vec2 hi = (a.cwiseMax(b) + Vec2(tol, tol) - origin_) / cell_;
       const int x0 = index(lo.x(), nx_), x1 = index(hi.x(), nx_);
@@ -209,7 +227,7 @@ class EdgeGrid {
   Vec2 origin_{0.0, 0.0};
   double cell_ = 1.0;
   int nx_ = 0, ny_ = 0;
-  std::vector<int> start_;  // cell k's edges: ids_[start_[k] .. start_[k + 1])
+  std::vector<int> start_;  // cell k's items: ids_[start_[k] .. start_[k + 1])
   std::vector<int> ids_;
   static constexpr int kNoValue = std::numeric_limits<int>::min();
   std::vector<int> edgeFreeValue_;  // per cell: labelEdgeFreeCells()'s value, kNoValue if unset
