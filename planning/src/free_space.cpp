@@ -177,13 +177,9 @@ BgMulti uniteRange(const std::vector<BgPolygon>& pieces, std::size_t lo, std::si
   if (hi - lo == 1) return BgMulti{pieces[lo]};
   const std::size_t mid = lo + (hi - lo) / 2;
   BgMulti a, b;
-  parallelFor(2, threadsFor(hi - lo), [&](std::size_t half) {
-    if (half == 0) {
-      a = uniteRange(pieces, lo, mid);
-    } else {
-      b = uniteRange(pieces, mid, hi);
-    }
-  });
+  parallelInvoke(
+      threadsFor(hi - lo), [&] { a = uniteRange(pieces, lo, mid); },
+      [&] { b = uniteRange(pieces, mid, hi); });
   BgMulti out;
   try {
     // g++ 12 warns, once this call is inlined here, that Boost 1.74's rescale policy may copy an
@@ -380,33 +376,37 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
   BgMulti united;
   if (!bgPieces.empty()) united = uniteRange(bgPieces, 0, bgPieces.size());
 
-  for (const BgPolygon& poly : united) {
-    CObstacle c;
-    c.outer = cleanRing(poly.outer(), tol);
-    if (c.outer.empty()) continue;
-    for (const auto& inner : poly.inners()) {
-      auto h = cleanRing(inner, tol);
-      if (!h.empty()) c.holes.push_back(std::move(h));
-    }
-    cObstacles.push_back(std::move(c));
-  }
-
-  // Free space = shrunk bounds minus the union.
+  // The obstacles' outlines while the free space is cut out of the bounds.
   BgMulti freeSpace;
-  if (bounds.min.x() < bounds.max.x() && bounds.min.y() < bounds.max.y()) {
-    const BgPolygon box = toBgPolygon(
-        {bounds.min, {bounds.max.x(), bounds.min.y()}, bounds.max, {bounds.min.x(), bounds.max.y()}});
-    if (united.empty()) {
-      freeSpace.push_back(box);
-    } else {
-      try {
-        bg::difference(box, united, freeSpace);
-      } catch (const bg::exception& e) {
-        throw GeometryError(std::string("free space: subtracting the obstacles failed: ") + e.what());
-      }
-    }
-  }
-
+  parallelInvoke(
+      threadsFor(bgPieces.size()),
+      [&] {
+        for (const BgPolygon& poly : united) {
+          CObstacle c;
+          c.outer = cleanRing(poly.outer(), tol);
+          if (c.outer.empty()) continue;
+          for (const auto& inner : poly.inners()) {
+            auto h = cleanRing(inner, tol);
+            if (!h.empty()) c.holes.push_back(std::move(h));
+          }
+          cObstacles.push_back(std::move(c));
+        }
+      },
+      [&] {
+        // Free space = shrunk bounds minus the union.
+        if (!(bounds.min.x() < bounds.max.x() && bounds.min.y() < bounds.max.y())) return;
+        const BgPolygon box = toBgPolygon(
+            {bounds.min, {bounds.max.x(), bounds.min.y()}, bounds.max, {bounds.min.x(), bounds.max.y()}});
+        if (united.empty()) {
+          freeSpace.push_back(box);
+          return;
+        }
+        try {
+          bg::difference(box, united, freeSpace);
+        } catch (const bg::exception& e) {
+          throw GeometryError(std::string("free space: subtracting the obstacles failed: ") + e.what());
+        }
+      });
   for (const BgPolygon& poly : freeSpace) {
     std::vector<Vec2> outer = cleanRing(poly.outer(), tol);
     if (outer.empty()) continue;
@@ -425,7 +425,11 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
     }
   }
 
+  std::size_t edgeCount = 0;
+  for (const auto& ring : rings) edgeCount += ring.size();
   std::vector<std::pair<Vec2, Vec2>> segments;
+  segments.reserve(edgeCount);
+  edgeIds.reserve(edgeCount);
   for (std::size_t k = 0; k < rings.size(); ++k) {
     const auto& ring = rings[k];
     double length = 0.0;

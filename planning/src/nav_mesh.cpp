@@ -3,8 +3,12 @@
 #include "box_grid.hpp"
 
 #include "rbso/core/error.hpp"
+#include "rbso/core/parallel.hpp"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+#include <CGAL/spatial_sort.h>
+#include <CGAL/property_map.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
@@ -66,6 +70,30 @@ void markDomain(Cdt& cdt, FaceHandle start, int level, std::deque<Cdt::Edge>& bo
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+// Inserts the points and then the constraints, as CGAL's insert_constraints(points, indices) does,
+// but in a spatial sort with the middle policy: the median policy it uses partitions with
+// nth_element, twice the time (6.7 against 3.4 ms for lak303d's 44,000 points). The order does not
+// change the triangulation (CGAL's constrained Delaunay triangulation breaks cocircular ties by
+// symbolic perturbation, so it is unique): the same mesh, triangle for triangle, on every map of
+// the geodesic benchmark (checked when this was written).
+void triangulate(Cdt& cdt, const std::vector<Kernel::Point_2>& points,
+                 const std::vector<std::pair<std::size_t, std::size_t>>& edges) {
+  std::vector<std::size_t> order(points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  CGAL::Spatial_sort_traits_adapter_2<Kernel, CGAL::Pointer_property_map<Kernel::Point_2>::const_type> traits(
+      CGAL::make_property_map(points));
+  CGAL::spatial_sort(order.begin(), order.end(), traits, CGAL::Hilbert_sort_middle_policy());
+  std::vector<Cdt::Vertex_handle> vertex(points.size());
+  FaceHandle hint;
+  for (const std::size_t i : order) {
+    vertex[i] = cdt.insert(points[i], hint);
+    hint = vertex[i]->face();
+  }
+  for (const auto& [a, b] : edges) {
+    if (vertex[a] != vertex[b]) cdt.insert_constraint(vertex[a], vertex[b]);
+  }
+}
+
 }  // namespace
 
 // The triangles' boxes, padded by the tolerance, on a uniform grid (box_grid.hpp).
@@ -89,21 +117,15 @@ struct NavMesh::Index {
 };
 
 NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), tolerance_(space.tolerance()) {
-  // Every ring vertex with its bend flag, the ring edges as index pairs; CGAL inserts them in one
-  // spatially sorted batch and merges points that coincide (rings may touch).
+  // Every ring point, the ring edges as index pairs; CGAL inserts them in one spatially sorted
+  // batch and merges points that coincide (rings may touch).
   std::vector<Kernel::Point_2> ringPoints;
-  std::vector<char> bends;
-  std::vector<std::array<Vec2, 2>> neighbours;
   std::vector<std::pair<std::size_t, std::size_t>> edges;
-  std::vector<double> turning;                             // exterior angle, > 0 for a right turn
   std::vector<std::pair<std::size_t, std::size_t>> rings;  // first point, count
   std::size_t total = 0;
   for (const auto& ring : space.rings()) total += ring.size();
   ringPoints.reserve(total);
-  bends.reserve(total);
-  neighbours.reserve(total);
   edges.reserve(total);
-  turning.reserve(total);
   for (const auto& ring : space.rings()) {
     const std::size_t n = ring.size();
     if (n < 3) continue;
@@ -111,17 +133,16 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
     rings.emplace_back(first, n);
     for (std::size_t i = 0; i < n; ++i) {
       ringPoints.emplace_back(ring[i].x(), ring[i].y());
-      // A shortest path bends only where the boundary turns away from the free space (a right turn:
-      // the free angle exceeds 180 degrees); nearly straight counts too.
-      const Vec2 in = ring[i] - ring[(i + n - 1) % n];
-      const Vec2 out = ring[(i + 1) % n] - ring[i];
-      bends.push_back(cross(in, out) <= 1e-9 * in.norm() * out.norm() ? 1 : 0);
-      turning.push_back(std::atan2(-cross(in, out), in.dot(out)));
-      neighbours.push_back({ring[(i + n - 1) % n], ring[(i + 1) % n]});
       if (ring[i] != ring[(i + 1) % n]) edges.emplace_back(first + i, first + (i + 1) % n);
     }
   }
-  // Coinciding ring points (rings may touch) form one group, found by sorting: per group the bend
+  const std::size_t count = ringPoints.size();
+  // Two independent parts at a time on the thread budget for large meshes (for small ones a thread
+  // costs more than it saves); each part writes its own members, so the mesh is the same.
+  const std::size_t threads = count >= kParallelPoints ? workerCount(0) : 1;
+
+  // While CGAL triangulates: per ring point its bend flag, exterior angle and ring neighbours, and
+  // the groups of coinciding ring points (rings may touch), found by sorting: per group the bend
   // flag (a merged point bends when any of its occurrences does), ring neighbours and the number of
   // occurrences.
   struct Occurrence {
@@ -135,53 +156,75 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
     std::size_t index;
     bool operator<(const Keyed& o) const { return x != o.x ? x < o.x : y < o.y; }
   };
-  std::vector<Keyed> sorted(ringPoints.size());
-  for (std::size_t i = 0; i < sorted.size(); ++i) sorted[i] = {ringPoints[i].x(), ringPoints[i].y(), i};
-  std::sort(sorted.begin(), sorted.end());
-  std::vector<int> group(ringPoints.size());
+  std::vector<char> bends(count);
+  std::vector<double> turning(count);  // exterior angle, > 0 for a right turn
+  std::vector<int> group(count);
   std::vector<Occurrence> groups;
   std::vector<Keyed> groupPoint;  // one per group, ascending
-  for (std::size_t k = 0; k < sorted.size(); ++k) {
-    const std::size_t i = sorted[k].index;
-    if (k == 0 || sorted[k - 1] < sorted[k]) {
-      groupPoint.push_back(sorted[k]);
-      groups.emplace_back();
-    }
-    group[i] = static_cast<int>(groups.size() - 1);
-    Occurrence& o = groups.back();
-    o.bend = o.bend || bends[i] != 0;
-    ++o.count;
-    o.neighbours = neighbours[i];
-  }
-  // One batch in ring order (spatially coherent, which CGAL's incremental insertion likes: sorted
-  // by coordinates it took twice as long); CGAL merges the points that coincide.
   Cdt cdt;
-  cdt.insert_constraints(ringPoints.begin(), ringPoints.end(), edges.begin(), edges.end());
-  // Each vertex's group, by binary search among the groups' points (sorted by coordinates); a
-  // vertex CGAL created where constraints cross matches none and keeps group -1.
-  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
-    const Keyed p{v->point().x(), v->point().y(), 0};
-    const auto at = std::lower_bound(groupPoint.begin(), groupPoint.end(), p);
-    if (at != groupPoint.end() && !(p < *at)) v->info().group = static_cast<int>(at - groupPoint.begin());
-  }
-  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
-  std::deque<Cdt::Edge> border;
-  markDomain(cdt, cdt.infinite_face(), 0, border);
-  while (!border.empty()) {
-    const Cdt::Edge e = border.front();
-    border.pop_front();
-    const FaceHandle n = e.first->neighbor(e.second);
-    if (n->info().nesting == -1) markDomain(cdt, n, e.first->info().nesting + 1, border);
-  }
-
+  parallelInvoke(
+      threads, [&] { triangulate(cdt, ringPoints, edges); },  // CGAL merges the points that coincide
+      [&] {
+        auto at = [&](std::size_t k) { return Vec2(ringPoints[k].x(), ringPoints[k].y()); };
+        std::vector<std::array<Vec2, 2>> neighbours(count);
+        for (const auto& [first, n] : rings) {
+          for (std::size_t i = 0; i < n; ++i) {
+            const Vec2 prev = at(first + (i + n - 1) % n), here = at(first + i),
+                       next = at(first + (i + 1) % n);
+            // A shortest path bends only where the boundary turns away from the free space (a right
+            // turn: the free angle exceeds 180 degrees); nearly straight counts too.
+            const Vec2 in = here - prev, out = next - here;
+            bends[first + i] = cross(in, out) <= 1e-9 * in.norm() * out.norm() ? 1 : 0;
+            turning[first + i] = std::atan2(-cross(in, out), in.dot(out));
+            neighbours[first + i] = {prev, next};
+          }
+        }
+        std::vector<Keyed> sorted(count);
+        for (std::size_t i = 0; i < count; ++i) sorted[i] = {ringPoints[i].x(), ringPoints[i].y(), i};
+        std::sort(sorted.begin(), sorted.end());
+        for (std::size_t k = 0; k < count; ++k) {
+          const std::size_t i = sorted[k].index;
+          if (k == 0 || sorted[k - 1] < sorted[k]) {
+            groupPoint.push_back(sorted[k]);
+            groups.emplace_back();
+          }
+          group[i] = static_cast<int>(groups.size() - 1);
+          Occurrence& o = groups.back();
+          o.bend = o.bend || bends[i] != 0;
+          ++o.count;
+          o.neighbours = neighbours[i];
+        }
+      });
+  parallelInvoke(
+      threads,
+      [&] {
+        // Each vertex's group, by binary search among the groups' points (sorted by coordinates); a
+        // vertex CGAL created where constraints cross matches none and keeps group -1.
+        for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
+          const Keyed p{v->point().x(), v->point().y(), 0};
+          const auto at = std::lower_bound(groupPoint.begin(), groupPoint.end(), p);
+          if (at != groupPoint.end() && !(p < *at))
+            v->info().group = static_cast<int>(at - groupPoint.begin());
+        }
+      },
+      [&] {
+        // The faces' nesting (the vertices' info, written meanwhile, is not read here).
+        for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
+        std::deque<Cdt::Edge> border;
+        markDomain(cdt, cdt.infinite_face(), 0, border);
+        while (!border.empty()) {
+          const Cdt::Edge e = border.front();
+          border.pop_front();
+          const FaceHandle n = e.first->neighbor(e.second);
+          if (n->info().nesting == -1) markDomain(cdt, n, e.first->info().nesting + 1, border);
+        }
+      });
   // Vertex ids in the triangulation's (deterministic) order.
   const auto vertices = static_cast<std::size_t>(cdt.number_of_vertices());
   points_.reserve(vertices);
   corner_.reserve(vertices);
   touching_.reserve(vertices);
   ringNeighbours_.reserve(vertices);
-  loopIds_.reserve(2 * total);
-  loopLength_.reserve(2 * total + rings.size());
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
     v->info().id = static_cast<int>(points_.size());
     points_.emplace_back(v->point().x(), v->point().y());
@@ -194,89 +237,104 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
     touching_.push_back(!o || o->count > 1 ? 1 : 0);
     ringNeighbours_.push_back(o ? o->neighbours : std::array<Vec2, 2>{});
   }
-  // Rings as vertex ids, for the chains, each stored twice over (so that walking k < n steps either
-  // way from a vertex in the first copy needs no wrap-around), with prefix sums of the edge lengths
-  // over both copies. A vertex on several rings (or twice on one) gets no slot and no chain.
-  slot_.assign(points_.size(), ChainSlot{});
-  runForward_.assign(points_.size(), 0);
-  runBackward_.assign(points_.size(), 0);
-  for (std::size_t r = 0; r < rings.size(); ++r) {
-    const auto [first, n] = rings[r];
-    const int ids = static_cast<int>(loopIds_.size()), lengths = static_cast<int>(loopLength_.size());
-    for (std::size_t i = 0; i < n; ++i) {
-      const Occurrence& o = groups[static_cast<std::size_t>(group[first + i])];
-      loopIds_.push_back(o.id);
-      if (o.count == 1) {
-        slot_[static_cast<std::size_t>(o.id)] = {static_cast<int>(r), static_cast<int>(i),
-                                                 static_cast<int>(n), ids + static_cast<int>(i),
-                                                 lengths + static_cast<int>(i)};
-      }
-    }
-    loopIds_.insert(loopIds_.end(), loopIds_.begin() + ids, loopIds_.begin() + ids + static_cast<int>(n));
-    loopLength_.push_back(0.0);
-    for (std::size_t i = 0; i < 2 * n; ++i) {
-      const Kernel::Point_2& p = ringPoints[first + i % n];
-      const Kernel::Point_2& q = ringPoints[first + (i + 1) % n];
-      const double dx = q.x() - p.x(), dy = q.y() - p.y();
-      loopLength_.push_back(loopLength_.back() + std::sqrt(dx * dx + dy * dy));
-    }
-    // Chain runs: the bend vertices after each vertex, in each direction, while the turning after
-    // it stays within kChainTurning (see the header). Per direction, a window (i, end] of steps
-    // from position i (both ends move forward only, so O(n) per ring) holding chainable bends.
-    const int size = static_cast<int>(n);
-    std::vector<char> ok(n);  // a chainable bend vertex (only this ring's slots decide it)
-    for (std::size_t i = 0; i < n; ++i) {
-      ok[i] = bends[first + i] != 0 && slot_[static_cast<std::size_t>(loopIds_[ids + i])].ring >= 0;
-    }
-    for (const int dir : {1, -1}) {
-      auto position = [&](int step) { return static_cast<std::size_t>(((dir * step) % size + size) % size); };
-      std::vector<int>& runs = dir > 0 ? runForward_ : runBackward_;
-      int end = 0;
-      double turned = 0.0;  // over the window
-      for (int i = 0; i < size; ++i) {
-        if (end < i) {
-          end = i;
-          turned = 0.0;
+
+  parallelInvoke(
+      threads,
+      [&] {
+        // Rings as vertex ids, for the chains, each stored twice over (so that walking k < n steps
+        // either way from a vertex in the first copy needs no wrap-around), with prefix sums of the
+        // edge lengths over both copies. A vertex on several rings (or twice on one) gets no slot
+        // and no chain.
+        loopIds_.reserve(2 * count);
+        loopLength_.reserve(2 * count + rings.size());
+        slot_.assign(points_.size(), ChainSlot{});
+        runForward_.assign(points_.size(), 0);
+        runBackward_.assign(points_.size(), 0);
+        for (std::size_t r = 0; r < rings.size(); ++r) {
+          const auto [first, n] = rings[r];
+          const int ids = static_cast<int>(loopIds_.size()), lengths = static_cast<int>(loopLength_.size());
+          for (std::size_t i = 0; i < n; ++i) {
+            const Occurrence& o = groups[static_cast<std::size_t>(group[first + i])];
+            loopIds_.push_back(o.id);
+            if (o.count == 1) {
+              slot_[static_cast<std::size_t>(o.id)] = {static_cast<int>(r), static_cast<int>(i),
+                                                       static_cast<int>(n), ids + static_cast<int>(i),
+                                                       lengths + static_cast<int>(i)};
+            }
+          }
+          loopIds_.insert(loopIds_.end(), loopIds_.begin() + ids,
+                          loopIds_.begin() + ids + static_cast<int>(n));
+          loopLength_.push_back(0.0);
+          for (std::size_t i = 0; i < 2 * n; ++i) {
+            const Kernel::Point_2& p = ringPoints[first + i % n];
+            const Kernel::Point_2& q = ringPoints[first + (i + 1) % n];
+            const double dx = q.x() - p.x(), dy = q.y() - p.y();
+            loopLength_.push_back(loopLength_.back() + std::sqrt(dx * dx + dy * dy));
+          }
+          // Chain runs: the bend vertices after each vertex, in each direction, while the turning
+          // after it stays within kChainTurning (see the header). Per direction, a window (i, end]
+          // of steps from position i (both ends move forward only, so O(n) per ring) holding
+          // chainable bends.
+          const int size = static_cast<int>(n);
+          std::vector<char> ok(n);  // a chainable bend vertex (only this ring's slots decide it)
+          for (std::size_t i = 0; i < n; ++i) {
+            ok[i] = bends[first + i] != 0 && slot_[static_cast<std::size_t>(loopIds_[ids + i])].ring >= 0;
+          }
+          for (const int dir : {1, -1}) {
+            auto position = [&](int step) {
+              return static_cast<std::size_t>(((dir * step) % size + size) % size);
+            };
+            std::vector<int>& runs = dir > 0 ? runForward_ : runBackward_;
+            int end = 0;
+            double turned = 0.0;  // over the window
+            for (int i = 0; i < size; ++i) {
+              if (end < i) {
+                end = i;
+                turned = 0.0;
+              }
+              while (end + 1 <= i + size - 2 && ok[position(end + 1)] &&
+                     turned + turning[first + position(end + 1)] <= kChainTurning) {
+                ++end;
+                turned += turning[first + position(end)];
+              }
+              const int v = loopIds_[ids + position(i)];
+              if (slot_[static_cast<std::size_t>(v)].ring >= 0) runs[static_cast<std::size_t>(v)] = end - i;
+              if (end >= i + 1) turned -= turning[first + position(i + 1)];
+            }
+          }
         }
-        while (end + 1 <= i + size - 2 && ok[position(end + 1)] &&
-               turned + turning[first + position(end + 1)] <= kChainTurning) {
-          ++end;
-          turned += turning[first + position(end)];
+      },
+      [&] {
+        // The free triangles with their neighbours across open edges, and their boxes' grid.
+        int free = 0;
+        for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+          if (f->info().nesting % 2 == 1) f->info().id = free++;
         }
-        const int v = loopIds_[ids + position(i)];
-        if (slot_[static_cast<std::size_t>(v)].ring >= 0) runs[static_cast<std::size_t>(v)] = end - i;
-        if (end >= i + 1) turned -= turning[first + position(i + 1)];
-      }
-    }
-  }
-  int count = 0;
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    if (f->info().nesting % 2 == 1) f->info().id = count++;
-  }
-  triangles_.resize(static_cast<std::size_t>(count));
-  std::vector<std::pair<Vec2, Vec2>>& boxes = index_->boxes;
-  boxes.resize(triangles_.size());
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    const int id = f->info().id;
-    if (id < 0) continue;
-    Triangle& t = triangles_[static_cast<std::size_t>(id)];
-    Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    for (int i = 0; i < 3; ++i) {
-      t.v[static_cast<std::size_t>(i)] = f->vertex(i)->info().id;
-      // Edge i runs from vertex i to vertex i + 1: CGAL's edge opposite vertex i + 2.
-      const int opposite = (i + 2) % 3;
-      const FaceHandle n = f->neighbor(opposite);
-      const bool open =
-          !cdt.is_constrained(Cdt::Edge(f, opposite)) && !cdt.is_infinite(n) && n->info().id >= 0;
-      t.next[static_cast<std::size_t>(i)] = open ? n->info().id : -1;
-      const Vec2& p = points_[static_cast<std::size_t>(t.v[static_cast<std::size_t>(i)])];
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-    const Vec2 pad = Vec2::Constant(tolerance_);
-    boxes[static_cast<std::size_t>(id)] = {lo - pad, hi + pad};
-  }
-  index_->grid.emplace(boxes, tolerance_);
+        triangles_.resize(static_cast<std::size_t>(free));
+        std::vector<std::pair<Vec2, Vec2>>& boxes = index_->boxes;
+        boxes.resize(triangles_.size());
+        for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+          const int id = f->info().id;
+          if (id < 0) continue;
+          Triangle& t = triangles_[static_cast<std::size_t>(id)];
+          Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+          for (int i = 0; i < 3; ++i) {
+            t.v[static_cast<std::size_t>(i)] = f->vertex(i)->info().id;
+            // Edge i runs from vertex i to vertex i + 1: CGAL's edge opposite vertex i + 2.
+            const int opposite = (i + 2) % 3;
+            const FaceHandle n = f->neighbor(opposite);
+            const bool open =
+                !cdt.is_constrained(Cdt::Edge(f, opposite)) && !cdt.is_infinite(n) && n->info().id >= 0;
+            t.next[static_cast<std::size_t>(i)] = open ? n->info().id : -1;
+            const Vec2& p = points_[static_cast<std::size_t>(t.v[static_cast<std::size_t>(i)])];
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+          }
+          const Vec2 pad = Vec2::Constant(tolerance_);
+          boxes[static_cast<std::size_t>(id)] = {lo - pad, hi + pad};
+        }
+        index_->grid.emplace(boxes, tolerance_);
+      });
 }
 
 NavMesh::~NavMesh() = default;

@@ -73,6 +73,8 @@ class NavMesh {
   int chainOffset(int v, int dir, int w) const;
 
  private:
+  // Ring points from which the build runs its independent parts on two threads.
+  static constexpr std::size_t kParallelPoints = 4096;
   struct Index;
   std::vector<Vec2> points_;
   std::vector<char> corner_;

@@ -4,8 +4,10 @@
 #include "nav_mesh.hpp"
 
 #include "rbso/core/geometry.hpp"
+#include "rbso/core/parallel.hpp"
 #include "rbso/core/rng.hpp"
 #include "rbso/core/world.hpp"
+#include "rbso/formats/map_generator.hpp"
 #include "rbso/planning/free_space.hpp"
 
 #include <gtest/gtest.h>
@@ -153,6 +155,34 @@ TEST(NavMeshIndex, LocateAndEntriesEqualEveryTriangleTested) {
   }
   EXPECT_GT(located, 1000);
   EXPECT_GT(entered, 100);
+}
+
+// Large meshes build their independent parts on two threads; with one, the mesh is the same.
+TEST(NavMeshIndex, MeshDoesNotDependOnTheThreads) {
+  RectMapSpec spec;
+  spec.bounds = {{0.0, 0.0}, {2000.0, 2000.0}};
+  spec.count = 120;
+  Rng mapRng(43);
+  const FreeSpace space(generateRectMap(spec, mapRng), 5.0, 128);
+  setThreadBudget(1);
+  const planning_detail::NavMesh one(space);
+  setThreadBudget(2);
+  const planning_detail::NavMesh two(space);
+  setThreadBudget(0);
+  ASSERT_GT(one.points().size(), 8192u);  // twice the points from which the build goes parallel
+  ASSERT_EQ(one.points(), two.points());
+  ASSERT_EQ(one.triangles().size(), two.triangles().size());
+  for (std::size_t t = 0; t < one.triangles().size(); ++t) {
+    ASSERT_EQ(one.triangles()[t].v, two.triangles()[t].v) << t;
+    ASSERT_EQ(one.triangles()[t].next, two.triangles()[t].next) << t;
+  }
+  for (int v = 0; v < static_cast<int>(one.points().size()); ++v) {
+    ASSERT_EQ(one.corner(v), two.corner(v)) << v;
+    for (const int dir : {1, -1}) {
+      ASSERT_EQ(one.chainRun(v, dir), two.chainRun(v, dir)) << v;
+      ASSERT_EQ(one.chainLength(v, dir, one.chainRun(v, dir)), two.chainLength(v, dir, two.chainRun(v, dir)));
+    }
+  }
 }
 
 }  // namespace

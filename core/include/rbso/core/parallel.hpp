@@ -65,4 +65,17 @@ void parallelFor(std::size_t n, std::size_t threads, const Job& job) {
   if (failure) std::rethrow_exception(failure);
 }
 
+/// Runs a() and b(), at once when `threads` >= 2 (on the budget, as parallelFor). Rethrows the
+/// first exception once both have stopped.
+template <class A, class B>
+void parallelInvoke(std::size_t threads, const A& a, const B& b) {
+  parallelFor(2, threads, [&](std::size_t k) {
+    if (k == 0) {
+      a();
+    } else {
+      b();
+    }
+  });
+}
+
 }  // namespace rbso
