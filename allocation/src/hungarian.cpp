@@ -22,17 +22,17 @@ namespace {
 // potential updates cannot overflow.
 constexpr double kScaleAbove = 0x1.0p300;
 
-// Solves the wide problem (rows <= cols) on the row-major matrix `c`, which it row-reduces in
-// place. Returns the column of every row.
+// Row reduction of one row: subtracting a constant from a row changes every complete assignment's
+// total by that constant, so the optimum is the same; the potentials then stay near the entries'
+// spread.
+void reduceRow(double* row, int cols) {
+  const double lo = *std::min_element(row, row + cols);
+  for (int j = 0; j < cols; ++j) row[j] -= lo;
+}
+
+// Solves the wide problem (rows <= cols) on the row-major, row-reduced matrix `c`. Returns the
+// column of every row.
 std::vector<int> solveWide(std::vector<double>& c, int rows, int cols) {
-  const std::size_t stride = static_cast<std::size_t>(cols);
-  // Row reduction: subtracting a constant from a row changes every complete assignment's total by
-  // that constant, so the optimum is the same; the potentials then stay near the entries' spread.
-  for (int i = 0; i < rows; ++i) {
-    double* row = c.data() + i * stride;
-    const double lo = *std::min_element(row, row + cols);
-    for (int j = 0; j < cols; ++j) row[j] -= lo;
-  }
   // No column reduction here (DynamicHungarian has it, 1.2-1.5x faster cold): it would choose
   // differently among exactly tied optima (duplicate goals), and missions with the full evaluation
   // keep the assignments, hence the trajectories, they always had.
@@ -44,25 +44,34 @@ std::vector<int> solveWide(std::vector<double>& c, int rows, int cols) {
 }  // namespace
 
 std::vector<int> solveHungarian(const CostMatrix& costs) {
-  detail::checkCostMatrix(costs, "hungarian");
+  const double maxAbs = detail::checkCostMatrix(costs, "hungarian");
   const int rows = costs.rows;
   const int cols = costs.cols;
   std::vector<int> assignment(rows, -1);
   if (rows == 0 || cols == 0) return assignment;
-
-  double maxAbs = 0.0;
-  for (double x : costs.values) maxAbs = std::max(maxAbs, std::abs(x));
   const double scale = maxAbs > kScaleAbove ? std::ldexp(1.0, -std::ilogb(maxAbs)) : 1.0;
 
+  // The scaled, row-reduced wide copy, each row reduced while it is still in the cache (one pass
+  // over the matrix fewer than copying first: 33.5 -> 31.3 ms at n = 1000). Solving on the matrix
+  // itself with the row minima subtracted in the search's loop gave the same arithmetic but was no
+  // faster (33.5 ms): the copy costs about what the extra subtraction per visited entry does.
   const bool transposed = rows > cols;
   const int wideRows = transposed ? cols : rows;
   const int wideCols = transposed ? rows : cols;
   std::vector<double> wide(costs.values.size());
-  for (int r = 0; r < rows; ++r) {
-    for (int c = 0; c < cols; ++c) {
-      const std::size_t at =
-          transposed ? static_cast<std::size_t>(c) * rows + r : static_cast<std::size_t>(r) * cols + c;
-      wide[at] = costs(r, c) * scale;
+  if (transposed) {
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < cols; ++c) wide[static_cast<std::size_t>(c) * rows + r] = costs(r, c) * scale;
+    }
+    for (int i = 0; i < wideRows; ++i) {
+      reduceRow(wide.data() + static_cast<std::size_t>(i) * wideCols, wideCols);
+    }
+  } else {
+    for (int r = 0; r < rows; ++r) {
+      double* row = wide.data() + static_cast<std::size_t>(r) * cols;
+      const double* in = costs.values.data() + static_cast<std::size_t>(r) * cols;
+      for (int c = 0; c < cols; ++c) row[c] = in[c] * scale;
+      reduceRow(row, cols);
     }
   }
 
