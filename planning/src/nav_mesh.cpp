@@ -44,11 +44,14 @@ using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 // Exact predicates: the rings never cross (they bound a valid Boost.Geometry multipolygon), but two
 // may touch, and the CDT must not fail on such input.
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_predicates_tag>;
-using FaceHandle = Cdt::Face_handle;
+// Without the Delaunay flips: for tests that the search does not depend on the triangulation.
+using Ct = CGAL::Constrained_triangulation_2<Kernel, Tds, CGAL::Exact_predicates_tag>;
+using FaceHandle = Tds::Face_handle;
 
 // Marks the faces reachable from `start` without crossing a constraint with `level`, collecting
 // the constrained edges on the way (CGAL's "polygon with holes" recipe).
-void markDomain(Cdt& cdt, FaceHandle start, int level, std::deque<Cdt::Edge>& border) {
+template <class Tri>
+void markDomain(Tri& cdt, FaceHandle start, int level, std::deque<typename Tri::Edge>& border) {
   if (start->info().nesting != -1) return;
   std::deque<FaceHandle> queue{start};
   while (!queue.empty()) {
@@ -59,7 +62,7 @@ void markDomain(Cdt& cdt, FaceHandle start, int level, std::deque<Cdt::Edge>& bo
     for (int i = 0; i < 3; ++i) {
       const FaceHandle n = f->neighbor(i);
       if (n->info().nesting != -1) continue;
-      if (cdt.is_constrained(Cdt::Edge(f, i))) {
+      if (cdt.is_constrained(typename Tri::Edge(f, i))) {
         border.emplace_back(f, i);
       } else {
         queue.push_back(n);
@@ -76,14 +79,15 @@ double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(
 // change the triangulation (CGAL's constrained Delaunay triangulation breaks cocircular ties by
 // symbolic perturbation, so it is unique): the same mesh, triangle for triangle, on every map of
 // the geodesic benchmark (checked when this was written).
-void triangulate(Cdt& cdt, const std::vector<Kernel::Point_2>& points,
+template <class Tri>
+void triangulate(Tri& cdt, const std::vector<Kernel::Point_2>& points,
                  const std::vector<std::pair<std::size_t, std::size_t>>& edges) {
   std::vector<std::size_t> order(points.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   CGAL::Spatial_sort_traits_adapter_2<Kernel, CGAL::Pointer_property_map<Kernel::Point_2>::const_type> traits(
       CGAL::make_property_map(points));
   CGAL::spatial_sort(order.begin(), order.end(), traits, CGAL::Hilbert_sort_middle_policy());
-  std::vector<Cdt::Vertex_handle> vertex(points.size());
+  std::vector<typename Tri::Vertex_handle> vertex(points.size());
   FaceHandle hint;
   for (const std::size_t i : order) {
     vertex[i] = cdt.insert(points[i], hint);
@@ -116,7 +120,17 @@ struct NavMesh::Index {
   }
 };
 
-NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), tolerance_(space.tolerance()) {
+NavMesh::NavMesh(const FreeSpace& space, Triangulation kind)
+    : index_(std::make_unique<Index>()), tolerance_(space.tolerance()) {
+  if (kind == Triangulation::ConstrainedDelaunay) {
+    build<Cdt>(space);
+  } else {
+    build<Ct>(space);
+  }
+}
+
+template <class Tri>
+void NavMesh::build(const FreeSpace& space) {
   // Every ring point, the ring edges as index pairs; CGAL inserts them in one spatially sorted
   // batch and merges points that coincide (rings may touch).
   std::vector<Kernel::Point_2> ringPoints;
@@ -161,7 +175,7 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
   std::vector<int> group(count);
   std::vector<Occurrence> groups;
   std::vector<Keyed> groupPoint;  // one per group, ascending
-  Cdt cdt;
+  Tri cdt;
   parallelInvoke(
       threads, [&] { triangulate(cdt, ringPoints, edges); },  // CGAL merges the points that coincide
       [&] {
@@ -210,10 +224,10 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
       [&] {
         // The faces' nesting (the vertices' info, written meanwhile, is not read here).
         for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
-        std::deque<Cdt::Edge> border;
+        std::deque<typename Tri::Edge> border;
         markDomain(cdt, cdt.infinite_face(), 0, border);
         while (!border.empty()) {
-          const Cdt::Edge e = border.front();
+          const typename Tri::Edge e = border.front();
           border.pop_front();
           const FaceHandle n = e.first->neighbor(e.second);
           if (n->info().nesting == -1) markDomain(cdt, n, e.first->info().nesting + 1, border);
@@ -323,8 +337,8 @@ NavMesh::NavMesh(const FreeSpace& space) : index_(std::make_unique<Index>()), to
             // Edge i runs from vertex i to vertex i + 1: CGAL's edge opposite vertex i + 2.
             const int opposite = (i + 2) % 3;
             const FaceHandle n = f->neighbor(opposite);
-            const bool open =
-                !cdt.is_constrained(Cdt::Edge(f, opposite)) && !cdt.is_infinite(n) && n->info().id >= 0;
+            const bool open = !cdt.is_constrained(typename Tri::Edge(f, opposite)) && !cdt.is_infinite(n) &&
+                              n->info().id >= 0;
             t.next[static_cast<std::size_t>(i)] = open ? n->info().id : -1;
             const Vec2& p = points_[static_cast<std::size_t>(t.v[static_cast<std::size_t>(i)])];
             lo = lo.cwiseMin(p);

@@ -26,8 +26,13 @@ class NavMesh {
     std::array<int, 3> next{};
   };
 
+  /// How the free space is triangulated: CGAL's constrained Delaunay triangulation (the planner's),
+  /// or a constrained triangulation without the Delaunay flips (tests: the search must not depend
+  /// on the triangulation).
+  enum class Triangulation { ConstrainedDelaunay, Constrained };
+
   /// Triangulates `space` (which need not outlive the mesh).
-  explicit NavMesh(const FreeSpace& space);
+  explicit NavMesh(const FreeSpace& space, Triangulation kind = Triangulation::ConstrainedDelaunay);
   ~NavMesh();
   NavMesh(const NavMesh&) = delete;
   NavMesh& operator=(const NavMesh&) = delete;
@@ -73,6 +78,9 @@ class NavMesh {
   int chainOffset(int v, int dir, int w) const;
 
  private:
+  template <class Tri>
+  void build(const FreeSpace& space);
+
   // Ring points from which the build runs its independent parts on two threads.
   static constexpr std::size_t kParallelPoints = 4096;
   struct Index;

@@ -357,7 +357,14 @@ void MeshSearch::expand(int index) {
     fresh(root, false, T3, T2);
     return;
   }
-  switch (orientation(lr.a, lr.b, t2)) {
+  // Where t2 lies from each ray. A chain's ray along a ring edge can start at an end of the entry
+  // edge (that vertex is the chain's: onLeft, onRight). It then leaves the triangle at once, and
+  // the whole triangle lies on the cone's side: the triangle's angle there is inside the free
+  // angle, which the ring edge bounds, and may reach past the ray's line behind the vertex (a
+  // side test against the line would then put t2 on the wrong side).
+  const int leftSide = n.onLeft && lr.a == t3 ? -1 : orientation(lr.a, lr.b, t2);
+  const int rightSide = n.onRight && rr.a == t1 ? 1 : orientation(rr.a, rr.b, t2);
+  switch (leftSide) {
     case 1: {  // the left ray meets t1-t2
       const End li{onLine(t1, t2, lr.a, lr.b), -1, n.kLeft};
       const End ri = R == t1 ? End{t1, v1, n.kRight} : End{onLine(t1, t2, rr.a, rr.b), -1, n.kRight};
@@ -377,7 +384,7 @@ void MeshSearch::expand(int index) {
     }
     default: {  // the left ray meets t2-t3
       const End li = L == t3 ? End{t3, v3, n.kLeft} : End{onLine(t2, t3, lr.a, lr.b), -1, n.kLeft};
-      switch (orientation(rr.a, rr.b, t2)) {
+      switch (rightSide) {
         case -1: {  // the right ray meets t2-t3 too
           const End ri{onLine(t2, t3, rr.a, rr.b), -1, n.kRight};
           if (turnRight) {

@@ -2,12 +2,14 @@
 // Polyanya's chain roots walk: checked against the FreeSpace rings they come from, computed here
 // from the ring points alone.
 #include "nav_mesh.hpp"
+#include "polyanya.hpp"
 
 #include "rbso/core/geometry.hpp"
 #include "rbso/core/parallel.hpp"
 #include "rbso/core/rng.hpp"
 #include "rbso/core/world.hpp"
 #include "rbso/formats/map_generator.hpp"
+#include "rbso/formats/map_io.hpp"
 #include "rbso/planning/free_space.hpp"
 
 #include <gtest/gtest.h>
@@ -15,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -183,6 +186,48 @@ TEST(NavMeshIndex, MeshDoesNotDependOnTheThreads) {
       ASSERT_EQ(one.chainLength(v, dir, one.chainRun(v, dir)), two.chainLength(v, dir, two.chainRun(v, dir)));
     }
   }
+}
+
+// A chain's ray along a ring edge that starts at an end of the entry edge leaves the triangle at
+// once; a side test against its line put a triangle vertex lying on that line behind the start on
+// the wrong side, and the search lost the rest of the cone. The walls here have the same x extent,
+// and a constrained triangulation without the Delaunay flips makes such triangles at the
+// corridor's mouths: the search must find the lengths it finds on the planner's Delaunay mesh.
+// (On other maps such a triangulation still gives longer paths at times: docs/geodesic.md.)
+TEST(MeshSearch, ChainRaysStartingAtTheEntryEdgeKeepTheirCone) {
+  World corridor;
+  corridor.bounds = Rect{{0.0, 0.0}, {200.0, 200.0}};
+  corridor.obstacles.push_back(Rect{{90.0, 0.0}, {110.0, 90.0}});
+  corridor.obstacles.push_back(Rect{{90.0, 110.0}, {110.0, 200.0}});
+  const FreeSpace space(corridor, 5.0, 32);
+  const planning_detail::NavMesh delaunay(space);
+  const planning_detail::NavMesh plain(space, planning_detail::NavMesh::Triangulation::Constrained);
+  planning_detail::MeshSearch onDelaunay(delaunay), onPlain(plain);
+  Rng rng(45);
+  std::vector<Vec2> points;
+  std::vector<int> where;
+  while (points.size() < 80) {
+    const Vec2 p(rng.uniform(0.0, 200.0), rng.uniform(0.0, 200.0));
+    delaunay.locate(p, where);
+    if (!where.empty()) points.push_back(p);
+  }
+  int compared = 0, through = 0;
+  for (std::size_t i = 0; i + 1 < points.size(); i += 2) {
+    // One goal, then a row of every point.
+    for (const std::vector<Vec2>& goals : {std::vector<Vec2>{points[i + 1]}, points}) {
+      std::vector<planning_detail::MeshRoute> a, b;
+      onDelaunay.run(points[i], goals, StopCondition{}, a);
+      onPlain.run(points[i], goals, StopCondition{}, b);
+      for (std::size_t k = 0; k < goals.size(); ++k) {
+        ASSERT_TRUE(a[k].reached && b[k].reached) << "from " << i << " to " << k;
+        ASSERT_NEAR(a[k].length, b[k].length, 1e-9 * (1.0 + a[k].length)) << "from " << i << " to " << k;
+        ++compared;
+        through += (points[i].x() - 100.0) * (goals[k].x() - 100.0) < 0.0;  // across the walls
+      }
+    }
+  }
+  EXPECT_GT(compared, 3000);
+  EXPECT_GT(through, 1000);
 }
 
 }  // namespace
