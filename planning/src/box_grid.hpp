@@ -152,17 +152,29 @@ class BoxGrid {
     }
   }
 
-  /// Calls visit(id) for the items of every cell the closed box [lo, hi] meets (an item in several
-  /// cells is visited in each): every item whose box, grown by `tol`, meets [lo, hi] is visited.
-  template <class Visit>
-  void inBox(const Vec2& lo, const Vec2& hi, Visit&& visit) const {
+  /// The items whose own box meets the closed box [lo, hi], ascending, each once: boxOf(id) gives
+  /// an item's lower and upper corner (the grid keeps only cells; its callers have the boxes).
+  template <class BoxOf>
+  void meeting(const Vec2& lo, const Vec2& hi, BoxOf&& boxOf, std::vector<int>& out) const {
+    out.clear();
     if (empty() || !(lo.x() <= hi.x() && lo.y() <= hi.y())) return;
     const Vec2 a = (lo - origin_) / cell_, b = (hi - origin_) / cell_;
     const int x0 = index(a.x(), nx_), x1 = index(b.x(), nx_);
     const int y0 = index(a.y(), ny_), y1 = index(b.y(), ny_);
+    auto collect = [&](int id) { out.push_back(id); };
     for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) visitCell(x, y, visit);
+      for (int x = x0; x <= x1; ++x) visitCell(x, y, collect);
     }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    // The cells hold the boxes grown by `tol`: keep those whose own box meets.
+    out.erase(std::remove_if(out.begin(), out.end(),
+                             [&](int id) {
+                               const auto [itemLo, itemHi] = boxOf(id);
+                               return itemLo.x() > hi.x() || lo.x() > itemHi.x() || itemLo.y() > hi.y() ||
+                                      lo.y() > itemHi.y();
+                             }),
+              out.end());
   }
 
   /// Calls visit(id) for the items of the cells around p, in square rings of cells of growing

@@ -616,23 +616,17 @@ Vec2 FreeSpace::nearestFreePoint(const Vec2& p) const {
 }
 
 std::vector<std::pair<int, int>> FreeSpace::edgesNear(const Vec2& c, double radius) const {
-  const Vec2 lo = c - Vec2(radius, radius), hi = c + Vec2(radius, radius);
-  std::vector<int> ids;
-  impl_->grid->inBox(lo, hi, [&](int id) { ids.push_back(id); });
-  std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  std::vector<std::pair<int, int>> out;
-  out.reserve(ids.size());
-  for (int id : ids) {
+  auto boxOf = [this](int id) {
     const auto [ring, index] = impl_->edgeIds[static_cast<std::size_t>(id)];
     const Vec2& a = impl_->vertex(ring, index);
     const Vec2& b = impl_->vertex(ring, index + 1);
-    // The cells hold the edges' boxes grown by the tolerance: keep those whose own box meets.
-    const Vec2 eLo = a.cwiseMin(b), eHi = a.cwiseMax(b);
-    if (eLo.x() <= hi.x() && lo.x() <= eHi.x() && eLo.y() <= hi.y() && lo.y() <= eHi.y()) {
-      out.emplace_back(ring, index);
-    }
-  }
+    return std::pair<Vec2, Vec2>(a.cwiseMin(b), a.cwiseMax(b));
+  };
+  std::vector<int> ids;
+  impl_->grid->meeting(c - Vec2(radius, radius), c + Vec2(radius, radius), boxOf, ids);
+  std::vector<std::pair<int, int>> out;
+  out.reserve(ids.size());
+  for (const int id : ids) out.push_back(impl_->edgeIds[static_cast<std::size_t>(id)]);
   return out;
 }
 

@@ -107,16 +107,8 @@ struct NavMesh::Index {
 
   // The triangles whose box meets the closed box [lo, hi], ascending.
   void meeting(const Vec2& lo, const Vec2& hi, std::vector<int>& out) const {
-    out.clear();
-    grid->inBox(lo, hi, [&](int id) { out.push_back(id); });
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-    out.erase(std::remove_if(out.begin(), out.end(),
-                             [&](int id) {
-                               const auto& [a, b] = boxes[static_cast<std::size_t>(id)];
-                               return a.x() > hi.x() || lo.x() > b.x() || a.y() > hi.y() || lo.y() > b.y();
-                             }),
-              out.end());
+    grid->meeting(
+        lo, hi, [this](int id) { return boxes[static_cast<std::size_t>(id)]; }, out);
   }
 };
 
