@@ -200,6 +200,103 @@ TEST(Hungarian, IsDeterministic) {
   for (int k = 0; k < 3; ++k) EXPECT_EQ(assigner.assign(m), first);
 }
 
+// The search as it was written before its scan kept the remaining columns sorted (Crouse 2016, as
+// scipy's): a column is taken out by moving the last one into its place, and among equal costs the
+// scan keeps the first, or a later free column. Written out here, on the wide row-reduced copy
+// solveHungarian makes, to show that the solver still chooses the same optimum among exact ties
+// (the missions' recorded trajectories depend on it).
+std::vector<int> swapScanHungarian(const CostMatrix& costs) {
+  const bool transposed = costs.rows > costs.cols;
+  const int rows = transposed ? costs.cols : costs.rows;
+  const int cols = transposed ? costs.rows : costs.cols;
+  std::vector<double> c(static_cast<std::size_t>(rows) * cols);
+  for (int r = 0; r < rows; ++r) {
+    for (int k = 0; k < cols; ++k) c[r * cols + k] = transposed ? costs(k, r) : costs(r, k);
+    const double lo = *std::min_element(c.begin() + r * cols, c.begin() + (r + 1) * cols);
+    for (int k = 0; k < cols; ++k) c[r * cols + k] -= lo;
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> u(rows, 0.0), v(cols, 0.0), shortest(cols);
+  std::vector<int> col4row(rows, -1), row4col(cols, -1), path(cols, -1), remaining(cols);
+  std::vector<char> rowSeen(rows), colSeen(cols);
+  for (int current = 0; current < rows; ++current) {
+    std::fill(rowSeen.begin(), rowSeen.end(), 0);
+    std::fill(colSeen.begin(), colSeen.end(), 0);
+    std::fill(shortest.begin(), shortest.end(), inf);
+    std::iota(remaining.begin(), remaining.end(), 0);
+    int left = cols, i = current, sink = -1;
+    double minVal = 0.0;
+    while (sink < 0) {
+      rowSeen[i] = 1;
+      int index = -1;
+      double lowest = inf;
+      for (int it = 0; it < left; ++it) {
+        const int j = remaining[it];
+        const double reduced = minVal + c[i * cols + j] - u[i] - v[j];
+        if (reduced < shortest[j]) {
+          path[j] = i;
+          shortest[j] = reduced;
+        }
+        if (shortest[j] < lowest || (shortest[j] == lowest && row4col[j] < 0)) {
+          lowest = shortest[j];
+          index = it;
+        }
+      }
+      minVal = lowest;
+      const int j = remaining[index];
+      colSeen[j] = 1;
+      remaining[index] = remaining[--left];
+      if (row4col[j] < 0) {
+        sink = j;
+      } else {
+        i = row4col[j];
+      }
+    }
+    u[current] += minVal;
+    for (int r = 0; r < rows; ++r) {
+      if (rowSeen[r] && r != current) u[r] += minVal - shortest[col4row[r]];
+    }
+    for (int j = 0; j < cols; ++j) {
+      if (colSeen[j]) v[j] -= minVal - shortest[j];
+    }
+    for (int j = sink;;) {
+      const int r = path[j];
+      row4col[j] = r;
+      std::swap(col4row[r], j);
+      if (r == current) break;
+    }
+  }
+  if (!transposed) return col4row;
+  std::vector<int> assignment(costs.rows, -1);
+  for (int k = 0; k < rows; ++k) assignment[col4row[k]] = k;
+  return assignment;
+}
+
+TEST(Hungarian, ChoosesAmongTiesAsTheSwapScanDid) {
+  Rng rng(20261223);
+  int differsFromColumnOrder = 0;  // ties the two scan orders would break differently
+  for (int trial = 0; trial < 600; ++trial) {
+    const Kind kind = trial % 2 == 0 ? Kind::SmallIntegers : Kind::MostlyZero;
+    const int rows = 2 + static_cast<int>(rng.index(40));
+    const int cols = 2 + static_cast<int>(rng.index(40));
+    const CostMatrix m = randomMatrix(rows, cols, kind, rng);
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", " + std::to_string(rows) + " x " +
+                 std::to_string(cols) + ", " + kindName(kind));
+    const std::vector<int> expected = swapScanHungarian(m);
+    ASSERT_EQ(solveHungarian(m), expected);
+    // The same matrix with its columns reversed has the same optima; that the reference then
+    // picks a different one (mirrored back) shows these ties are real choices.
+    CostMatrix mirrored(rows, cols);
+    for (int r = 0; r < rows; ++r) {
+      for (int k = 0; k < cols; ++k) mirrored(r, k) = m(r, cols - 1 - k);
+    }
+    std::vector<int> back = swapScanHungarian(mirrored);
+    for (int& k : back) k = k < 0 ? k : cols - 1 - k;
+    differsFromColumnOrder += back != expected;
+  }
+  EXPECT_GT(differsFromColumnOrder, 300);
+}
+
 TEST(Hungarian, IsNeverWorseThanGreedy) {
   Rng rng(5);
   for (int trial = 0; trial < 50; ++trial) {
