@@ -88,7 +88,7 @@ void BM_BugScaleQueries(benchmark::State& state) {
     }
     queries += starts.size();
   }
-  benchmark::DoNotOptimize(length);
+  state.counters["mean_length"] = length / static_cast<double>(queries);
   state.counters["us_per_query"] = benchmark::Counter(
       static_cast<double>(queries) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }

@@ -14,8 +14,8 @@
 // its edges and its triangles.
 //
 // An item is stored in every cell its box, grown by `tol`, overlaps: a point within `tol` of an
-// item's box lies in a cell that stores it. Cells are about twice the side of the square that
-// holds one item on average (at most kMaxCells of them).
+// item's box lies in a cell that stores it. Each owner chooses the cell size as a multiple of the
+// area per item (at most kMaxCells cells).
 
 #include "rbso/core/geometry.hpp"
 
@@ -33,8 +33,10 @@ class BoxGrid {
   static constexpr double kMaxCells = 4.0e6;
 
   /// The grid of `items` (two points each, indexed by item id: an edge's end points, a box's
-  /// corners); `tol` > 0.
-  BoxGrid(const std::vector<std::pair<Vec2, Vec2>>& items, double tol) {
+  /// corners); `tol` > 0. A cell covers `areaPerCell` times the area per item (at most kMaxCells
+  /// cells): small cells for segment walks past sparse obstacles (a walk then tests fewer edges per
+  /// cell it crosses), larger ones where items are dense and queried by point.
+  BoxGrid(const std::vector<std::pair<Vec2, Vec2>>& items, double tol, double areaPerCell) {
     if (items.empty()) return;
     Vec2 lo = items.front().first, hi = lo;
     for (const auto& [a, b] : items) {
@@ -44,7 +46,7 @@ class BoxGrid {
     origin_ = lo - Vec2(2.0 * tol, 2.0 * tol);
     const Vec2 extent = hi - lo + Vec2(4.0 * tol, 4.0 * tol);
     const double area = extent.x() * extent.y();
-    double side = 2.0 * std::sqrt(area / static_cast<double>(items.size()));
+    double side = std::sqrt(areaPerCell * area / static_cast<double>(items.size()));
     side = std::max({side, std::sqrt(area / kMaxCells), extent.maxCoeff() / 4096.0});
     cell_ = side;
     nx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / side)));

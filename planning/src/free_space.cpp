@@ -254,12 +254,28 @@ struct FreeSpace::Impl {
   int componentCount = 0;
   std::vector<CObstacle> cObstacles;
   std::vector<std::pair<int, int>> edgeIds;      // global id -> (ring, edge)
+  // Global id -> the edge's start, direction (end - start) and length, side by side: the segment
+  // search reads them for every edge of every cell it walks (one load instead of three dependent
+  // ones and a square root; a third of a Bug query's time on the scale maps).
+  struct EdgeGeometry {
+    Vec2 start, direction;
+    double length;
+  };
+  std::vector<EdgeGeometry> edgeGeometry;
   std::optional<planning_detail::BoxGrid> grid;  // segment, nearest and box queries (box_grid.hpp)
 
   const Vec2& vertex(int ring, int index) const {
     const auto& r = rings[static_cast<std::size_t>(ring)];
     const int n = static_cast<int>(r.size());
-    return r[static_cast<std::size_t>(((index % n) + n) % n)];
+    // Callers step one vertex past either end: wrap those without a division (a Bug query asks
+    // for vertices edge after edge).
+    if (index >= n) {
+      index -= n;
+    } else if (index < 0) {
+      index += n;
+    }
+    if (index < 0 || index >= n) index = ((index % n) + n) % n;
+    return r[static_cast<std::size_t>(index)];
   }
 
   // True when `dir` (non-zero) from vertex `index` of `ring` stays in the free cone, i.e. the closed
@@ -430,6 +446,7 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
   std::vector<std::pair<Vec2, Vec2>> segments;
   segments.reserve(edgeCount);
   edgeIds.reserve(edgeCount);
+  edgeGeometry.reserve(edgeCount);
   for (std::size_t k = 0; k < rings.size(); ++k) {
     const auto& ring = rings[k];
     double length = 0.0;
@@ -438,11 +455,14 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
       const Vec2& b = ring[(i + 1) % ring.size()];
       length += (b - a).norm();
       edgeIds.emplace_back(static_cast<int>(k), static_cast<int>(i));
+      edgeGeometry.push_back({a, b - a, (b - a).norm()});
       segments.emplace_back(a, b);
     }
     perimeters.push_back(length);
   }
-  grid.emplace(segments, tol);
+  // Cells of a quarter of the area per edge: Bug's segment walks on the scale maps took 19.5 us a
+  // query with cells of 4x that area (the grid's first size), 16.1 us with these.
+  grid.emplace(segments, tol, 0.25);
   grid->labelEdgeFreeCells([this](const Vec2& p) { return componentNear(p); });
 }
 
@@ -536,17 +556,17 @@ std::optional<BoundaryHit> FreeSpace::firstEntry(const Vec2& a, const Vec2& b) c
   // edge met later can be hit earlier. Bug2 walks long m-lines past many obstacles; this keeps each
   // step's search near the robot instead of along the whole remaining line.
   auto along = [&](int id) {
-    const auto [ring, index] = m.edgeIds[static_cast<std::size_t>(id)];
-    const Vec2& p = m.vertex(ring, index);
-    const Vec2& q = m.vertex(ring, index + 1);
-    const Vec2 e = q - p;
-    const double elen = e.norm();
+    const Impl::EdgeGeometry& g = m.edgeGeometry[static_cast<std::size_t>(id)];
+    const Vec2& p = g.start;
+    const Vec2& e = g.direction;
+    const double elen = g.length;
     const double denom = cross(s, e);
     if (std::abs(denom) <= kAngleTolerance * length * elen) {
       // Parallel: only a collinear overlap matters, and only at its vertices.
       if (std::abs(cross(s, p - a)) > m.tol * length) return;
+      const auto [ring, index] = m.edgeIds[static_cast<std::size_t>(id)];
       for (int k = 0; k < 2; ++k) {
-        const Vec2& v = k == 0 ? p : q;
+        const Vec2& v = m.vertex(ring, index + k);
         const double t = s.dot(v - a) / (length * length);
         if (t >= -tolT && t <= 1.0 + tolT) vertexEvent(t, ring, index + k, id);
       }
@@ -557,6 +577,7 @@ std::optional<BoundaryHit> FreeSpace::firstEntry(const Vec2& a, const Vec2& b) c
     const double u = cross(w, s) / denom;
     const double tolU = m.tol / elen;
     if (t < -tolT || t > 1.0 + tolT || u < -tolU || u > 1.0 + tolU) return;
+    const auto [ring, index] = m.edgeIds[static_cast<std::size_t>(id)];
     if (u * elen <= m.tol) {
       vertexEvent(t, ring, index, id);
     } else if ((1.0 - u) * elen <= m.tol) {

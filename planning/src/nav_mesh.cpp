@@ -339,7 +339,7 @@ void NavMesh::build(const FreeSpace& space) {
           const Vec2 pad = Vec2::Constant(tolerance_);
           boxes[static_cast<std::size_t>(id)] = {lo - pad, hi + pad};
         }
-        index_->grid.emplace(boxes, tolerance_);
+        index_->grid.emplace(boxes, tolerance_, 4.0);  // point location and band entries
       });
 }
 
