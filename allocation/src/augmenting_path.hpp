@@ -17,6 +17,10 @@
 #include <utility>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace rbso {
 namespace detail {
 
@@ -29,12 +33,14 @@ class AugmentingPathSolver {
         v(cols, 0.0),
         col4row(rows, -1),
         row4col(cols, -1),
-        shortest_(cols),
-        path_(cols, -1),
+        label_(cols),
+        settled_(cols),
+        pathRow_(cols, -1.0),
         remaining_(cols),
         tieRank_(cols),
         rankHolder_(cols) {
     scanned_.reserve(static_cast<std::size_t>(cols));
+    scannedV_.reserve(static_cast<std::size_t>(cols));
   }
 
   int rows() const { return rows_; }
@@ -47,39 +53,38 @@ class AugmentingPathSolver {
     constexpr double kInf = std::numeric_limits<double>::infinity();
     const std::size_t stride = static_cast<std::size_t>(cols_);
     scanned_.clear();
-    std::fill(shortest_.begin(), shortest_.end(), kInf);
-    for (int j = 0; j < cols_; ++j) remaining_[j] = tieRank_[j] = rankHolder_[j] = j;
+    scannedV_.clear();
+    std::fill(label_.begin(), label_.end(), kInf);
+    for (int j = 0; j < cols_; ++j) tieRank_[j] = rankHolder_[j] = remaining_[j] = j;
+    const bool contiguous = cols_ >= kContiguousFrom;
     int numRemaining = cols_;
     double minVal = 0.0;
     int i = current;
     int sink = -1;
     while (sink < 0) {
       const double* row = c + i * stride;
-      const double ui = u[i];
-      int index = -1;
-      double lowest = kInf;
-      for (int it = 0; it < numRemaining; ++it) {
-        const int j = remaining_[it];
-        const double reduced = minVal + row[j] - ui - v[j];
-        double shortest = shortest_[j];
-        if (reduced < shortest) {
-          path_[j] = i;
-          shortest_[j] = shortest = reduced;
-        }
-        if (shortest <= lowest) {
-          if (shortest < lowest) {
-            lowest = shortest;
-            index = it;
-          } else if (preferOnTie(j, remaining_[index])) {
-            index = it;
-          }
-        }
+      double lowest;
+      int j;
+      if (contiguous) {
+        lowest = relax(row, u[i], minVal, i);
+        j = leastLabelled(lowest);
+      } else {
+        const int at = relaxRemaining(row, u[i], minVal, i, numRemaining, lowest);
+        j = at < 0 ? -1 : remaining_[at];
+        if (at >= 0) std::copy(remaining_.begin() + at + 1, remaining_.begin() + numRemaining, remaining_.begin() + at);
       }
-      if (index < 0) throw Error("hungarian: internal error (no finite augmenting path)");
+      if (j < 0) throw Error("hungarian: internal error (no finite augmenting path)");
       minVal = lowest;
-      const int j = remaining_[index];
+      // Settle j: its label is final. For relax(), an infinite label and v_j = -inf keep it out of
+      // the scans (every reduced cost of the column is then +inf) until v_j is restored below.
+      settled_[j] = label_[j];
+      label_[j] = kInf;
       scanned_.push_back(j);
-      retire(j, index, --numRemaining);
+      scannedV_.push_back(v[j]);
+      v[j] = -kInf;
+      const int moved = rankHolder_[--numRemaining];  // the swap-with-last removal of the ranks
+      tieRank_[moved] = tieRank_[j];
+      rankHolder_[tieRank_[j]] = moved;
       if (row4col[j] < 0) {
         sink = j;
       } else {
@@ -90,15 +95,16 @@ class AugmentingPathSolver {
     // Dual update: keeps c - u - v >= 0 and tight on the matching and on the path. The rows the
     // search visited are `current` and the rows matched to the scanned columns before the sink.
     u[current] += minVal;
-    for (const int j : scanned_) {
-      const double gain = minVal - shortest_[j];
+    for (std::size_t k = 0; k < scanned_.size(); ++k) {
+      const int j = scanned_[k];
+      const double gain = minVal - settled_[j];
       if (j != sink) u[row4col[j]] += gain;
-      v[j] -= gain;
+      v[j] = scannedV_[k] - gain;
     }
 
     // Flip the augmenting path ending at `sink`.
     for (int j = sink;;) {
-      const int r = path_[j];
+      const int r = static_cast<int>(pathRow_[j]);
       row4col[j] = r;
       std::swap(col4row[r], j);
       if (r == current) break;
@@ -133,6 +139,12 @@ class AugmentingPathSolver {
   }
 
  private:
+  // From this many columns on, a search step scans every column two at a time (relax()) instead
+  // of the list of remaining ones (relaxRemaining()). Measured on uniform matrices, cold: the
+  // contiguous scan is 1.7x slower at 50 and 100 columns, 1.2x faster at 120, 1.4-1.6x at 150-300,
+  // 1.2-1.4x at 1,000. Both make the same choices.
+  static constexpr int kContiguousFrom = 128;
+
   int rows_;
   int cols_;
 
@@ -141,12 +153,85 @@ class AugmentingPathSolver {
   std::vector<int> col4row, row4col;
 
  private:
-  // Among columns of equal shortest-path cost: a free column (it ends the search sooner), the
-  // latest-ranked one among free columns and the earliest-ranked one among matched ones. The ranks
-  // are the order a swap-with-last removal from the list of remaining columns leaves (the order
-  // this search used to scan them in, as scipy's does). Ranking by that order while the list itself
-  // stays sorted by column (each step then reads the row front to back: 11% faster at n = 1000)
-  // makes the same choices, so the assignments among exact ties are the ones the solver always made.
+  // One Dijkstra step from row i (`row`, potential ui) reached at distance minVal: every column's
+  // label becomes min(label, minVal + c_ij - u_i - v_j), remembering i where it fell; returns the
+  // least label. All columns are scanned, settled ones too (their labels stay +inf, see augment):
+  // a contiguous pass the processor runs two columns at a time, with the same arithmetic as
+  // visiting a list of the remaining columns one by one (which scipy does, and this did).
+  double relax(const double* row, double ui, double minVal, int i) {
+    double* label = label_.data();
+    double* pathRow = pathRow_.data();
+    const double* vv = v.data();
+    const double from = i;
+    double lowest = std::numeric_limits<double>::infinity();
+    int j = 0;
+#if defined(__SSE2__)
+    const __m128d vMin = _mm_set1_pd(minVal), vU = _mm_set1_pd(ui), vFrom = _mm_set1_pd(from);
+    auto step = [&](int k) {
+      const __m128d reduced =
+          _mm_sub_pd(_mm_sub_pd(_mm_add_pd(vMin, _mm_loadu_pd(row + k)), vU), _mm_loadu_pd(vv + k));
+      const __m128d old = _mm_loadu_pd(label + k);
+      const __m128d fell = _mm_cmplt_pd(reduced, old);
+      const __m128d now = _mm_or_pd(_mm_and_pd(fell, reduced), _mm_andnot_pd(fell, old));
+      _mm_storeu_pd(label + k, now);
+      _mm_storeu_pd(pathRow + k, _mm_or_pd(_mm_and_pd(fell, vFrom), _mm_andnot_pd(fell, _mm_loadu_pd(pathRow + k))));
+      return now;
+    };
+    // Two running minima, four columns an iteration: the minimum's latency does not bound the loop.
+    __m128d least0 = _mm_set1_pd(lowest), least1 = least0;
+    for (; j + 4 <= cols_; j += 4) {
+      least0 = _mm_min_pd(least0, step(j));
+      least1 = _mm_min_pd(least1, step(j + 2));
+    }
+    for (; j + 2 <= cols_; j += 2) least0 = _mm_min_pd(least0, step(j));
+    double lanes[2];
+    _mm_storeu_pd(lanes, _mm_min_pd(least0, least1));
+    lowest = std::min(lanes[0], lanes[1]);
+#endif
+    for (; j < cols_; ++j) {
+      const double reduced = minVal + row[j] - ui - vv[j];
+      if (reduced < label[j]) {
+        label[j] = reduced;
+        pathRow[j] = from;
+      }
+      lowest = std::min(lowest, label[j]);
+    }
+    return lowest;
+  }
+
+  // relax() for small problems, where scanning settled columns costs more than it saves: visits
+  // the `count` remaining columns (the list stays sorted, so the row is read front to back) and
+  // returns the list position of the column to settle (as leastLabelled() chooses), its label in
+  // `lowest`; -1 when no label is finite.
+  int relaxRemaining(const double* row, double ui, double minVal, int i, int count, double& lowest) {
+    lowest = std::numeric_limits<double>::infinity();
+    int at = -1;
+    const double from = i;
+    for (int it = 0; it < count; ++it) {
+      const int j = remaining_[it];
+      const double reduced = minVal + row[j] - ui - v[j];
+      double label = label_[j];
+      if (reduced < label) {
+        pathRow_[j] = from;
+        label_[j] = label = reduced;
+      }
+      if (label <= lowest) {  // one comparison for the common case (4-15% faster than two)
+        if (label < lowest) {
+          lowest = label;
+          at = it;
+        } else if (preferOnTie(j, remaining_[at])) {
+          at = it;
+        }
+      }
+    }
+    return at;
+  }
+
+  // Among columns of the same label, whether to settle j rather than `chosen`: a free column (it
+  // ends the search sooner); among free columns the latest-ranked, among matched ones the
+  // earliest-ranked. The ranks are the order a swap-with-last removal from the list of remaining
+  // columns leaves, the order this search scanned them in when it kept such a list unsorted (as
+  // scipy's does), so the choices among exact ties are the ones the solver always made.
   bool preferOnTie(int j, int chosen) const {
     const bool free = row4col[j] < 0;
     const bool chosenFree = row4col[chosen] < 0;
@@ -154,18 +239,24 @@ class AugmentingPathSolver {
     return free ? tieRank_[j] > tieRank_[chosen] : tieRank_[j] < tieRank_[chosen];
   }
 
-  // Removes column j, at `index` of the sorted list, whose last live rank is `last`.
-  void retire(int j, int index, int last) {
-    const int moved = rankHolder_[last];
-    tieRank_[moved] = tieRank_[j];
-    rankHolder_[tieRank_[j]] = moved;
-    std::copy(remaining_.begin() + index + 1, remaining_.begin() + last + 1, remaining_.begin() + index);
+  // The column to settle among those labelled `lowest` (see preferOnTie); -1 when it is +inf
+  // (nothing reachable).
+  int leastLabelled(double lowest) const {
+    if (!(lowest < std::numeric_limits<double>::infinity())) return -1;
+    int chosen = -1;
+    for (int j = 0; j < cols_; ++j) {
+      if (label_[j] == lowest && (chosen < 0 || preferOnTie(j, chosen))) chosen = j;
+    }
+    return chosen;
   }
 
-  std::vector<double> shortest_;
-  std::vector<int> path_, remaining_;
+  std::vector<double> label_;    // per column: the shortest distance found so far (+inf settled)
+  std::vector<double> settled_;  // per settled column: its final distance
+  std::vector<double> pathRow_;  // per column: the row its label came from (a double, for relax)
+  std::vector<int> remaining_;              // relaxRemaining(): the unsettled columns, ascending
   std::vector<int> tieRank_, rankHolder_;  // a column's rank; the column holding a rank
-  std::vector<int> scanned_;               // columns in the order the search took them; the last is the sink
+  std::vector<int> scanned_;               // settled columns in order; the last is the sink
+  std::vector<double> scannedV_;           // their v before the search
 };
 
 }  // namespace detail

@@ -275,10 +275,13 @@ std::vector<int> swapScanHungarian(const CostMatrix& costs) {
 TEST(Hungarian, ChoosesAmongTiesAsTheSwapScanDid) {
   Rng rng(20261223);
   int differsFromColumnOrder = 0;  // ties the two scan orders would break differently
-  for (int trial = 0; trial < 600; ++trial) {
+  for (int trial = 0; trial < 620; ++trial) {
     const Kind kind = trial % 2 == 0 ? Kind::SmallIntegers : Kind::MostlyZero;
-    const int rows = 2 + static_cast<int>(rng.index(40));
-    const int cols = 2 + static_cast<int>(rng.index(40));
+    // The last 20 are large enough for the contiguous scan (128 columns and more, either side).
+    const int span = trial < 600 ? 40 : 200;
+    const int base = trial < 600 ? 2 : 100;
+    const int rows = base + static_cast<int>(rng.index(span));
+    const int cols = base + static_cast<int>(rng.index(span));
     const CostMatrix m = randomMatrix(rows, cols, kind, rng);
     SCOPED_TRACE("trial " + std::to_string(trial) + ", " + std::to_string(rows) + " x " +
                  std::to_string(cols) + ", " + kindName(kind));
@@ -294,7 +297,7 @@ TEST(Hungarian, ChoosesAmongTiesAsTheSwapScanDid) {
     for (int& k : back) k = k < 0 ? k : cols - 1 - k;
     differsFromColumnOrder += back != expected;
   }
-  EXPECT_GT(differsFromColumnOrder, 300);
+  EXPECT_GT(differsFromColumnOrder, 310);
 }
 
 TEST(Hungarian, IsNeverWorseThanGreedy) {
