@@ -56,41 +56,9 @@ class AugmentingPathSolver {
     scannedV_.clear();
     std::fill(label_.begin(), label_.end(), kInf);
     for (int j = 0; j < cols_; ++j) tieRank_[j] = rankHolder_[j] = remaining_[j] = j;
-    const bool contiguous = cols_ >= kContiguousFrom;
-    int numRemaining = cols_;
     double minVal = 0.0;
-    int i = current;
-    int sink = -1;
-    while (sink < 0) {
-      const double* row = c + i * stride;
-      double lowest;
-      int j;
-      if (contiguous) {
-        lowest = relax(row, u[i], minVal, i);
-        j = leastLabelled(lowest);
-      } else {
-        const int at = relaxRemaining(row, u[i], minVal, i, numRemaining, lowest);
-        j = at < 0 ? -1 : remaining_[at];
-        if (at >= 0) std::copy(remaining_.begin() + at + 1, remaining_.begin() + numRemaining, remaining_.begin() + at);
-      }
-      if (j < 0) throw Error("hungarian: internal error (no finite augmenting path)");
-      minVal = lowest;
-      // Settle j: its label is final. For relax(), an infinite label and v_j = -inf keep it out of
-      // the scans (every reduced cost of the column is then +inf) until v_j is restored below.
-      settled_[j] = label_[j];
-      label_[j] = kInf;
-      scanned_.push_back(j);
-      scannedV_.push_back(v[j]);
-      v[j] = -kInf;
-      const int moved = rankHolder_[--numRemaining];  // the swap-with-last removal of the ranks
-      tieRank_[moved] = tieRank_[j];
-      rankHolder_[tieRank_[j]] = moved;
-      if (row4col[j] < 0) {
-        sink = j;
-      } else {
-        i = row4col[j];
-      }
-    }
+    const int sink =
+        cols_ >= kContiguousFrom ? search<true>(c, current, minVal) : search<false>(c, current, minVal);
 
     // Dual update: keeps c - u - v >= 0 and tight on the matching and on the path. The rows the
     // search visited are `current` and the rows matched to the scanned columns before the sink.
@@ -153,6 +121,43 @@ class AugmentingPathSolver {
   std::vector<int> col4row, row4col;
 
  private:
+  // The Dijkstra search from the free row `current` to the nearest free column (returned; its
+  // distance in minVal), settling columns in scanned_. One loop per scan, so each stays tight.
+  template <bool kContiguous>
+  int search(const double* c, int current, double& minVal) {
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    const std::size_t stride = static_cast<std::size_t>(cols_);
+    int numRemaining = cols_;
+    for (int i = current;;) {
+      const double* row = c + i * stride;
+      double lowest;
+      int j;
+      if constexpr (kContiguous) {
+        lowest = relax(row, u[i], minVal, i);
+        j = leastLabelled(lowest);
+      } else {
+        const int at = relaxRemaining(row, u[i], minVal, i, numRemaining, lowest);
+        j = at < 0 ? -1 : remaining_[at];
+        if (at >= 0)
+          std::copy(remaining_.begin() + at + 1, remaining_.begin() + numRemaining, remaining_.begin() + at);
+      }
+      if (j < 0) throw Error("hungarian: internal error (no finite augmenting path)");
+      minVal = lowest;
+      // Settle j: its label is final. For relax(), an infinite label and v_j = -inf keep it out of
+      // the scans (every reduced cost of the column is then +inf) until augment() restores v_j.
+      settled_[j] = label_[j];
+      label_[j] = kInf;
+      scanned_.push_back(j);
+      scannedV_.push_back(v[j]);
+      v[j] = -kInf;
+      const int moved = rankHolder_[--numRemaining];  // the swap-with-last removal of the ranks
+      tieRank_[moved] = tieRank_[j];
+      rankHolder_[tieRank_[j]] = moved;
+      if (row4col[j] < 0) return j;
+      i = row4col[j];
+    }
+  }
+
   // One Dijkstra step from row i (`row`, potential ui) reached at distance minVal: every column's
   // label becomes min(label, minVal + c_ij - u_i - v_j), remembering i where it fell; returns the
   // least label. All columns are scanned, settled ones too (their labels stay +inf, see augment):
@@ -174,7 +179,8 @@ class AugmentingPathSolver {
       const __m128d fell = _mm_cmplt_pd(reduced, old);
       const __m128d now = _mm_or_pd(_mm_and_pd(fell, reduced), _mm_andnot_pd(fell, old));
       _mm_storeu_pd(label + k, now);
-      _mm_storeu_pd(pathRow + k, _mm_or_pd(_mm_and_pd(fell, vFrom), _mm_andnot_pd(fell, _mm_loadu_pd(pathRow + k))));
+      _mm_storeu_pd(pathRow + k,
+                    _mm_or_pd(_mm_and_pd(fell, vFrom), _mm_andnot_pd(fell, _mm_loadu_pd(pathRow + k))));
       return now;
     };
     // Two running minima, four columns an iteration: the minimum's latency does not bound the loop.
@@ -250,10 +256,10 @@ class AugmentingPathSolver {
     return chosen;
   }
 
-  std::vector<double> label_;    // per column: the shortest distance found so far (+inf settled)
-  std::vector<double> settled_;  // per settled column: its final distance
-  std::vector<double> pathRow_;  // per column: the row its label came from (a double, for relax)
-  std::vector<int> remaining_;              // relaxRemaining(): the unsettled columns, ascending
+  std::vector<double> label_;              // per column: the shortest distance found so far (+inf settled)
+  std::vector<double> settled_;            // per settled column: its final distance
+  std::vector<double> pathRow_;            // per column: the row its label came from (a double, for relax)
+  std::vector<int> remaining_;             // relaxRemaining(): the unsettled columns, ascending
   std::vector<int> tieRank_, rankHolder_;  // a column's rank; the column holding a rank
   std::vector<int> scanned_;               // settled columns in order; the last is the sink
   std::vector<double> scannedV_;           // their v before the search
