@@ -57,8 +57,8 @@ class AugmentingPathSolver {
     std::fill(label_.begin(), label_.end(), kInf);
     for (int j = 0; j < cols_; ++j) tieRank_[j] = rankHolder_[j] = remaining_[j] = j;
     double minVal = 0.0;
-    const int sink =
-        cols_ >= kContiguousFrom ? search<true>(c, current, minVal) : search<false>(c, current, minVal);
+    const int sink = cols_ >= kContiguousFrom ? search<true>(c, current, cols_, minVal)
+                                              : search<false>(c, current, cols_, minVal);
 
     // Dual update: keeps c - u - v >= 0 and tight on the matching and on the path. The rows the
     // search visited are `current` and the rows matched to the scanned columns before the sink.
@@ -121,14 +121,15 @@ class AugmentingPathSolver {
   std::vector<int> col4row, row4col;
 
  private:
-  // The Dijkstra search from the free row `current` to the nearest free column (returned; its
-  // distance in minVal), settling columns in scanned_. One loop per scan, so each stays tight.
+  // The Dijkstra search, from row i with numRemaining columns unsettled, to the nearest free
+  // column (returned; its distance in minVal), settling columns in scanned_. One loop per scan, so
+  // each stays tight. A contiguous search whose settled columns outnumber a third of all goes on
+  // with the list of the others (the list scan costs about 1.5x as much per column visited).
   template <bool kContiguous>
-  int search(const double* c, int current, double& minVal) {
+  int search(const double* c, int i, int numRemaining, double& minVal) {
     constexpr double kInf = std::numeric_limits<double>::infinity();
     const std::size_t stride = static_cast<std::size_t>(cols_);
-    int numRemaining = cols_;
-    for (int i = current;;) {
+    for (;;) {
       const double* row = c + i * stride;
       double lowest;
       int j;
@@ -155,6 +156,15 @@ class AugmentingPathSolver {
       rankHolder_[tieRank_[j]] = moved;
       if (row4col[j] < 0) return j;
       i = row4col[j];
+      if constexpr (kContiguous) {
+        if (3 * numRemaining < 2 * cols_) {
+          int k = 0;
+          for (int col = 0; col < cols_; ++col) {
+            if (v[col] != -kInf) remaining_[k++] = col;  // settled columns carry v = -inf
+          }
+          return search<false>(c, i, numRemaining, minVal);
+        }
+      }
     }
   }
 

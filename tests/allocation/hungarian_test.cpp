@@ -298,6 +298,15 @@ TEST(Hungarian, ChoosesAmongTiesAsTheSwapScanDid) {
     differsFromColumnOrder += back != expected;
   }
   EXPECT_GT(differsFromColumnOrder, 310);
+  // Products (r + 1)(c + 1) (Machol & Wien's hard instance): every row's search settles most
+  // columns, so the contiguous scan hands over to the list of the remaining ones mid-search.
+  for (const auto& [rows, cols] : {std::pair{150, 150}, std::pair{140, 200}, std::pair{210, 130}}) {
+    CostMatrix m(rows, cols);
+    for (int r = 0; r < rows; ++r) {
+      for (int k = 0; k < cols; ++k) m(r, k) = static_cast<double>((r + 1) * (k + 1));
+    }
+    EXPECT_EQ(solveHungarian(m), swapScanHungarian(m)) << rows << " x " << cols;
+  }
 }
 
 TEST(Hungarian, IsNeverWorseThanGreedy) {
