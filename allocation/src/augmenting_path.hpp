@@ -57,8 +57,14 @@ class AugmentingPathSolver {
     std::fill(label_.begin(), label_.end(), kInf);
     for (int j = 0; j < cols_; ++j) tieRank_[j] = rankHolder_[j] = remaining_[j] = j;
     double minVal = 0.0;
-    const int sink = cols_ >= kContiguousFrom ? search<true>(c, current, cols_, minVal)
-                                              : search<false>(c, current, cols_, minVal);
+    int sink = -1;
+    try {
+      sink = cols_ >= kContiguousFrom ? search<true>(c, current, cols_, minVal)
+                                      : search<false>(c, current, cols_, minVal);
+    } catch (...) {
+      for (std::size_t k = 0; k < scanned_.size(); ++k) v[scanned_[k]] = scannedV_[k];  // as before
+      throw;
+    }
 
     // Dual update: keeps c - u - v >= 0 and tight on the matching and on the path. The rows the
     // search visited are `current` and the rows matched to the scanned columns before the sink.
@@ -235,7 +241,7 @@ class AugmentingPathSolver {
         if (label < lowest) {
           lowest = label;
           at = it;
-        } else if (preferOnTie(j, remaining_[at])) {
+        } else if (at >= 0 && preferOnTie(j, remaining_[at])) {
           at = it;
         }
       }
