@@ -51,7 +51,6 @@ class AugmentingPathSolver {
   /// costs with rows <= cols).
   void augment(const double* c, int current) {
     constexpr double kInf = std::numeric_limits<double>::infinity();
-    const std::size_t stride = static_cast<std::size_t>(cols_);
     scanned_.clear();
     scannedV_.clear();
     std::fill(label_.begin(), label_.end(), kInf);
