@@ -198,15 +198,10 @@ class AugmentingPathSolver {
                     _mm_or_pd(_mm_and_pd(fell, vFrom), _mm_andnot_pd(fell, _mm_loadu_pd(pathRow + k))));
       return now;
     };
-    // Two running minima, four columns an iteration: the minimum's latency does not bound the loop.
-    __m128d least0 = _mm_set1_pd(lowest), least1 = least0;
-    for (; j + 4 <= cols_; j += 4) {
-      least0 = _mm_min_pd(least0, step(j));
-      least1 = _mm_min_pd(least1, step(j + 2));
-    }
-    for (; j + 2 <= cols_; j += 2) least0 = _mm_min_pd(least0, step(j));
+    __m128d least = _mm_set1_pd(lowest);
+    for (; j + 2 <= cols_; j += 2) least = _mm_min_pd(least, step(j));
     double lanes[2];
-    _mm_storeu_pd(lanes, _mm_min_pd(least0, least1));
+    _mm_storeu_pd(lanes, least);
     lowest = std::min(lanes[0], lanes[1]);
 #endif
     for (; j < cols_; ++j) {
