@@ -4,8 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 namespace rbso {
@@ -64,6 +67,41 @@ TEST(ThreadBudget, NestedLoopsShareOneBudget) {
     EXPECT_LE(most.load(), 4) << outer << " outer jobs";
     EXPECT_EQ(threadBudget(), 4u);
   }
+}
+
+// The helper threads are kept: a helper that served one loop serves later ones (a thread started
+// per loop would count one loop, its thread-local counter being new).
+TEST(ParallelFor, KeepsItsHelperThreadsBetweenLoops) {
+  BudgetGuard guard;
+  setThreadBudget(2);
+  thread_local int loopsServed = 0;
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<int> most{0};
+  for (int loop = 0; loop < 10; ++loop) {
+    std::atomic<bool> counted{false};
+    parallelFor(20, 2, [&](std::size_t) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));  // long enough for the helper to join
+      if (std::this_thread::get_id() == caller || counted.exchange(true)) return;
+      const int served = ++loopsServed;
+      int seen = most.load();
+      while (served > seen && !most.compare_exchange_weak(seen, served)) {
+      }
+    });
+  }
+  EXPECT_GT(most.load(), 1);
+}
+
+// Inner loops asking for more helpers than are idle (every pool thread busy in the outer loop)
+// still run every index once: the tickets nobody takes are withdrawn, the caller does the work.
+TEST(ParallelFor, LoopsFinishWhenThePoolIsBusy) {
+  BudgetGuard guard;
+  setThreadBudget(4);
+  std::vector<std::atomic<int>> hits(4 * 300);
+  parallelFor(4, 4, [&](std::size_t job) {
+    setThreadBudget(4);  // more than this job's share: its helpers may be busy
+    parallelFor(300, 4, [&](std::size_t i) { ++hits[job * 300 + i]; });
+  });
+  EXPECT_TRUE(std::all_of(hits.begin(), hits.end(), [](const std::atomic<int>& h) { return h.load() == 1; }));
 }
 
 }  // namespace

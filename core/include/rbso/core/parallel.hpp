@@ -10,9 +10,6 @@
 #include <cstddef>
 #include <exception>
 #include <mutex>
-#include <system_error>
-#include <thread>
-#include <vector>
 
 namespace rbso {
 
@@ -29,9 +26,17 @@ void setThreadBudget(std::size_t threads);
 /// Results never depend on it (every parallel caller in rbso is tested for that).
 std::size_t workerCount(int threads);
 
+namespace detail {
+/// Runs work(context) on the calling thread and on up to `helpers` threads of rbso's pool (fewer
+/// when they are busy elsewhere); returns once every thread that ran it has returned. work must
+/// not throw.
+void runWithHelpers(std::size_t helpers, void (*work)(void*), void* context);
+}  // namespace detail
+
 /// Runs job(i) for every i < n on up to `threads` threads (the caller's included, never more than
 /// the budget), each taking the next index; each worker's own budget is an equal share of the
-/// caller's. Rethrows the first exception once all have stopped.
+/// caller's. The helper threads are kept between calls. Rethrows the first exception once all
+/// have stopped.
 template <class Job>
 void parallelFor(std::size_t n, std::size_t threads, const Job& job) {
   const std::size_t budget = threadBudget();
@@ -51,17 +56,9 @@ void parallelFor(std::size_t n, std::size_t threads, const Job& job) {
       }
     }
   };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) {
-    try {
-      pool.emplace_back(work);
-    } catch (const std::system_error&) {
-      break;  // no more threads to be had: the ones running (and this one) do all the work
-    }
-  }
-  work();
+  detail::runWithHelpers(
+      threads - 1, [](void* w) { (*static_cast<decltype(work)*>(w))(); }, &work);
   setThreadBudget(budget);  // the caller's own budget again
-  for (std::thread& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
 }
 
