@@ -7,7 +7,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <string>
+#include <unordered_map>
 #include <utility>
 
 namespace rbso {
@@ -70,9 +72,55 @@ double pathLength(const std::vector<Vec2>& path) {
   return length;
 }
 
+// The endpoints' verdicts, by exact (x, y, r): a lazy allocation asks for the same few hundred
+// starts and goals in thousands of pairs (at 300 robots, 1.1 M disc checks for 555,000 pairs of
+// 24,000 distinct endpoints). The verdict is a function of the point and radius alone, the world
+// being fixed, so remembering it changes no answer. Bounded: forgotten wholesale when full.
+class Planner::EndpointMemo {
+ public:
+  template <class Check>
+  bool free(const Vec2& p, double r, const Check& check) {
+    const Key key{bits(p.x()), bits(p.y()), bits(r)};
+    if (const auto it = verdicts_.find(key); it != verdicts_.end()) return it->second;
+    if (verdicts_.size() >= kCapacity) verdicts_.clear();
+    const bool verdict = check();
+    verdicts_.emplace(key, verdict);
+    return verdict;
+  }
+
+ private:
+  static constexpr std::size_t kCapacity = 1 << 16;
+  struct Key {
+    std::uint64_t x, y, r;
+    bool operator==(const Key& o) const { return x == o.x && y == o.y && r == o.r; }
+  };
+  struct Hash {
+    std::size_t operator()(const Key& k) const {
+      std::uint64_t h = k.x * 0x9E3779B97F4A7C15ULL;
+      h = (h ^ (h >> 29) ^ k.y) * 0xBF58476D1CE4E5B9ULL;
+      h = (h ^ (h >> 32) ^ k.r) * 0x94D049BB133111EBULL;
+      return static_cast<std::size_t>(h ^ (h >> 31));
+    }
+  };
+  // -0.0 and 0.0 are different keys: both are asked rarely, and each gets the check's own answer.
+  static std::uint64_t bits(double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
+  }
+  std::unordered_map<Key, bool, Hash> verdicts_;
+};
+
 Planner::Planner(const CollisionChecker* checker, std::string what)
-    : checker_(checker), what_(std::move(what)) {
+    : checker_(checker), what_(std::move(what)), endpoints_(std::make_unique<EndpointMemo>()) {
   if (!checker_) throw Error(what_ + ": the planner context has no collision checker");
+}
+
+Planner::~Planner() = default;
+
+bool Planner::endpointFree(const Vec2& p, double r) {
+  if (!finite(p)) return false;
+  return endpoints_->free(p, r, [&] { return checker_->discFree(p, r); });
 }
 
 void Planner::checkRadius(double r) const {
@@ -101,9 +149,9 @@ PlanResult Planner::plan(const PlanRequest& request, const StopCondition& stop) 
   checkRadius(request.robotRadius);
   const double r = request.robotRadius;
   PlanResult result;
-  if (!finite(request.start) || !checker_->discFree(request.start, r)) {
+  if (!endpointFree(request.start, r)) {
     result = refused(PlanStatus::InvalidStart, request.start);
-  } else if (!finite(request.goal) || !checker_->discFree(request.goal, r)) {
+  } else if (!endpointFree(request.goal, r)) {
     result = refused(PlanStatus::InvalidGoal, request.start);
   } else if (request.goal == request.start) {
     result = refused(PlanStatus::ExactSolution, request.start);  // already there: length 0
@@ -125,7 +173,7 @@ std::vector<std::vector<PlanResult>> Planner::planRows(const RowsRequest& reques
   std::vector<std::size_t> rowOf, colOf;
   std::vector<bool> goalValid(request.goals.size());
   for (std::size_t j = 0; j < request.goals.size(); ++j) {
-    goalValid[j] = finite(request.goals[j]) && checker_->discFree(request.goals[j], r);
+    goalValid[j] = endpointFree(request.goals[j], r);
     if (goalValid[j]) {
       valid.goals.push_back(request.goals[j]);
       colOf.push_back(j);
@@ -134,7 +182,7 @@ std::vector<std::vector<PlanResult>> Planner::planRows(const RowsRequest& reques
   std::vector<std::vector<PlanResult>> rows(request.starts.size());
   for (std::size_t i = 0; i < request.starts.size(); ++i) {
     const Vec2& start = request.starts[i];
-    const bool startValid = finite(start) && checker_->discFree(start, r);
+    const bool startValid = endpointFree(start, r);
     rows[i].reserve(request.goals.size());
     for (std::size_t j = 0; j < request.goals.size(); ++j) {
       rows[i].push_back(refused(startValid ? PlanStatus::InvalidGoal : PlanStatus::InvalidStart, start));
@@ -172,9 +220,9 @@ std::vector<PlanResult> Planner::planPairs(const std::vector<PlanRequest>& reque
   for (std::size_t k = 0; k < requests.size(); ++k) {
     const PlanRequest& q = requests[k];
     checkRadius(q.robotRadius);
-    if (!finite(q.start) || !checker_->discFree(q.start, q.robotRadius)) {
+    if (!endpointFree(q.start, q.robotRadius)) {
       results[k] = refused(PlanStatus::InvalidStart, q.start);
-    } else if (!finite(q.goal) || !checker_->discFree(q.goal, q.robotRadius)) {
+    } else if (!endpointFree(q.goal, q.robotRadius)) {
       results[k] = refused(PlanStatus::InvalidGoal, q.start);
     } else if (q.goal == q.start) {
       results[k] = refused(PlanStatus::ExactSolution, q.start);  // already there: length 0

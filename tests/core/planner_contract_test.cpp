@@ -165,5 +165,39 @@ TEST(PlannerContract, RowsAndPairsAnswerAsPlanDoesPerQuery) {
   }
 }
 
+// Each distinct (endpoint, radius) is checked once per planner: a lazy allocation asks for the
+// same starts and goals in thousands of pairs. The verdicts are those of fresh checks.
+TEST(PlannerContract, EachEndpointIsCheckedOnceAndAnsweredAsAFreshCheckWould) {
+  test::ExactChecker checker(wallWorld());
+  StraightLine planner(checker);
+  const std::vector<Vec2> starts{{20.0, 90.0}, {50.0, 40.0}, {20.0, 20.0}, {38.0, 50.0}};
+  const std::vector<Vec2> goals{{80.0, 90.0}, {150.0, 0.0}, {80.0, 20.0}, {30.0, 95.0}, {62.0, 50.0}};
+  std::vector<PlanRequest> pairs;
+  for (double r : {1.0, 3.0}) {
+    for (const Vec2& s : starts)
+      for (const Vec2& g : goals) pairs.push_back({s, g, r});
+  }
+  const auto first = planner.planPairs(pairs, {});
+  // A start is checked once per radius; a goal only when its start was free.
+  const long checks = checker.discQueries;
+  EXPECT_LE(checks, 2 * static_cast<long>(starts.size() + goals.size()));
+  const auto again = planner.planPairs(pairs, {});
+  EXPECT_EQ(checker.discQueries, checks);  // nothing checked twice
+  test::ExactChecker freshChecker(wallWorld());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const bool startFree = freshChecker.discFree(pairs[k].start, pairs[k].robotRadius);
+    const bool goalFree = freshChecker.discFree(pairs[k].goal, pairs[k].robotRadius);
+    const PlanStatus expected = !startFree  ? PlanStatus::InvalidStart
+                                : !goalFree ? PlanStatus::InvalidGoal
+                                            : first[k].status;
+    EXPECT_EQ(first[k].status, expected) << k;
+    EXPECT_EQ(again[k].status, first[k].status) << k;
+    EXPECT_EQ(again[k].path, first[k].path) << k;
+  }
+  // (38, 50) is free for radius 1 and reaches into the wall for 3: one verdict per radius.
+  EXPECT_NE(first[3 * goals.size()].status, PlanStatus::InvalidStart);
+  EXPECT_EQ(first[(starts.size() + 3) * goals.size()].status, PlanStatus::InvalidStart);
+}
+
 }  // namespace
 }  // namespace rbso

@@ -113,7 +113,7 @@ struct RowsRequest {
 /// Never throws for unreachable or invalid queries: those are statuses.
 class Planner {
  public:
-  virtual ~Planner() = default;
+  virtual ~Planner();
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;
 
@@ -157,9 +157,13 @@ class Planner {
  private:
   // Steps 4 and 5 of the contract for one answer.
   void certify(PlanResult& result, const Vec2& start, double r) const;
+  // Step 2's test of one endpoint: finite and discFree, remembered (see EndpointMemo).
+  bool endpointFree(const Vec2& p, double r);
 
+  class EndpointMemo;
   const CollisionChecker* checker_;
   std::string what_;
+  std::unique_ptr<EndpointMemo> endpoints_;
 };
 
 /// The registry of planners. Planners register themselves from their library (see
