@@ -32,16 +32,15 @@ struct Robot {
   bool busy() const { return failed || arrived || stuck || handling >= 0; }
 };
 
-// The point `distance` further along the robot's remaining path, and the waypoints passed.
+// The point `distance` further along the robot's remaining path.
 struct Advance {
   Vec2 pos;
-  std::size_t next;
-  std::vector<Vec2> corners;  // waypoints passed on the way (for the swept check)
-  double travelled = 0.0;     // along the path
+  std::size_t next;        // the first waypoint not passed
+  double travelled = 0.0;  // along the path
 };
 
 Advance advanceAlong(const Robot& robot, double distance) {
-  Advance a{robot.pos, robot.next, {}, 0.0};
+  Advance a{robot.pos, robot.next, 0.0};
   const double wanted = distance;
   while (a.next < robot.path.size()) {
     const Vec2& wp = robot.path[a.next];
@@ -53,7 +52,6 @@ Advance advanceAlong(const Robot& robot, double distance) {
     }
     distance -= gap;
     a.pos = wp;
-    a.corners.push_back(wp);
     ++a.next;
   }
   a.travelled = wanted - distance;
@@ -123,11 +121,11 @@ class RobotGrid {
   std::vector<long> cellOf_;
 };
 
-// Per robot, a disc known to be free of obstacles and inside the bounds (centre and clearance from
-// one distance query). A move whose swept disc stays inside it needs no collision query: a
-// conservative shortcut (the exact test runs whenever the ball does not settle it), so outcomes are
-// those of the exact tests. The margin keeps the shortcut away from the last digits of FCL's
-// distance.
+// The independent obstacle count's disc tests. Per robot, a disc known to be free of obstacles and
+// inside the bounds (centre and clearance from one distance query): a position whose disc lies in
+// it needs no collision query. A conservative shortcut (the exact test runs whenever the ball does
+// not settle it, and a robot that has not moved keeps its last answer), so the count is that of
+// the exact tests. The margin keeps the shortcut away from the last digits of FCL's distance.
 class FreeBalls {
  public:
   FreeBalls(const CollisionChecker& checker, int robots, double r, double stepLength)
@@ -139,20 +137,13 @@ class FreeBalls {
 
   bool discFree(int i, const Vec2& p) {
     if (inside(i, p)) return true;
-    return checker_.discFree(p, r_);
-  }
-  // The robot's swept disc from `from` along `corners` to `to`.
-  bool sweptFree(int i, const Vec2& from, const std::vector<Vec2>& corners, const Vec2& to) {
-    if (inside(i, from) && inside(i, to) &&
-        std::all_of(corners.begin(), corners.end(), [&](const Vec2& v) { return inside(i, v); })) {
-      return true;
+    Ball& b = balls_[static_cast<std::size_t>(i)];
+    if (!b.answered || b.answeredAt != p) {
+      b.answered = true;
+      b.answeredAt = p;
+      b.answer = checker_.discFree(p, r_);
     }
-    Vec2 at = from;
-    for (const Vec2& corner : corners) {
-      if (!checker_.sweptDiscFree(at, corner, r_)) return false;
-      at = corner;
-    }
-    return checker_.sweptDiscFree(at, to, r_);
+    return b.answer;
   }
   // Re-centres robot i's ball at p when it has moved far enough for a new one to pay off.
   void refresh(int i, const Vec2& p) {
@@ -175,6 +166,10 @@ class FreeBalls {
     Vec2 center{0.0, 0.0};
     double radius = -1.0;
     bool valid = false;
+    // The last exact test of a disc outside the ball.
+    bool answered = false;
+    Vec2 answeredAt{0.0, 0.0};
+    bool answer = false;
   };
   bool inside(int i, const Vec2& p) const {
     const Ball& b = balls_[static_cast<std::size_t>(i)];
@@ -306,18 +301,17 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
     }
   };
 
-  // Indexed execution: robot-robot checks through the robot grid, obstacle checks through each
+  // Indexed execution: robot-robot checks through the robot grid, the obstacle count through each
   // robot's free ball, sensing through the field's target grid. Each answers exactly what the
-  // all-pairs loops and per-move collision queries answer, so trajectories are unchanged.
+  // all-pairs loops and per-position collision queries answer. A move needs no obstacle test: it
+  // stays on the robot's path, which the planner contract checked (or built) free (core/planner.hpp,
+  // step 4); the count below would report a planner that broke it.
   RobotGrid grid(scenario.world.bounds, r, n);
   for (int i = 0; i < n; ++i) grid.insert(i, robots[i].pos);
   FreeBalls balls(*c.collision, n, r, stepLength);  // refreshed after every step's moves
   for (int i = 0; i < n; ++i) balls.refresh(i, robots[i].pos);
   auto overlapsOtherRobot = [&](int i, const Vec2& p) {
     return grid.anyNear(p, [&](int j) { return j != i && (robots[j].pos - p).squaredNorm() < 4.0 * r * r; });
-  };
-  auto obstacleFree = [&](int i, const Vec2& from, const Advance& a) {
-    return balls.sweptFree(i, from, a.corners, a.pos);
   };
   std::unique_ptr<FullAllocator> fullAllocator;
   if (c.allocator == nullptr) fullAllocator = std::make_unique<FullAllocator>(*c.costModel, *c.assigner);
@@ -427,7 +421,7 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
         if (robot.busy()) continue;
         Advance a = advanceAlong(robot, stepLength);
         bool moved = false;
-        if (!overlapsOtherRobot(i, a.pos) && obstacleFree(i, robot.pos, a)) {
+        if (!overlapsOtherRobot(i, a.pos)) {
           moved = true;
         } else {
           // Go as far as is safe along the path (bisection on the distance), else wait.
@@ -435,7 +429,7 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
           for (int k = 0; k < 12; ++k) {
             const double mid = 0.5 * (lo + hi);
             const Advance b = advanceAlong(robot, mid);
-            if (!overlapsOtherRobot(i, b.pos) && obstacleFree(i, robot.pos, b))
+            if (!overlapsOtherRobot(i, b.pos))
               lo = mid;
             else
               hi = mid;

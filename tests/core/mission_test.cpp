@@ -187,5 +187,48 @@ mission: {max_steps: 600, max_steps_per_iteration: 150}
   EXPECT_EQ(ra.targets, rb.targets);
 }
 
+// Claims its paths free by construction but draws a straight line through anything: the engine
+// takes a planned path as the contract certified it, so only the obstacle count can tell.
+class ThroughWallsPlanner : public Planner {
+ public:
+  explicit ThroughWallsPlanner(const CollisionChecker& c) : Planner(&c, "through-walls planner") {}
+  PlannerCaps caps() const override {
+    PlannerCaps caps;
+    caps.freeByConstruction = true;
+    return caps;
+  }
+  std::vector<ParamInfo> params() const override { return {}; }
+
+ protected:
+  PlanResult solve(const PlanRequest& q, const StopCondition&) override {
+    PlanResult r;
+    r.status = PlanStatus::ExactSolution;
+    r.path = {q.start, q.goal};
+    return r;
+  }
+};
+
+TEST(Mission, MovesFollowThePlannedPathAndTheObstacleCountReportsAPlannerThatBrokeTheContract) {
+  // A wall x in [100, 120] between the robot (x = 50) and its goal (x = 250); robot radius 5 (the
+  // default), 1 unit a step. The robot drives straight through it: its disc overlaps the wall
+  // while its centre is within (95, 125), steps 46 to 74, 29 positions.
+  Harness h(
+      R"(map: {bounds: {min: [0, 0], max: [300, 100]}, obstacles: [{rect: {min: [100, 0], max: [120, 100]}}]}
+swarm: {robots: 1, start: {positions: [[50, 50]]}}
+targets: [[290, 90]]
+mission: {max_steps: 100, max_steps_per_iteration: 100}
+)",
+      {{250, 50}});
+  ThroughWallsPlanner planner(*h.collision);
+  const RunRecord r =
+      runMission(h.scenario, {h.strategy.get(), &h.costs, &h.assigner, &planner, h.collision.get()}, {});
+  ASSERT_EQ(r.trajectory.size(), 101u);
+  EXPECT_NEAR(r.trajectory.back().x(), 150.0, 1e-9);
+  EXPECT_EQ(r.robotObstacleCollisions, 29);
+  int overlapping = 0;
+  for (const Vec2& p : r.trajectory) overlapping += h.collision->discFree(p, 5.0) ? 0 : 1;
+  EXPECT_EQ(overlapping, 29);
+}
+
 }  // namespace
 }  // namespace rbso
