@@ -1,5 +1,9 @@
 #include "rbso/core/parallel.hpp"
 
+#include <pthread.h>
+
+#include <algorithm>
+#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <system_error>
@@ -14,35 +18,40 @@ thread_local std::size_t budgetOfThisThread = 0;  // 0: the hardware threads
 // The helper threads of every parallel loop, started on first need and kept: a lazy allocation
 // plans in thousands of small batches, and starting threads for each cost ~50 us a batch
 // (measured). A loop hands out tickets; an idle worker takes one and runs the loop's work with the
-// caller. The caller withdraws the tickets nobody took once its own work() returns and waits only
-// for the helpers that did take one, so a loop never waits for a busy pool (nested loops, or a
-// forked child that has no workers) and finishes on fewer threads instead. Hand-written: neither
-// the standard library nor a Debian package we already use has a pool that can withdraw work.
+// caller. Workers are started until the idle ones cover a loop's tickets, so nested loops get
+// their share as when each loop started its own threads. The caller withdraws the tickets nobody
+// took once its own work() returns and waits only for the helpers that did take one, so a loop
+// never waits for a busy pool and finishes on fewer threads instead. Hand-written: neither the
+// standard library nor a Debian package we already use has a pool that can withdraw work.
+//
+// The pool is never destroyed (its threads are detached and end with the process), so a loop run
+// by a static destructor, or exit() called from a job, finds it intact; a forked child, which has
+// none of the parent's threads, gets a pool of its own on its first loop.
 class HelperPool {
  public:
-  ~HelperPool() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stopping_ = true;
-    }
-    wake_.notify_all();
-    for (std::thread& t : workers_) t.join();
-  }
-
   void run(std::size_t helpers, void (*work)(void*), void* context) {
     Loop loop;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      startWorkers(helpers);
-      for (std::size_t k = 0; k < helpers; ++k) queue_.push_back({work, context, &loop});
+      const std::size_t idle = idle_ > queue_.size() ? idle_ - queue_.size() : 0;
+      if (idle < helpers) startWorkers(helpers - idle);
+      try {
+        for (std::size_t k = 0; k < helpers; ++k) queue_.push_back({work, context, &loop});
+      } catch (...) {
+        withdraw(loop);
+        throw;
+      }
     }
     wake_.notify_all();
     work(context);
     std::unique_lock<std::mutex> lock(mutex_);
-    queue_.erase(
-        std::remove_if(queue_.begin(), queue_.end(), [&](const Ticket& t) { return t.loop == &loop; }),
-        queue_.end());
+    withdraw(loop);
     done_.wait(lock, [&] { return loop.running == 0; });
+  }
+
+  std::size_t threads() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return threads_;
   }
 
  private:
@@ -55,22 +64,31 @@ class HelperPool {
     Loop* loop;
   };
 
+  // Under mutex_.
+  void withdraw(const Loop& loop) {
+    queue_.erase(
+        std::remove_if(queue_.begin(), queue_.end(), [&](const Ticket& t) { return t.loop == &loop; }),
+        queue_.end());
+  }
+
   // Under mutex_. Fewer threads than asked for when the system has no more to give.
-  void startWorkers(std::size_t wanted) {
-    while (workers_.size() < wanted) {
+  void startWorkers(std::size_t count) {
+    for (std::size_t k = 0; k < count && threads_ < kMaxThreads; ++k) {
       try {
-        workers_.emplace_back([this] { serve(); });
+        std::thread([this] { serve(); }).detach();
       } catch (const std::system_error&) {
         return;
       }
+      ++threads_;
     }
   }
 
   void serve() {
     std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
-      wake_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
-      if (queue_.empty()) return;  // stopping
+      ++idle_;
+      wake_.wait(lock, [&] { return !queue_.empty(); });
+      --idle_;
       const Ticket ticket = queue_.front();
       queue_.pop_front();
       ++ticket.loop->running;
@@ -82,17 +100,30 @@ class HelperPool {
     }
   }
 
+  static constexpr std::size_t kMaxThreads = 1024;
   std::mutex mutex_;
-  std::condition_variable wake_;  // workers: a ticket or the end
+  std::condition_variable wake_;  // workers: a ticket
   std::condition_variable done_;  // callers: a helper left its loop
   std::deque<Ticket> queue_;
-  std::vector<std::thread> workers_;
-  bool stopping_ = false;
+  std::size_t threads_ = 0;  // started
+  std::size_t idle_ = 0;     // waiting for a ticket
 };
 
+// The process's pool, made on first use; a forked child forgets its parent's (whose threads it
+// does not have, and whose lock may even be held) and makes its own.
+std::atomic<HelperPool*> processPool{nullptr};
+
+void forgetPoolInChild() { processPool.store(nullptr); }
+
 HelperPool& helperPool() {
-  static HelperPool pool;
-  return pool;
+  HelperPool* pool = processPool.load(std::memory_order_acquire);
+  if (pool != nullptr) return *pool;
+  static const bool registered = pthread_atfork(nullptr, nullptr, forgetPoolInChild) == 0;
+  (void)registered;
+  auto* fresh = new HelperPool;  // never deleted, see HelperPool
+  if (processPool.compare_exchange_strong(pool, fresh, std::memory_order_acq_rel)) return *fresh;
+  delete fresh;  // another thread made it first (no threads started yet)
+  return *pool;
 }
 
 }  // namespace
@@ -110,6 +141,8 @@ std::size_t workerCount(int threads) {
 }
 
 namespace detail {
+
+std::size_t helperThreads() { return helperPool().threads(); }
 
 void runWithHelpers(std::size_t helpers, void (*work)(void*), void* context) {
   if (helpers == 0) {

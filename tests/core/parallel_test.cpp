@@ -70,14 +70,15 @@ TEST(ThreadBudget, NestedLoopsShareOneBudget) {
 }
 
 // The helper threads are kept: a helper that served one loop serves later ones (a thread started
-// per loop would count one loop, its thread-local counter being new).
+// per loop would count one loop, its thread-local counter being new), and loops that find an idle
+// helper start no thread.
 TEST(ParallelFor, KeepsItsHelperThreadsBetweenLoops) {
   BudgetGuard guard;
   setThreadBudget(2);
   thread_local int loopsServed = 0;
   const std::thread::id caller = std::this_thread::get_id();
   std::atomic<int> most{0};
-  for (int loop = 0; loop < 10; ++loop) {
+  auto loop = [&] {
     std::atomic<bool> counted{false};
     parallelFor(20, 2, [&](std::size_t) {
       std::this_thread::sleep_for(std::chrono::milliseconds(2));  // long enough for the helper to join
@@ -87,7 +88,14 @@ TEST(ParallelFor, KeepsItsHelperThreadsBetweenLoops) {
       while (served > seen && !most.compare_exchange_weak(seen, served)) {
       }
     });
-  }
+  };
+  loop();
+  const std::size_t started = detail::helperThreads();
+  ASSERT_GE(started, 1u);
+  // One helper serves each loop: with `started` of them (earlier tests may have started more),
+  // one serves two of any started + 1 loops it joins; the helper joins nearly every loop.
+  for (std::size_t k = 0; k < 2 * started + 2; ++k) loop();
+  EXPECT_EQ(detail::helperThreads(), started);
   EXPECT_GT(most.load(), 1);
 }
 

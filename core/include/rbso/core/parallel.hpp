@@ -31,6 +31,8 @@ namespace detail {
 /// when they are busy elsewhere); returns once every thread that ran it has returned. work must
 /// not throw.
 void runWithHelpers(std::size_t helpers, void (*work)(void*), void* context);
+/// The helper threads the pool has started so far (for tests).
+std::size_t helperThreads();
 }  // namespace detail
 
 /// Runs job(i) for every i < n on up to `threads` threads (the caller's included, never more than
