@@ -183,7 +183,10 @@ class FreeBalls {
 };
 
 // An allocator's answer must fit the iteration (a plug-in allocator could get this wrong).
-void checkAllocation(const Allocation& a, int robots, int goals) {
+// Its plans are driven without an obstacle test of their own (see runMission), so each must be a
+// planner's answer from the robot's position (the contract checked the rest).
+void checkAllocation(const Allocation& a, const std::vector<Vec2>& positions, int goals) {
+  const int robots = static_cast<int>(positions.size());
   const std::size_t cells = static_cast<std::size_t>(robots) * static_cast<std::size_t>(goals);
   if (static_cast<int>(a.assignment.size()) != robots || static_cast<int>(a.plans.size()) != robots ||
       a.exact.size() != cells || a.costs.rows != robots || a.costs.cols != goals ||
@@ -194,6 +197,13 @@ void checkAllocation(const Allocation& a, int robots, int goals) {
   for (int goal : a.assignment) {
     if (goal < -1 || goal >= goals)
       throw Error("mission: the allocator assigned goal " + std::to_string(goal));
+  }
+  for (int k = 0; k < robots; ++k) {
+    const auto& plan = a.plans[static_cast<std::size_t>(k)];
+    if (plan && (plan->path.empty() || plan->path.front() != positions[static_cast<std::size_t>(k)])) {
+      throw Error("mission: the allocator's plan for robot row " + std::to_string(k) +
+                  " does not start at the robot's position");
+    }
   }
 }
 
@@ -354,7 +364,7 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
       allocation.plans.resize(live.size());  // no costs: the trace's `costs` is empty
     } else {
       allocation = allocator.allocate(view.positions, decision.goals, r);
-      checkAllocation(allocation, rows, static_cast<int>(decision.goals.size()));
+      checkAllocation(allocation, view.positions, static_cast<int>(decision.goals.size()));
     }
     const std::vector<int>& assignment = allocation.assignment;
     record.planningQueries += allocation.queries;

@@ -1,7 +1,10 @@
 #pragma once
 /// @file
 /// Allocation costs: what it costs robot i to reach goal j. A cost model may plan the paths
-/// behind its costs; the engine then drives exactly those paths (nothing is planned twice).
+/// behind its costs; the engine then drives exactly those paths (nothing is planned twice). Such a
+/// plan must be the unchanged answer of a Planner (whose contract checked it free of obstacles)
+/// from the robot's position: the engine tests no move of it against obstacles, and refuses a plan
+/// that does not start at the robot (the obstacle count would report any other breach).
 
 #include "rbso/core/assigner.hpp"
 #include "rbso/core/planner.hpp"
