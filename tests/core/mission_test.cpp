@@ -230,5 +230,43 @@ mission: {max_steps: 100, max_steps_per_iteration: 100}
   EXPECT_EQ(overlapping, 29);
 }
 
+// Hands robot k the plan of robot k + 1 (rows swapped): a plan that does not start at its robot.
+class SwappedPlansAllocator : public Allocator {
+ public:
+  Allocation allocate(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals, double) override {
+    Allocation a;
+    const int rows = static_cast<int>(starts.size()), cols = static_cast<int>(goals.size());
+    a.costs = CostMatrix(rows, cols);
+    a.exact.assign(static_cast<std::size_t>(rows * cols), 1);
+    for (int k = 0; k < rows; ++k) {
+      a.assignment.push_back(k);
+      PlanResult plan;
+      plan.status = PlanStatus::ExactSolution;
+      plan.path = {starts[static_cast<std::size_t>((k + 1) % rows)], goals[static_cast<std::size_t>(k)]};
+      a.plans.push_back(plan);
+    }
+    return a;
+  }
+};
+
+TEST(Mission, RefusesAnAllocatorPlanThatDoesNotStartAtItsRobot) {
+  Harness h(R"(map: {bounds: {min: [0, 0], max: [300, 100]}}
+swarm: {robots: 2, start: {positions: [[50, 30], [50, 70]]}}
+targets: [[290, 90]]
+mission: {max_steps: 50, max_steps_per_iteration: 50}
+)",
+            {{250, 30}, {250, 70}});
+  SwappedPlansAllocator allocator;
+  MissionComponents c{h.strategy.get(), &h.costs, &h.assigner, h.planner.get(), h.collision.get()};
+  c.allocator = &allocator;
+  try {
+    (void)runMission(h.scenario, c, {});
+    ADD_FAILURE() << "a plan from another robot's position was driven";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("does not start at the robot's position"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace rbso
