@@ -74,8 +74,9 @@ double pathLength(const std::vector<Vec2>& path) {
 
 // The endpoints' verdicts, by exact (x, y, r): a lazy allocation asks for the same few hundred
 // starts and goals in thousands of pairs (at 300 robots, 1.1 M disc checks for 555,000 pairs, of
-// at most 600 distinct endpoints an iteration). The verdict is a function of the point and radius alone, the
-// world being fixed, so remembering it changes no answer. Bounded: forgotten wholesale when full.
+// at most 600 distinct endpoints an iteration). The verdict is a function of the point and radius
+// alone, the world being fixed, so remembering it changes no answer. Bounded: forgotten wholesale
+// when full.
 class Planner::EndpointMemo {
  public:
   template <class Check>

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -138,8 +139,7 @@ class FreeBalls {
   bool discFree(int i, const Vec2& p) {
     if (inside(i, p)) return true;
     Ball& b = balls_[static_cast<std::size_t>(i)];
-    if (!b.answered || b.answeredAt != p) {
-      b.answered = true;
+    if (b.answeredAt != p) {
       b.answeredAt = p;
       b.answer = checker_.discFree(p, r_);
     }
@@ -166,9 +166,8 @@ class FreeBalls {
     Vec2 center{0.0, 0.0};
     double radius = -1.0;
     bool valid = false;
-    // The last exact test of a disc outside the ball.
-    bool answered = false;
-    Vec2 answeredAt{0.0, 0.0};
+    // The last exact test of a disc outside the ball (NaN: none yet, equal to no position).
+    Vec2 answeredAt{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
     bool answer = false;
   };
   bool inside(int i, const Vec2& p) const {
