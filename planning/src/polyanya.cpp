@@ -12,12 +12,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Orientation tolerance: the sine of the angle below which three points count as collinear.
 constexpr double kCollinear = 1e-12;
-// Above this many unsettled goals the priority is g plus the distance to the interval (cheap, no
-// goal favoured) instead of the minimum of the heuristic over the goals (one evaluation per goal;
-// never smaller, so the switch as goals settle only raises priorities). Measured: 100 goals on
-// maps/swarm-100-map.yaml 12.7 ms per row with the minimum, 29 ms without; 1,000 goals on
-// maps/swarm-1000-map.yaml 5.1 s with it, 1.4 s without.
-constexpr std::size_t kHeuristicGoals = 128;
+// UnsettledGoals: at most this many goals in a leaf of the tree.
+constexpr int kLeafGoals = 32;
 // The stop condition is read every this many pops.
 constexpr int kStopCheckPeriod = 256;
 
@@ -71,6 +67,56 @@ double throughInterval(const Vec2& r, Vec2 q, const Vec2& left, const Vec2& righ
 }
 
 }  // namespace
+
+void UnsettledGoals::reset(const std::vector<Vec2>& points, const std::vector<int>& members) {
+  points_ = &points;
+  order_ = members;
+  live_.assign(points.size(), 0);
+  leafOf_.assign(points.size(), -1);
+  for (const int g : members) live_[static_cast<std::size_t>(g)] = 1;
+  count_ = members.size();
+  nodes_.clear();
+  if (!order_.empty()) build(0, static_cast<int>(order_.size()), -1);
+}
+
+int UnsettledGoals::build(int begin, int end, int parent) {
+  const int index = static_cast<int>(nodes_.size());
+  nodes_.push_back({});
+  Vec2 lo = (*points_)[static_cast<std::size_t>(order_[static_cast<std::size_t>(begin)])], hi = lo;
+  for (int k = begin + 1; k < end; ++k) {
+    const Vec2& p = (*points_)[static_cast<std::size_t>(order_[static_cast<std::size_t>(k)])];
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  int left = -1, right = -1;
+  if (end - begin > kLeafGoals) {
+    // Halves along the wider side, split at the median (ties by goal index, for a fixed tree).
+    const int axis = hi.x() - lo.x() >= hi.y() - lo.y() ? 0 : 1;
+    const int mid = begin + (end - begin) / 2;
+    std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end, [&](int a, int b) {
+      const double pa = (*points_)[static_cast<std::size_t>(a)][axis],
+                   pb = (*points_)[static_cast<std::size_t>(b)][axis];
+      return pa != pb ? pa < pb : a < b;
+    });
+    left = build(begin, mid, index);
+    right = build(mid, end, index);
+  } else {
+    for (int k = begin; k < end; ++k)
+      leafOf_[static_cast<std::size_t>(order_[static_cast<std::size_t>(k)])] = index;
+  }
+  nodes_[static_cast<std::size_t>(index)] = {lo, hi, begin, end, left, right, parent, end - begin};
+  return index;
+}
+
+void UnsettledGoals::remove(int goal) {
+  const auto g = static_cast<std::size_t>(goal);
+  if (!live_[g]) return;
+  live_[g] = 0;
+  --count_;
+  for (int n = leafOf_[g]; n >= 0; n = nodes_[static_cast<std::size_t>(n)].parent) {
+    --nodes_[static_cast<std::size_t>(n)].live;
+  }
+}
 
 MeshSearch::MeshSearch(const NavMesh& mesh, double bandReach, BandTest bandTest)
     : mesh_(mesh),
@@ -141,28 +187,24 @@ MeshSearch::Node MeshSearch::rootedAt(int vertex, bool leftTurn, double g, int l
   node.root = vertex;
   node.g = g;
   node.leave = leave;
-  // A left turn keeps the obstacle on the path's left: the ring against its stored order. Chains
-  // pay where the search is goal-directed (the wedges behind a run's vertices are not searched one
-  // by one); a flood for many goals enters every triangle anyway, and point roots cost less per
-  // node there (measured on maps/swarm-1000-map.yaml, rows of 1,000 goals: 1.5 s per row with point
-  // roots, 2.2 s with chains). Both give the same lengths.
+  // A left turn keeps the obstacle on the path's left: the ring against its stored order.
   const int dir = leftTurn ? -1 : 1;
-  const bool directed = unsettled_.size() <= kHeuristicGoals;
-  node.dir = directed && mesh_.chainRun(vertex, dir) > 0 ? dir : 0;
+  node.dir = mesh_.chainRun(vertex, dir) > 0 ? dir : 0;
   return node;
 }
 
-double MeshSearch::priority(const Node& node) const {
+double MeshSearch::priority(const Node& node, int& nearest) const {
   // A path through the interval leaves the chain at an offset between the ends' offsets, so it is
   // no shorter than the path from the lower one's vertex straight through the interval.
   const int k = std::min(node.kLeft, node.kRight);
   const Vec2& r = chainPoint(node, k);
   const double g = chainG(node, k);
-  if (unsettled_.size() > kHeuristicGoals) return g + distanceToSegment(r, node.left, node.right);
-  double h = kInf;
-  for (const int goal : unsettled_) {
-    h = std::min(h, throughInterval(r, (*goals_)[static_cast<std::size_t>(goal)], node.left, node.right));
-  }
+  const double h = unsettled_.minimum(
+      r,
+      [&](int goal) {
+        return throughInterval(r, (*goals_)[static_cast<std::size_t>(goal)], node.left, node.right);
+      },
+      nearest);
   return g + (std::isfinite(h) ? h : distanceToSegment(r, node.left, node.right));
 }
 
@@ -201,7 +243,9 @@ void MeshSearch::push(const Node& node) {
   if (node.face < 0 || !admit(node, static_cast<int>(nodes_.size()))) return;
   nodes_.push_back(node);
   recordChain(node, static_cast<int>(nodes_.size() - 1));
-  open_.push_back({priority(node), order_++, static_cast<int>(nodes_.size() - 1), false, settledCount_});
+  int nearest = -1;
+  const double f = priority(node, nearest);
+  open_.push_back({f, order_++, static_cast<int>(nodes_.size() - 1), false, nearest});
   std::push_heap(open_.begin(), open_.end(), std::greater<>());
 }
 
@@ -445,33 +489,28 @@ bool MeshSearch::run(const Vec2& start, const std::vector<Vec2>& goals, const St
   order_ = 0;
   routes.assign(goals.size(), MeshRoute{});
   settled_.assign(goals.size(), 0);
-  unsettled_.clear();
-  unsettledSlot_.assign(goals.size(), -1);
-  settledCount_ = 0;
   for (MeshRoute& route : routes) route.path = {start};
 
   mesh_.locate(start, located_);
   const std::vector<int> startFaces = located_;
   std::vector<std::pair<int, int>> startEntries;
   if (startFaces.empty() && bandReach_ > 0.0) mesh_.entries(start, bandReach_, startEntries);
+  unsettled_.reset(goals, {});
   if (startFaces.empty() && startEntries.empty()) return true;
-  std::size_t open = 0;  // goals in reach of the mesh, not yet settled
+  std::vector<int> inReach;  // goals in reach of the mesh
   for (std::size_t k = 0; k < goals.size(); ++k) {
     const int goal = static_cast<int>(k);
     mesh_.locate(goals[k], located_);
     for (const int f : located_) registerGoal(goal, f, -1);
-    bool inReach = !located_.empty();
-    if (!inReach && bandReach_ > 0.0) {
+    bool reachable = !located_.empty();
+    if (!reachable && bandReach_ > 0.0) {
       mesh_.entries(goals[k], bandReach_, entries_);
       for (const auto& [f, edge] : entries_) registerGoal(goal, f, edge);
-      inReach = !entries_.empty();
+      reachable = !entries_.empty();
     }
-    if (inReach) {
-      ++open;
-      unsettledSlot_[k] = static_cast<int>(unsettled_.size());
-      unsettled_.push_back(goal);
-    }
+    if (reachable) inReach.push_back(goal);
   }
+  unsettled_.reset(goals, inReach);
   auto settle = [&](const Final& fin) {
     MeshRoute& out = routes[static_cast<std::size_t>(fin.goal)];
     const Vec2& q = goals[static_cast<std::size_t>(fin.goal)];
@@ -484,15 +523,7 @@ bool MeshSearch::run(const Vec2& start, const std::vector<Vec2>& goals, const St
     }
     if (out.path.back() != q) out.path.push_back(q);
     settled_[static_cast<std::size_t>(fin.goal)] = 1;
-    --open;
-    // Out of the heuristic's minimum (swap with the last).
-    const int slot = unsettledSlot_[static_cast<std::size_t>(fin.goal)];
-    const int moved = unsettled_.back();
-    unsettled_[static_cast<std::size_t>(slot)] = moved;
-    unsettledSlot_[static_cast<std::size_t>(moved)] = slot;
-    unsettled_.pop_back();
-    unsettledSlot_[static_cast<std::size_t>(fin.goal)] = -1;
-    ++settledCount_;
+    unsettled_.remove(fin.goal);
   };
 
   // Goals in a triangle of the start are seen directly; the start's triangles seed the search with
@@ -529,7 +560,7 @@ bool MeshSearch::run(const Vec2& start, const std::vector<Vec2>& goals, const St
   }
 
   int pops = 0;
-  while (open > 0 && !open_.empty()) {
+  while (unsettled_.size() > 0 && !open_.empty()) {
     if (++pops % kStopCheckPeriod == 0 && stop.expired()) {
       for (std::size_t k = 0; k < goals.size(); ++k) {
         if (!settled_[k]) routes[k] = MeshRoute{false, kInf, {start}};
@@ -546,11 +577,13 @@ bool MeshSearch::run(const Vec2& start, const std::vector<Vec2>& goals, const St
     }
     const Node& n = nodes_[static_cast<std::size_t>(e.index)];
     if (n.root >= 0 && rootG_[static_cast<std::size_t>(n.root)] + mesh_.tolerance() < n.g) continue;
-    if (e.version != settledCount_) {
-      // Goals settled since: the priority may have risen; if so, queue the node again.
-      const double f = priority(n);
+    if (e.nearest >= 0 && settled_[static_cast<std::size_t>(e.nearest)]) {
+      // The goal of the heuristic's minimum has settled: the priority may have risen (the others'
+      // settling cannot change it); if so, queue the node again.
+      int nearest = -1;
+      const double f = priority(n, nearest);
       if (f > e.f) {
-        open_.push_back({f, e.order, e.index, false, settledCount_});
+        open_.push_back({f, e.order, e.index, false, nearest});
         std::push_heap(open_.begin(), open_.end(), std::greater<>());
         continue;
       }

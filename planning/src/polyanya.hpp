@@ -22,12 +22,13 @@
 // One search answers a whole row: every goal is registered in the triangles containing it, and a
 // node entering such a triangle queues the goal with its exact length through the node. The
 // priority is g plus Polyanya's heuristic (the distance from the root through the interval to the
-// goal) minimised over the goals not yet settled (over 128 of them: g plus the distance to the
-// interval, which costs one evaluation instead of one per goal); when a goal settles, the priorities only
-// rise, so a popped node whose priority is stale is re-evaluated and pushed back if it rose. The search stops
+// goal) minimised over the goals not yet settled (UnsettledGoals: a few evaluations, not one per
+// goal). When a goal settles, the priorities of the nodes whose minimum it was rise, so a popped
+// node whose goal has settled is re-evaluated and pushed back if its priority rose. The search stops
 // when every goal is settled. (A pure Dijkstra flood, g plus the distance to the interval, expands
-// far more: nodes of different roots that cover the same region are not pruned, and a polygonised
-// corner has many roots; measured 100 times more nodes on the paper map at 128 segments.)
+// far more: nodes of different roots that cover the same region are not pruned; measured 100 times
+// more nodes on the paper map at 128 segments, 9 times more on a row of 1,000 goals on
+// maps/swarm-1000-map.yaml.)
 
 #include "nav_mesh.hpp"
 
@@ -36,6 +37,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace rbso {
@@ -49,6 +51,98 @@ struct MeshRoute {
   /// (the start when none is nearer), or {start} when the search was stopped.
   std::vector<Vec2> path;
 };
+
+/// The goals of a search not yet settled, in a k-d tree with live counts, for the minimum of the
+/// heuristic over them: no goal's heuristic is below its straight-line distance, so visiting the
+/// nearer boxes first and skipping those no nearer than the least value found gives the exact
+/// minimum while evaluating a few goals, not all of them.
+class UnsettledGoals {
+ public:
+  /// Holds `members` (indices into `points`, which must outlive the next reset).
+  void reset(const std::vector<Vec2>& points, const std::vector<int>& members);
+  void remove(int goal);
+  std::size_t size() const { return count_; }
+  /// The least value(goal) over the members, and in `argmin` the goal it is at (the lowest index
+  /// among equal values); value(goal) must be >= |points[goal] - from|. +infinity and -1 when there
+  /// are none.
+  template <class Value>
+  double minimum(const Vec2& from, Value&& value, int& argmin) const;
+
+ private:
+  struct Box {
+    Vec2 lo{0.0, 0.0};
+    Vec2 hi{0.0, 0.0};
+    int begin = 0;  // its goals: order_[begin, end)
+    int end = 0;
+    int left = -1;  // children; -1 for a leaf
+    int right = -1;
+    int parent = -1;
+    int live = 0;  // goals not removed
+  };
+  int build(int begin, int end, int parent);
+
+  const std::vector<Vec2>* points_ = nullptr;
+  std::vector<int> order_;
+  std::vector<Box> nodes_;
+  std::vector<char> live_;   // per goal
+  std::vector<int> leafOf_;  // per goal: its leaf
+  std::size_t count_ = 0;
+  mutable std::vector<std::pair<int, double>> stack_;  // minimum()'s scratch
+};
+
+template <class Value>
+double UnsettledGoals::minimum(const Vec2& from, Value&& value, int& argmin) const {
+  // Distances are compared squared: no square roots for the boxes.
+  double best = std::numeric_limits<double>::infinity(), bestSquared = best;
+  argmin = -1;
+  const auto scanLeaf = [&](const Box& leaf) {
+    for (int k = leaf.begin; k < leaf.end; ++k) {
+      const int g = order_[static_cast<std::size_t>(k)];
+      if (!live_[static_cast<std::size_t>(g)] ||
+          (from - (*points_)[static_cast<std::size_t>(g)]).squaredNorm() >= bestSquared) {
+        continue;
+      }
+      const double x = value(g);
+      if (x < best || (x == best && g < argmin)) {
+        best = x;
+        bestSquared = x * x;
+        argmin = g;
+      }
+    }
+  };
+  if (count_ == 0) return best;
+  if (nodes_.front().left < 0) {  // a lone leaf, as for a single query
+    scanLeaf(nodes_.front());
+    return best;
+  }
+  const auto boxSquared = [&](int index) {
+    const Box& box = nodes_[static_cast<std::size_t>(index)];
+    return (from - from.cwiseMax(box.lo).cwiseMin(box.hi)).squaredNorm();
+  };
+  // Depth first, the nearer half first; a box no nearer than the best value cannot hold a goal of
+  // a smaller value. stack_: boxes to visit with their squared distances.
+  stack_.clear();
+  stack_.push_back({0, boxSquared(0)});
+  while (!stack_.empty()) {
+    const auto [index, squared] = stack_.back();
+    stack_.pop_back();
+    const Box& box = nodes_[static_cast<std::size_t>(index)];
+    if (box.live == 0 || squared >= bestSquared) continue;
+    if (box.left < 0) {
+      scanLeaf(box);
+      continue;
+    }
+    const double toLeft = boxSquared(box.left), toRight = boxSquared(box.right);
+    if (toLeft <= toRight) {
+      stack_.push_back({box.right, toRight});
+      stack_.push_back({box.left, toLeft});
+    } else {
+      stack_.push_back({box.left, toLeft});
+      stack_.push_back({box.right, toRight});
+    }
+  }
+  return best;
+}
 
 /// Search workspace over one mesh (O(V + T) memory, reused by every call). Not thread-safe: one
 /// per thread; the mesh is shared.
@@ -112,7 +206,7 @@ class MeshSearch {
     std::uint64_t order = 0;
     int index = 0;
     bool final = false;
-    std::uint32_t version = 0;  // settledCount_ when f was computed (nodes only)
+    int nearest = -1;  // nodes: the goal of the heuristic's minimum in f (-1: none)
     bool operator>(const Entry& o) const { return f != o.f ? f > o.f : order > o.order; }
   };
 
@@ -126,7 +220,8 @@ class MeshSearch {
   // ray it lies on (-1: none), else by the tangent search in [lo, hi].
   void classify(Node& node, bool left, int vertex, int rayK, int lo, int hi) const;
   Node rootedAt(int vertex, bool leftTurn, double g, int leave, int parent) const;
-  double priority(const Node& node) const;
+  // g plus the heuristic; `nearest` is the goal it was minimised at (-1: none unsettled).
+  double priority(const Node& node, int& nearest) const;
   // Root pruning: false when the node's root was reached with a shorter g; records the root's best.
   bool admit(const Node& node, int index);
   void recordChain(const Node& node, int index);
@@ -166,9 +261,7 @@ class MeshSearch {
   };
   std::vector<Registration> registrations_;
   std::vector<char> settled_;
-  std::vector<int> unsettled_;      // goals in the mesh not yet settled
-  std::vector<int> unsettledSlot_;  // position of each goal in unsettled_, -1 when absent
-  std::uint32_t settledCount_ = 0;
+  UnsettledGoals unsettled_;  // goals in reach of the mesh not yet settled
   std::vector<Node> nodes_;
   std::vector<Node> successors_;
   std::vector<Final> finals_;

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <string>
 #include <utility>
@@ -228,6 +229,74 @@ TEST(MeshSearch, ChainRaysStartingAtTheEntryEdgeKeepTheirCone) {
   }
   EXPECT_GT(compared, 3000);
   EXPECT_GT(through, 1000);
+}
+
+// The many-goal search's minimum of the heuristic over the goals not yet settled: equal to the
+// minimum over all of them, value and goal, while goals are removed (clustered points with
+// duplicates, values at the straight-line distance or above it, ties).
+TEST(UnsettledGoals, MinimumEqualsTheMinimumOverEveryGoalLeft) {
+  Rng rng(31);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int n = 1 + static_cast<int>(rng.uniform(0.0, 300.0));
+    std::vector<Vec2> points;
+    for (int k = 0; k < n; ++k) {
+      if (k > 0 && rng.uniform(0.0, 1.0) < 0.1) {
+        points.push_back(points[static_cast<std::size_t>(rng.uniform(0.0, k))]);  // a duplicate
+      } else if (rng.uniform(0.0, 1.0) < 0.5) {
+        points.emplace_back(rng.uniform(4000.0, 4100.0), rng.uniform(0.0, 10000.0));  // a strip
+      } else {
+        points.emplace_back(rng.uniform(0.0, 10000.0), rng.uniform(0.0, 10000.0));
+      }
+    }
+    // A goal's value: its distance plus an extra of 0 (a third of the goals) or up to 3000,
+    // rounded so that values tie.
+    std::vector<double> extra(static_cast<std::size_t>(n));
+    for (double& e : extra) e = rng.uniform(0.0, 1.0) < 0.33 ? 0.0 : std::round(rng.uniform(0.0, 3000.0));
+    std::vector<int> members;
+    for (int k = 0; k < n; ++k) {
+      if (rng.uniform(0.0, 1.0) < 0.9) members.push_back(k);
+    }
+    planning_detail::UnsettledGoals goals;
+    goals.reset(points, members);
+    std::vector<char> live(static_cast<std::size_t>(n), 0);
+    for (const int k : members) live[static_cast<std::size_t>(k)] = 1;
+    while (true) {
+      ASSERT_EQ(goals.size(), static_cast<std::size_t>(std::count(live.begin(), live.end(), 1)));
+      for (int q = 0; q < 5; ++q) {
+        const Vec2 from(rng.uniform(-2000.0, 12000.0), rng.uniform(-2000.0, 12000.0));
+        const auto value = [&](int g) {
+          return std::round((points[static_cast<std::size_t>(g)] - from).norm()) +
+                 extra[static_cast<std::size_t>(g)];
+        };
+        double expected = std::numeric_limits<double>::infinity();
+        int expectedGoal = -1;
+        for (int g = 0; g < n; ++g) {
+          if (live[static_cast<std::size_t>(g)] && value(g) < expected) {
+            expected = value(g);
+            expectedGoal = g;
+          }
+        }
+        // Rounded values may fall below the distance by up to 0.5: the contract wants them no
+        // lower, so the test's values are raised by that much.
+        const auto admissible = [&](int g) { return value(g) + 0.5; };
+        int argmin = -2;
+        const double got = goals.minimum(from, admissible, argmin);
+        if (expectedGoal < 0) {
+          EXPECT_EQ(argmin, -1);
+          EXPECT_EQ(got, std::numeric_limits<double>::infinity());
+        } else {
+          EXPECT_EQ(got, expected + 0.5);
+          EXPECT_EQ(argmin, expectedGoal);
+        }
+      }
+      if (goals.size() == 0) break;
+      // Remove a live goal (and once in a while one already gone: a no-op).
+      int g = static_cast<int>(rng.uniform(0.0, n));
+      while (!live[static_cast<std::size_t>(g)] && rng.uniform(0.0, 1.0) < 0.9) g = (g + 1) % n;
+      goals.remove(g);
+      live[static_cast<std::size_t>(g)] = 0;
+    }
+  }
 }
 
 }  // namespace
