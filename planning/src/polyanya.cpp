@@ -101,8 +101,9 @@ int UnsettledGoals::build(int begin, int end, int parent) {
     left = build(begin, mid, index);
     right = build(mid, end, index);
   } else {
-    for (int k = begin; k < end; ++k)
+    for (int k = begin; k < end; ++k) {
       leafOf_[static_cast<std::size_t>(order_[static_cast<std::size_t>(k)])] = index;
+    }
   }
   nodes_[static_cast<std::size_t>(index)] = {lo, hi, begin, end, left, right, parent, end - begin};
   return index;
@@ -495,7 +496,6 @@ bool MeshSearch::run(const Vec2& start, const std::vector<Vec2>& goals, const St
   const std::vector<int> startFaces = located_;
   std::vector<std::pair<int, int>> startEntries;
   if (startFaces.empty() && bandReach_ > 0.0) mesh_.entries(start, bandReach_, startEntries);
-  unsettled_.reset(goals, {});
   if (startFaces.empty() && startEntries.empty()) return true;
   std::vector<int> inReach;  // goals in reach of the mesh
   for (std::size_t k = 0; k < goals.size(); ++k) {

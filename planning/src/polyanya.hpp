@@ -111,10 +111,6 @@ double UnsettledGoals::minimum(const Vec2& from, Value&& value, int& argmin) con
     }
   };
   if (count_ == 0) return best;
-  if (nodes_.front().left < 0) {  // a lone leaf, as for a single query
-    scanLeaf(nodes_.front());
-    return best;
-  }
   const auto boxSquared = [&](int index) {
     const Box& box = nodes_[static_cast<std::size_t>(index)];
     return (from - from.cwiseMax(box.lo).cwiseMin(box.hi)).squaredNorm();
