@@ -32,8 +32,6 @@ BgPolygon toBg(const std::vector<Vec2>& ring) {
 
 bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
 double signedArea(const std::vector<Vec2>& ring) {
   double twice = 0.0;
   for (std::size_t i = 0; i < ring.size(); ++i) twice += cross(ring[i], ring[(i + 1) % ring.size()]);

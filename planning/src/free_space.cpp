@@ -38,7 +38,6 @@ constexpr double kRelativeTolerance = 1e-10;
 // Relative tolerance on the sine of an angle (parallel edges, directions along an edge).
 constexpr double kAngleTolerance = 1e-10;
 
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 BgPoint toBg(const Vec2& v) { return BgPoint(v.x(), v.y()); }
 Vec2 fromBg(const BgPoint& p) { return {bg::get<0>(p), bg::get<1>(p)}; }
 bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }

@@ -71,8 +71,6 @@ void markDomain(Tri& cdt, FaceHandle start, int level, std::deque<typename Tri::
   }
 }
 
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
 // Inserts the points and then the constraints, as CGAL's insert_constraints(points, indices) does,
 // but in a spatial sort with the middle policy: the median policy it uses partitions with
 // nth_element, twice the time (6.7 against 3.4 ms for lak303d's 44,000 points). The order does not

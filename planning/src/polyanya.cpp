@@ -17,8 +17,6 @@ constexpr int kLeafGoals = 32;
 // The stop condition is read every this many pops.
 constexpr int kStopCheckPeriod = 256;
 
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
 // +1 when c lies left of the ray a -> b, -1 right of it, 0 on its line (up to kCollinear).
 int orientation(const Vec2& a, const Vec2& b, const Vec2& c) {
   const Vec2 ab = b - a, ac = c - a;

@@ -17,6 +17,10 @@ namespace rbso {
 /// A point or vector in the plane, in map units; y points up.
 using Vec2 = Eigen::Vector2d;
 
+/// The cross product's z component a.x b.y - a.y b.x: twice the signed area of the triangle
+/// (0, a, b), positive when b lies counter-clockwise of a.
+inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
 /// An axis-aligned rectangle [min.x, max.x] x [min.y, max.y]. Valid when min < max on both axes.
 struct Rect {
   Vec2 min{0.0, 0.0};
