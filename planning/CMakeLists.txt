@@ -3,6 +3,7 @@ rbso_add_library(planning
     src/free_space.cpp
     src/bug_planner.cpp
     src/bug_run.cpp
+    src/bug_bound.cpp
     src/tangent_bug.cpp
     src/geodesic_planner.cpp
     src/nav_mesh.cpp

@@ -91,8 +91,8 @@ CostTable PathLengthCostModel::costs(const std::vector<Vec2>& starts, const std:
   return table;
 }
 
-CostBatch PathLengthCostModel::evaluate(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
-                                        const std::vector<MatrixCell>& cells, double robotRadius) {
+void PathLengthCostModel::checkCells(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                                     const std::vector<MatrixCell>& cells, double robotRadius) const {
   checkPoints(starts, "start");
   checkPoints(goals, "goal");
   checkRadius(robotRadius);
@@ -105,6 +105,27 @@ CostBatch PathLengthCostModel::evaluate(const std::vector<Vec2>& starts, const s
                   std::to_string(cols) + " matrix");
     }
   }
+}
+
+bool PathLengthCostModel::refinesBounds() const { return planner_->caps().lengthBounds; }
+
+std::vector<double> PathLengthCostModel::refinedBounds(const std::vector<Vec2>& starts,
+                                                       const std::vector<Vec2>& goals,
+                                                       const std::vector<MatrixCell>& cells,
+                                                       double robotRadius) {
+  checkCells(starts, goals, cells, robotRadius);
+  std::vector<PlanRequest> requests;
+  requests.reserve(cells.size());
+  for (const MatrixCell& cell : cells) requests.push_back({starts[cell.row], goals[cell.col], robotRadius});
+  std::vector<double> bounds = planner_->lengthBounds(requests);
+  for (double& b : bounds) b = std::min(b, penalty_);
+  return bounds;
+}
+
+CostBatch PathLengthCostModel::evaluate(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                                        const std::vector<MatrixCell>& cells, double robotRadius) {
+  checkCells(starts, goals, cells, robotRadius);
+  const int cols = static_cast<int>(goals.size());
   CostBatch batch;
   const auto begin = std::chrono::steady_clock::now();
   if (planner_->caps().rowSearch) {

@@ -53,6 +53,28 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
   // twice the queries it needs, and only log2 as many rounds and re-solves.
   std::vector<int> batchSize(static_cast<std::size_t>(rows), 1);
   std::vector<std::pair<double, int>> candidates;
+  // With a model that refines its bounds, an entry is refined before it is planned: a row whose
+  // assigned entry is a plain bound refines it (with its next candidates, 4, 8, ... 256 at a time:
+  // refining costs a fraction of planning), and only a refined assigned entry is planned. Rounds
+  // that refine plan nothing, so no pair is planned for an assignment that refining would change.
+  const bool refining = model_.refinesBounds();
+  std::vector<char> refined(refining ? bounds.values.size() : 0, 0);
+  std::vector<int> refineBatchSize(static_cast<std::size_t>(rows), 4);
+  // The `size` cells of row r with the least reduced costs under the current duals, other than
+  // column `except`, among those not yet planned and, with a refining model, refined or not as
+  // `wantRefined` says (planning candidates are refined ones, refining candidates the others).
+  const auto cheapest = [&](int r, int except, int size, bool wantRefined, std::vector<MatrixCell>& cells) {
+    candidates.clear();
+    for (int c = 0; c < cols; ++c) {
+      const std::size_t k = static_cast<std::size_t>(key(r, c));
+      if (c == except || out.exact[k] || (refining && (refined[k] != 0) != wantRefined)) continue;
+      candidates.emplace_back(solver.reducedCost(r, c), c);
+    }
+    const std::size_t extra = std::min(candidates.size(), static_cast<std::size_t>(size));
+    std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(extra),
+                      candidates.end());
+    for (std::size_t k = 0; k < extra; ++k) cells.push_back({r, candidates[k].second});
+  };
 
   for (;;) {
     ++out.rounds;
@@ -67,6 +89,47 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
         it = plans.erase(it);
       }
     }
+    std::vector<MatrixCell> toRefine;
+    if (refining) {
+      for (int r = 0; r < rows; ++r) {
+        const int c = assignment[r];
+        if (c < 0 || out.exact[static_cast<std::size_t>(key(r, c))] ||
+            refined[static_cast<std::size_t>(key(r, c))]) {
+          continue;
+        }
+        toRefine.push_back({r, c});
+        int& size = refineBatchSize[static_cast<std::size_t>(r)];
+        cheapest(r, c, size - 1, false, toRefine);
+        size = std::min(2 * size, 256);
+      }
+    }
+    if (!toRefine.empty()) {
+      const auto refineBegin = Clock::now();
+      const std::vector<double> refinedBounds = model_.refinedBounds(starts, goals, toRefine, robotRadius);
+      out.boundTime += seconds(refineBegin);
+      if (refinedBounds.size() != toRefine.size()) {
+        throw Error("lazy allocation: the cost model refined " + std::to_string(refinedBounds.size()) +
+                    " of " + std::to_string(toRefine.size()) + " bounds");
+      }
+      out.bounds += static_cast<int>(toRefine.size());
+      std::vector<CostRaise> raises;
+      for (std::size_t k = 0; k < toRefine.size(); ++k) {
+        const auto [r, c] = toRefine[k];
+        if (!std::isfinite(refinedBounds[k])) {
+          throw Error("lazy allocation: the cost model's refined bound of (" + std::to_string(r) + ", " +
+                      std::to_string(c) + ") is not finite");
+        }
+        refined[static_cast<std::size_t>(key(r, c))] = 1;
+        if (refinedBounds[k] > bounds(r, c)) {
+          bounds(r, c) = refinedBounds[k];
+          raises.push_back({r, c, refinedBounds[k]});
+        }
+      }
+      begin = Clock::now();
+      solver.raise(raises);
+      out.assignmentTime += seconds(begin);
+      continue;
+    }
     std::vector<MatrixCell> needed;
     std::vector<MatrixCell> asked;
     for (int r = 0; r < rows; ++r) {
@@ -74,18 +137,7 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
       needed.push_back({r, assignment[r]});
       asked.push_back({r, assignment[r]});
       int& size = batchSize[static_cast<std::size_t>(r)];
-      if (size > 1) {
-        candidates.clear();
-        for (int c = 0; c < cols; ++c) {
-          if (c != assignment[r] && !out.exact[static_cast<std::size_t>(key(r, c))]) {
-            candidates.emplace_back(solver.reducedCost(r, c), c);
-          }
-        }
-        const std::size_t extra = std::min(candidates.size(), static_cast<std::size_t>(size - 1));
-        std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(extra),
-                          candidates.end());
-        for (std::size_t k = 0; k < extra; ++k) asked.push_back({r, candidates[k].second});
-      }
+      if (size > 1) cheapest(r, assignment[r], size - 1, true, asked);
       size = std::min(2 * size, 64);
     }
     if (needed.empty()) {

@@ -27,6 +27,17 @@ std::vector<int> rowsOf(const std::vector<MatrixCell>& cells) {
   return rows;
 }
 
+std::vector<double> CostModel::refinedBounds(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                                             const std::vector<MatrixCell>& cells, double robotRadius) {
+  std::vector<double> out;
+  out.reserve(cells.size());
+  for (const MatrixCell& c : cells) {
+    out.push_back(lowerBound(starts.at(static_cast<std::size_t>(c.row)),
+                             goals.at(static_cast<std::size_t>(c.col)), robotRadius));
+  }
+  return out;
+}
+
 CostBatch CostModel::evaluate(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
                               const std::vector<MatrixCell>& cells, double robotRadius) {
   CostBatch batch;

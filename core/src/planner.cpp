@@ -245,6 +245,38 @@ std::vector<PlanResult> Planner::planPairs(const std::vector<PlanRequest>& reque
   return results;
 }
 
+std::vector<double> Planner::lengthBounds(const std::vector<PlanRequest>& requests) {
+  std::vector<double> bounds(requests.size(), 0.0);
+  std::vector<PlanRequest> valid;
+  std::vector<std::size_t> of;
+  for (std::size_t k = 0; k < requests.size(); ++k) {
+    const PlanRequest& q = requests[k];
+    checkRadius(q.robotRadius);
+    if (q.start.allFinite() && q.goal.allFinite()) {
+      valid.push_back(q);
+      of.push_back(k);
+    }
+  }
+  if (valid.empty()) return bounds;
+  const std::vector<double> solved = solveLengthBounds(valid);
+  if (solved.size() != valid.size())
+    throw Error(what_ + ": planner bug: solveLengthBounds answered the wrong count");
+  for (std::size_t a = 0; a < solved.size(); ++a) {
+    if (!(std::isfinite(solved[a]) && solved[a] >= 0.0)) {
+      throw Error(what_ + ": planner bug: length bound " + std::to_string(solved[a]));
+    }
+    bounds[of[a]] = solved[a];
+  }
+  return bounds;
+}
+
+std::vector<double> Planner::solveLengthBounds(const std::vector<PlanRequest>& requests) {
+  std::vector<double> bounds;
+  bounds.reserve(requests.size());
+  for (const PlanRequest& q : requests) bounds.push_back((q.goal - q.start).norm());
+  return bounds;
+}
+
 std::vector<std::vector<PlanResult>> Planner::solveRows(const RowsRequest& request,
                                                         const StopCondition& stop) {
   std::vector<std::vector<PlanResult>> rows(request.starts.size());

@@ -369,7 +369,8 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
     record.planningQueries += allocation.queries;
     record.planningFailures += allocation.failures;
     record.planningTime += allocation.planningTime;
-    AllocationStats stats{allocation.queries, allocation.rounds, allocation.assignmentTime};
+    AllocationStats stats{allocation.queries, allocation.rounds, allocation.assignmentTime, allocation.bounds,
+                          allocation.boundTime};
 
     // The iteration's record is assembled only for a listener (the trace): no copies otherwise.
     IterationRecord it;

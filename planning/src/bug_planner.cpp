@@ -1,5 +1,6 @@
 #include "rbso/planning/bug_planner.hpp"
 
+#include "bug_bound.hpp"
 #include "bug_run.hpp"
 
 #include "rbso/core/error.hpp"
@@ -30,6 +31,8 @@ BugPlanner::BugPlanner(const PlannerContext& context, const std::string& variant
   bind(context, false);
 }
 
+BugPlanner::~BugPlanner() = default;
+
 void BugPlanner::bind(const PlannerContext& context, bool variantSettable) {
   if (variantSettable) {
     paramSet_.add("variant", params_.variant, variants(),
@@ -59,6 +62,7 @@ PlannerCaps BugPlanner::caps() const {
   caps.reactive = true;
   caps.deterministic = true;
   caps.freeByConstruction = true;  // walks FreeSpace's circumscribed rings; bridges checked exactly
+  caps.lengthBounds = parseVariant(params_.variant) == planning_detail::Variant::Bug2;
   return caps;
 }
 
@@ -95,6 +99,28 @@ std::vector<std::vector<PlanResult>> BugPlanner::solveRows(const RowsRequest& re
       rows[i].push_back(solve({request.starts[i], goal, request.robotRadius}, stop));
   });
   return rows;
+}
+
+std::vector<double> BugPlanner::solveLengthBounds(const std::vector<PlanRequest>& requests) {
+  if (!caps().lengthBounds) return Planner::solveLengthBounds(requests);
+  // The structures first (the only state this changes); then the bounds only read.
+  const int direction = params_.direction == "left" ? 1 : params_.direction == "right" ? -1 : 0;
+  std::vector<const planning_detail::Bug2Bound*> of(requests.size());
+  for (std::size_t k = 0; k < requests.size(); ++k) {
+    const double r = requests[k].robotRadius;
+    auto it = bounds_.find(r);
+    if (it == bounds_.end()) {
+      it = bounds_
+               .emplace(r, std::make_unique<planning_detail::Bug2Bound>(freeSpace(r), params_.sensorRange,
+                                                                        params_.goalTolerance, direction))
+               .first;
+    }
+    of[k] = it->second.get();
+  }
+  std::vector<double> out(requests.size());
+  parallelFor(requests.size(), workerCount(params_.threads),
+              [&](std::size_t k) { out[k] = (*of[k])(requests[k].start, requests[k].goal); });
+  return out;
 }
 
 PlanResult BugPlanner::solve(const PlanRequest& request, const StopCondition& stop) {

@@ -88,16 +88,20 @@ std::string resultsJson(const Scenario& scenario, const RunRecord& record, const
   j["planning"] = {{"queries", record.planningQueries},
                    {"failures", record.planningFailures},
                    {"time_s", record.planningTime}};
-  json queries = json::array(), rounds = json::array();
-  double assignmentTime = 0.0;
+  json queries = json::array(), rounds = json::array(), bounds = json::array();
+  double assignmentTime = 0.0, boundTime = 0.0;
   for (const AllocationStats& a : record.allocations) {
     queries.push_back(a.queries);
     rounds.push_back(a.rounds);
+    bounds.push_back(a.bounds);
     assignmentTime += a.assignmentTime;
+    boundTime += a.boundTime;
   }
   j["allocation"] = {{"assignment_time_s", assignmentTime},
+                     {"bound_time_s", boundTime},
                      {"queries_per_iteration", queries},
-                     {"rounds_per_iteration", rounds}};
+                     {"rounds_per_iteration", rounds},
+                     {"bounds_per_iteration", bounds}};
   j["stuck_events"] = record.stuckEvents;
   j["wall_time_s"] = info.wallTime;
   json captures = json::array();

@@ -119,11 +119,26 @@ TEST(DynamicHungarian, RefusesFallingOutOfRangeAndNonFiniteUpdates) {
 
 // A cost model with a hidden true matrix and random admissible bounds; it prices asked cells
 // (and, when `wholeRows`, the whole rows asked, as a row-search planner does) and counts them.
+// With `refines`, it also offers the tighter bounds `refined` (CostModel::refinedBounds).
 class HiddenCosts final : public CostModel {
  public:
-  CostMatrix truth, bounds;
+  CostMatrix truth, bounds, refined;
   bool wholeRows = false;
+  bool refines = false;
   std::set<std::pair<int, int>> priced;
+  std::set<std::pair<int, int>> refinedAsked;
+
+  bool refinesBounds() const override { return refines; }
+  std::vector<double> refinedBounds(const std::vector<Vec2>&, const std::vector<Vec2>&,
+                                    const std::vector<MatrixCell>& cells, double) override {
+    std::vector<double> out;
+    for (const MatrixCell& cell : cells) {
+      EXPECT_TRUE(refinedAsked.insert({cell.row, cell.col}).second) << "refined twice";
+      EXPECT_EQ(priced.count({cell.row, cell.col}), 0u) << "refined after it was priced";
+      out.push_back(refined(cell.row, cell.col));
+    }
+    return out;
+  }
 
   CostTable costs(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals, double) override {
     CostTable table;
@@ -181,20 +196,38 @@ TEST(LazyAllocator, EqualsTheFullEvaluationOn2000RandomMatrices) {
       const double u = rng.uniform();
       model.bounds.values[k] = u < 0.2 ? t : u < 0.9 ? t * (trial % 2 ? 0.5 : rng.uniform(0.0, 1.0)) : 0.0;
     }
+    // Half the trials refine: a bound between the plain bound and the truth (the truth itself,
+    // the plain bound, or anything between), as Bug2's length bound is.
+    model.refines = trial % 4 >= 2;
+    model.refined = model.bounds;
+    for (int k = 0; k < rows * cols; ++k) {
+      const double b = model.bounds.values[k], t = model.truth.values[k], u = rng.uniform();
+      model.refined.values[k] = u < 0.5 ? t : u < 0.7 ? b : b + rng.uniform() * (t - b);
+    }
     SCOPED_TRACE("trial " + std::to_string(trial) + ", " + std::to_string(rows) + " x " +
-                 std::to_string(cols));
+                 std::to_string(cols) + (model.refines ? ", refining" : ""));
     HungarianAssigner hungarian;
     const Allocation full = FullAllocator(model, hungarian).allocate(indices(rows), indices(cols), 1.0);
     const Allocation lazy = LazyAllocator(model).allocate(indices(rows), indices(cols), 1.0);
     ASSERT_TRUE(isValidAssignment(model.truth, lazy.assignment));
     const double optimum = assignmentCost(model.truth, full.assignment);
     ASSERT_NEAR(assignmentCost(model.truth, lazy.assignment), optimum, tolerance(optimum));
-    // What the assigner saw: the truth where priced, the bound elsewhere; assigned entries priced.
+    // What the assigner saw: the truth where priced, the (refined where asked) bound elsewhere;
+    // assigned entries priced, and with a refining model refined first.
+    EXPECT_EQ(lazy.bounds, static_cast<int>(model.refinedAsked.size()));
+    if (!model.refines) {
+      EXPECT_EQ(lazy.bounds, 0);
+    }
     for (int r = 0; r < rows; ++r) {
       for (int c = 0; c < cols; ++c) {
         const bool exact = lazy.exact[static_cast<std::size_t>(r) * cols + c] != 0;
+        const bool refined = model.refinedAsked.count({r, c}) == 1;
         ASSERT_EQ(exact, model.priced.count({r, c}) == 1) << r << ", " << c;
-        ASSERT_EQ(lazy.costs(r, c), exact ? model.truth(r, c) : model.bounds(r, c)) << r << ", " << c;
+        const double bound = refined ? std::max(model.bounds(r, c), model.refined(r, c)) : model.bounds(r, c);
+        ASSERT_EQ(lazy.costs(r, c), exact ? model.truth(r, c) : bound) << r << ", " << c;
+        if (model.refines && exact && !model.wholeRows) {
+          ASSERT_TRUE(refined) << r << ", " << c;
+        }
       }
       if (lazy.assignment[r] >= 0) {
         ASSERT_TRUE(lazy.exact[static_cast<std::size_t>(r) * cols + lazy.assignment[r]]);
@@ -245,6 +278,17 @@ TEST(LazyAllocator, PricesNothingWhenTheBoundsAreTheCosts) {
   EXPECT_EQ(a.queries, 0);
   EXPECT_EQ(a.rounds, 1);
   EXPECT_TRUE(std::all_of(a.exact.begin(), a.exact.end(), [](char e) { return e != 0; }));
+}
+
+TEST(LazyAllocator, RefusesARefinedBoundAboveTheCost) {
+  HiddenCosts model;
+  model.truth = CostMatrix(2, 2, 10.0);
+  model.bounds = CostMatrix(2, 2, 1.0);
+  model.refines = true;
+  model.refined = CostMatrix(2, 2, 10.0);
+  model.refined(0, 0) = model.refined(1, 1) = 12.0;  // above the truth: not admissible
+  model.refined(0, 1) = model.refined(1, 0) = 20.0;
+  EXPECT_THROW(LazyAllocator(model).allocate(indices(2), indices(2), 1.0), Error);
 }
 
 TEST(LazyAllocator, RefusesAModelThatLeavesAnAskedCellUnpriced) {

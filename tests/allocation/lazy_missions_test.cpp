@@ -2,7 +2,9 @@
 // same captures and steps, or, where the runs part, an exact tie at the iteration where they part
 // (the same inputs, two assignments of equal total under the full matrix). Before that point every
 // lazy assignment is optimal for the full planned matrix, and its matrix holds planned costs where
-// marked exact and straight-line distances (the documented bound) elsewhere.
+// marked exact and the documented bound elsewhere: the straight-line distance, or the planner's
+// length bound (Bug2: Planner::lengthBounds) where the allocator refined it, never above the full
+// evaluation's cost.
 
 #include "rbso/allocation/hungarian.hpp"
 #include "rbso/setup/mission_setup.hpp"
@@ -20,6 +22,7 @@ namespace {
 struct Traced {
   RunRecord record;
   std::vector<IterationRecord> iterations;
+  std::vector<CostMatrix> lengthBounds;  // per iteration: the planner's bound of every pair
 };
 
 Traced runPaper(const std::string& planner, int seed, const std::string& evaluation) {
@@ -33,6 +36,17 @@ Traced runPaper(const std::string& planner, int seed, const std::string& evaluat
   options.recordTrajectory = false;
   options.onIteration = [&](const IterationRecord& it) { out.iterations.push_back(it); };
   out.record = mission.run(options);
+  const double r = mission.scenario().swarm.radius;
+  for (const IterationRecord& it : out.iterations) {
+    std::vector<PlanRequest> requests;
+    for (const Vec2& p : it.positions) {
+      for (const Vec2& g : it.goals) requests.push_back({p, g, r});
+    }
+    const std::vector<double> b = mission.planner().lengthBounds(requests);
+    CostMatrix m(static_cast<int>(it.positions.size()), static_cast<int>(it.goals.size()));
+    m.values = b;
+    out.lengthBounds.push_back(std::move(m));
+  }
   return out;
 }
 
@@ -62,12 +76,13 @@ TEST_P(LazyMissions, SameCapturesAsTheFullEvaluationOrAnExactTie) {
       const int n = l.costs.rows, m = l.costs.cols;
       for (int i = 0; i < n; ++i) {
         for (int j = 0; j < m; ++j) {
-          const double bound = (l.goals[j] - l.positions[i]).norm();
+          const double straight = (l.goals[j] - l.positions[i]).norm();
+          const double refined = std::max(straight, lazy.lengthBounds[k](i, j));
+          ASSERT_LE(refined, f.costs(i, j) * (1 + 1e-12));  // admissible
           if (l.exact[static_cast<std::size_t>(i) * m + j]) {
-            ASSERT_NEAR(l.costs(i, j), std::max(f.costs(i, j), bound), 1e-9 * std::max(1.0, f.costs(i, j)));
-          } else {
-            ASSERT_EQ(l.costs(i, j), bound);
-            ASSERT_LE(bound, f.costs(i, j) * (1 + 1e-12));
+            ASSERT_NEAR(l.costs(i, j), f.costs(i, j), 1e-9 * std::max(1.0, f.costs(i, j)));
+          } else if (l.costs(i, j) != straight) {
+            ASSERT_EQ(l.costs(i, j), refined);
           }
         }
         if (l.assignment[i] >= 0) {

@@ -119,12 +119,14 @@ TEST(Trace, IterationsLogPartitionsRobotsAndAssignsOptimally) {
   }
 }
 
-// Lazy allocation (the default): `costs` holds planned lengths where `exact` says so and the
-// straight-line distance (the lower bound) elsewhere; every assigned pair is planned; results.json
-// counts the same queries and rounds per iteration. With the full evaluation, everything is exact.
+// Lazy allocation (the default): `costs` holds planned lengths where `exact` says so and a lower
+// bound elsewhere (the straight-line distance, or Bug2's length bound where the allocator refined
+// it); every assigned pair is planned; results.json counts the same queries, rounds and refined
+// bounds per iteration. With the full evaluation, everything is exact.
 TEST(Trace, LazyCostsArePlannedWhereMarkedExactAndBoundsElsewhere) {
   const fs::path dir = scratch("lazy");
   const std::string paper = std::string(RBSO_SOURCE_DIR) + "/maps/paper.yaml";
+  int refinedSeen = 0;
   for (const std::string evaluation : {"lazy", "full"}) {
     const fs::path out = dir / evaluation;
     ASSERT_EQ(rbsoCli("run '" + paper + "' --seed 4 --set swarm.robots=12 --set mission.max_steps=4000 " +
@@ -154,7 +156,10 @@ TEST(Trace, LazyCostsArePlannedWhereMarkedExactAndBoundsElsewhere) {
             EXPECT_GE(c, d * (1 - 1e-12));
           } else {
             ++inexact;
-            EXPECT_NEAR(c, d, 1e-12 * d);
+            // The distance, or Bug2's length bound above it (equal to the planner's own and never
+            // above the planned cost: tests/allocation/lazy_missions_test.cpp).
+            EXPECT_GE(c, d * (1 - 1e-12));
+            if (c > d * (1 + 1e-12)) ++refinedSeen;
           }
         }
         const int assigned = it["assignment"][i];
@@ -166,13 +171,17 @@ TEST(Trace, LazyCostsArePlannedWhereMarkedExactAndBoundsElsewhere) {
       EXPECT_LE(it["queries"].get<int>(), planned + static_cast<int>(costs.size()));
       EXPECT_EQ(results["allocation"]["queries_per_iteration"][k], it["queries"]);
       EXPECT_EQ(results["allocation"]["rounds_per_iteration"][k], it["allocation_rounds"]);
+      if (evaluation == "full") {
+        EXPECT_EQ(results["allocation"]["bounds_per_iteration"][k], 0);
+      }
       EXPECT_GE(it["allocation_rounds"].get<int>(), evaluation == "lazy" ? 2 : 1);
       if (evaluation == "full") {
         EXPECT_EQ(it["allocation_rounds"].get<int>(), 1);
       }
     }
     if (evaluation == "lazy") {
-      EXPECT_GT(inexact, 0);  // something was left unplanned
+      EXPECT_GT(inexact, 0);      // something was left unplanned
+      EXPECT_GT(refinedSeen, 0);  // and some of it priced by Bug2's bound
     } else {
       EXPECT_EQ(inexact, 0);
     }

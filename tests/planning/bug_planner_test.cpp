@@ -8,6 +8,8 @@
 #include "rbso/core/rng.hpp"
 #include "rbso/planning/builtin_planners.hpp"
 
+#include "make_planner.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,19 +21,12 @@
 namespace rbso {
 namespace {
 
+using test::makePlanner;
+
 using test::ExactChecker;
 using test::pathClear;
 
 constexpr double kRadius = 5.0;
-
-std::unique_ptr<Planner> makePlanner(const std::string& name, const CollisionChecker& checker,
-                                     ParamEntries params = {}) {
-  registerBuiltinPlanners();
-  PlannerContext context;
-  context.collision = &checker;
-  context.params = std::move(params);
-  return plannerRegistry().create(name, context, {"test", 0}, "planner.name");
-}
 
 // Checks what every result must satisfy; returns it for further expectations.
 PlanResult checked(const World& world, const PlanResult& result, const Vec2& start, const Vec2& goal,

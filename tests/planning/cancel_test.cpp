@@ -9,6 +9,8 @@
 #include "rbso/core/planner.hpp"
 #include "rbso/planning/builtin_planners.hpp"
 
+#include "make_planner.hpp"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -19,17 +21,9 @@
 namespace rbso {
 namespace {
 
-World paperMap() { return loadMap(std::string(RBSO_SOURCE_DIR) + "/maps/paper-map.yaml"); }
+using test::makePlanner;
 
-std::unique_ptr<Planner> make(const std::string& name, const CollisionChecker& collision,
-                              ParamEntries params = {}) {
-  registerBuiltinPlanners();
-  PlannerContext context;
-  context.collision = &collision;
-  context.params = std::move(params);
-  context.seed = 1;
-  return plannerRegistry().create(name, context, {"test", 0}, "planner.name");
-}
+World paperMap() { return loadMap(std::string(RBSO_SOURCE_DIR) + "/maps/paper-map.yaml"); }
 
 TEST(StopCondition, ACancelledConditionIsExpiredWithoutADeadline) {
   std::atomic<bool> flag{false};
@@ -52,7 +46,8 @@ TEST(StopCondition, EveryKindOfPlannerStopsOnASetFlag) {
   const PlanRequest request{{20.0, 20.0}, {980.0, 980.0}, 5.0};
   for (const char* name : {"bug", "geodesic", "prm", "rrtstar", "rrtconnect", "lazyprmstar"}) {
     const bool ompl = std::string(name) != "bug" && std::string(name) != "geodesic";
-    auto planner = make(name, collision, ompl ? ParamEntries{{"time_limit", "600", {}}} : ParamEntries{});
+    auto planner =
+        makePlanner(name, collision, ompl ? ParamEntries{{"time_limit", "600", {}}} : ParamEntries{});
     const PlanResult result = planner->plan(request, stop);
     EXPECT_FALSE(result.solved()) << name << ": " << toString(result.status);
     ASSERT_FALSE(result.path.empty()) << name;
@@ -64,7 +59,7 @@ TEST(StopCondition, AFlagSetByAnotherThreadStopsALongAnytimeQuery) {
   const World world = paperMap();
   const CollisionWorld collision(world);
   // The whole 600 s limit would be used: no iteration cap.
-  auto planner = make("rrtstar", collision, {{"time_limit", "600", {}}, {"iterations", "0", {}}});
+  auto planner = makePlanner("rrtstar", collision, {{"time_limit", "600", {}}, {"iterations", "0", {}}});
   std::atomic<bool> flag{false};
   StopCondition stop;
   stop.cancel = &flag;

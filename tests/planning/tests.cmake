@@ -2,6 +2,7 @@
 target_sources(rbso_unit_tests PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/free_space_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/bug_planner_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/planning/bug_bound_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/ompl_planner_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/geodesic_planner_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/geodesic_reference_test.cpp

@@ -56,12 +56,22 @@ class PathLengthCostModel final : public CostModel {
   CostBatch evaluate(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
                      const std::vector<MatrixCell>& cells, double robotRadius) override;
 
+  /// The planner's caps().lengthBounds.
+  bool refinesBounds() const override;
+  /// Planner::lengthBounds of the asked pairs (at most the penalty, which bounds every unsolved
+  /// pair's cost). @throws as evaluate().
+  std::vector<double> refinedBounds(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                                    const std::vector<MatrixCell>& cells, double robotRadius) override;
+
   /// The penalty of an unreachable pair in this model's world (units).
   double penalty() const { return penalty_; }
 
  private:
   // The cost of a planned pair (see the class comment); counts a failure.
   double price(const PlanResult& result, const Vec2& start, const Vec2& goal, int& failures) const;
+  // The checks of evaluate()'s arguments. @throws as evaluate().
+  void checkCells(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                  const std::vector<MatrixCell>& cells, double robotRadius) const;
   // Planner::planRows, checked to answer every start and goal.
   std::vector<std::vector<PlanResult>> planRows(const std::vector<Vec2>& starts,
                                                 const std::vector<Vec2>& goals, double robotRadius) const;

@@ -24,6 +24,8 @@ struct Allocation {
   /// lower bound (lazy allocation only). Every assigned entry is exact.
   std::vector<char> exact;
   int queries = 0;              ///< planner queries (entries priced by the planner)
+  int bounds = 0;               ///< entries priced by CostModel::refinedBounds (lazy allocation)
+  double boundTime = 0.0;       ///< s, wall clock in CostModel::refinedBounds
   int failures = 0;             ///< queries without an exact solution
   double planningTime = 0.0;    ///< s
   int rounds = 0;               ///< assignment solves (1 for full evaluation)

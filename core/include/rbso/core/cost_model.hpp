@@ -70,6 +70,14 @@ class CostModel {
   }
   /// True when lowerBound() is the cost itself, so nothing is ever evaluated (euclidean).
   virtual bool boundIsExact() const { return false; }
+  /// True when refinedBounds() is tighter than lowerBound() (a planner with caps().lengthBounds).
+  virtual bool refinesBounds() const { return false; }
+  /// Admissible bounds of the asked cells, in order: never above what evaluate() would give them,
+  /// usually tighter than lowerBound() and far cheaper than evaluate(). The lazy allocator prices a
+  /// candidate by it before planning it. The default gives lowerBound().
+  /// @throws as evaluate().
+  virtual std::vector<double> refinedBounds(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                                            const std::vector<MatrixCell>& cells, double robotRadius);
   /// Prices the asked cells of the starts x goals matrix. May price more than asked where that is
   /// free (a planner that answers a whole row with one search returns the whole row). The default
   /// calls costs() once per distinct row asked, so any model works lazily, if not cheaply.

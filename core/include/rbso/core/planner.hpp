@@ -77,6 +77,10 @@ struct PlannerCaps {
   /// (step 4 of the contract). Bug and geodesic set it: at 300 robots the re-check of their
   /// many-segment paths made a mission's planning 6.7x slower (docs/architecture.md).
   bool freeByConstruction = false;
+  /// lengthBounds() is tighter than the straight-line distance (Bug2: the detours round the
+  /// isolated convex obstacles its m-line crosses), at a fraction of a query's price. Lazy
+  /// allocation then prices candidates by these bounds first and plans only what they leave open.
+  bool lengthBounds = false;
 };
 
 /// What a planner factory is given.
@@ -124,6 +128,13 @@ class Planner {
   std::vector<std::vector<PlanResult>> planRows(const RowsRequest& request, const StopCondition& stop);
   /// Plans a batch of independent queries; answers in request order, each as plan() would.
   std::vector<PlanResult> planPairs(const std::vector<PlanRequest>& requests, const StopCondition& stop);
+  /// Lower bounds on path length, one per request in order: never above the length of the path of
+  /// an exact solution plan() gives that request with no time limit (other outcomes have no length
+  /// to bound). The straight-line distance unless caps().lengthBounds; 0 for an endpoint that is
+  /// not finite. Endpoints are not checked for collision (a bound prices, it does not plan).
+  /// @throws GeometryError for a radius that is not finite and >= 0; Error when the planner
+  ///         answers the wrong count or a value that is not finite and >= 0 (a planner bug).
+  std::vector<double> lengthBounds(const std::vector<PlanRequest>& requests);
 
   virtual PlannerCaps caps() const = 0;
   /// The planner's parameters with their current values (for listings and results).
@@ -150,6 +161,9 @@ class Planner {
   virtual std::vector<PlanResult> solvePairs(const std::vector<PlanRequest>& requests,
                                              const StopCondition& stop);
 
+  /// Bounds for requests with finite endpoints and a valid radius, in order. The default gives the
+  /// straight-line distance; planners that set caps().lengthBounds override it.
+  virtual std::vector<double> solveLengthBounds(const std::vector<PlanRequest>& requests);
   /// @throws GeometryError "<what>: robot radius must be finite and >= 0, got r" (the one
   /// message for a bad radius; planners' own accessors that take a radius use it too).
   void checkRadius(double r) const;

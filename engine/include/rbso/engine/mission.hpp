@@ -82,6 +82,8 @@ struct AllocationStats {
   int queries = 0;              ///< planner queries (allocation and engine)
   int rounds = 0;               ///< assignment solves
   double assignmentTime = 0.0;  ///< s, in the assigner
+  int bounds = 0;               ///< refined bounds computed (lazy allocation, Bug2)
+  double boundTime = 0.0;       ///< s, computing them
 };
 
 /// The outcome of a mission.

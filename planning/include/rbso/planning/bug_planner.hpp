@@ -65,6 +65,9 @@
 #include <vector>
 
 namespace rbso {
+namespace planning_detail {
+class Bug2Bound;
+}
 
 /// Parameters of the Bug planners (section "planner" of a scenario).
 struct BugParams {
@@ -106,6 +109,7 @@ class BugPlanner : public Planner {
   /// A planner of the fixed variant `variant` (then `variant` is not an accepted key).
   /// @throws as above, and Error for an unknown variant name.
   BugPlanner(const PlannerContext& context, const std::string& variant);
+  ~BugPlanner() override;
 
   /// reactive, deterministic, single-query.
   PlannerCaps caps() const override;
@@ -126,6 +130,11 @@ class BugPlanner : public Planner {
   /// A whole matrix (the full evaluation), one row per worker thread.
   std::vector<std::vector<PlanResult>> solveRows(const RowsRequest& request,
                                                  const StopCondition& stop) override;
+  /// Bug2: the straight line plus the detours round the isolated convex obstacles its m-line
+  /// crosses, as far as Bug2's walk is sure to take them (planning/src/bug_bound.hpp); exact when
+  /// the m-line meets only such obstacles. One grid walk and no boundary walk: about a tenth of a
+  /// query on maps/swarm-1000.yaml. Other variants: the straight line. On `threads` threads.
+  std::vector<double> solveLengthBounds(const std::vector<PlanRequest>& requests) override;
 
  private:
   void bind(const PlannerContext& context, bool variantSettable);
@@ -133,6 +142,7 @@ class BugPlanner : public Planner {
   BugParams params_;
   ParamSet paramSet_{"planner"};
   std::map<double, std::unique_ptr<FreeSpace>> freeSpaces_;
+  std::map<double, std::unique_ptr<planning_detail::Bug2Bound>> bounds_;  // Bug2's, per radius
 };
 
 }  // namespace rbso

@@ -1,0 +1,283 @@
+#include "bug_bound.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace rbso::planning_detail {
+namespace {
+
+constexpr double kNone = 2.0;  // a segment parameter beyond the segment: no contact
+// Edges per chunk of a ring that is not convex: the boxes stay small, so the m-lines that pass a
+// cluster of obstacles without touching it keep counting the convex obstacles beyond it.
+constexpr int kChunkEdges = 8;
+// Most convex obstacles kept per bound; the ones met after it are not counted.
+constexpr int kMaxCrossings = 128;
+// Most convex obstacles taken from one grid cell; a cell with more counts none from there on.
+constexpr int kMaxCellItems = 256;
+
+// Where segment s + t d (t in [0, 1]) first meets the closed box [lo, hi] grown by pad; kNone when
+// it does not.
+double boxEntry(const Vec2& s, const Vec2& d, const Vec2& lo, const Vec2& hi, double pad) {
+  double t0 = 0.0, t1 = 1.0;
+  for (int axis = 0; axis < 2; ++axis) {
+    const double a = lo[axis] - pad - s[axis], b = hi[axis] + pad - s[axis];
+    if (d[axis] == 0.0) {
+      if (a > 0.0 || b < 0.0) return kNone;
+      continue;
+    }
+    double ta = a / d[axis], tb = b / d[axis];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return kNone;
+  }
+  return t0;
+}
+
+bool isConvexHole(const std::vector<Vec2>& ring) {
+  const std::size_t n = ring.size();
+  if (n < 3) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e1 = ring[(i + 1) % n] - ring[i];
+    const Vec2 e2 = ring[(i + 2) % n] - ring[(i + 1) % n];
+    // A hole runs clockwise: every turn is to the right (or straight on).
+    if (cross(e1, e2) > 1e-9 * e1.norm() * e2.norm()) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Bug2Bound::Bug2Bound(const FreeSpace& space, double sensorRange, double goalTolerance, int direction)
+    : space_(space),
+      sensorRange_(sensorRange),
+      goalTolerance_(std::max(goalTolerance, space.tolerance())),
+      direction_(direction),
+      tol_(space.tolerance()) {
+  const auto& rings = space.rings();
+  std::vector<std::pair<Vec2, Vec2>> items;
+  std::vector<std::pair<Vec2, Vec2>> chunkItems;
+  std::vector<int> pending;  // rings that are not convex holes
+  for (int r = 0; r < static_cast<int>(rings.size()); ++r) {
+    const std::vector<Vec2>& ring = rings[static_cast<std::size_t>(r)];
+    if (ring.empty()) continue;
+    if (space.isHole(r) && isConvexHole(ring)) {
+      Convex c;
+      c.ring = r;
+      c.lo = c.hi = ring.front();
+      c.along.assign(ring.size() + 1, 0.0);
+      for (std::size_t k = 0; k < ring.size(); ++k) {
+        c.lo = c.lo.cwiseMin(ring[k]);
+        c.hi = c.hi.cwiseMax(ring[k]);
+        c.along[k + 1] = c.along[k] + (ring[(k + 1) % ring.size()] - ring[k]).norm();
+      }
+      items.emplace_back(c.lo, c.hi);
+      convex_.push_back(std::move(c));
+      continue;
+    }
+    pending.push_back(r);
+  }
+  // Chunks of at most kChunkEdges edges whose box spans at most the typical convex obstacle's
+  // (a long wall edge is a chunk of its own, a thin box along the wall).
+  std::vector<double> extents;
+  for (const Convex& c : convex_) extents.push_back((c.hi - c.lo).maxCoeff());
+  double most = (space.bounds().max - space.bounds().min).cwiseAbs().maxCoeff() / 64.0;
+  if (!extents.empty()) {
+    std::nth_element(extents.begin(), extents.begin() + static_cast<std::ptrdiff_t>(extents.size() / 2),
+                     extents.end());
+    most = extents[extents.size() / 2];
+  }
+  for (const int r : pending) {
+    const std::vector<Vec2>& ring = rings[static_cast<std::size_t>(r)];
+    const int n = static_cast<int>(ring.size());
+    for (int first = 0; first < n;) {
+      Chunk chunk;
+      chunk.ring = r;
+      chunk.first = first;
+      chunk.lo = chunk.hi = ring[static_cast<std::size_t>(first)];
+      do {
+        const Vec2& v = ring[static_cast<std::size_t>((first + chunk.count + 1) % n)];
+        const Vec2 lo = chunk.lo.cwiseMin(v), hi = chunk.hi.cwiseMax(v);
+        if (chunk.count > 0 && (hi - lo).maxCoeff() > most) break;
+        chunk.lo = lo;
+        chunk.hi = hi;
+        ++chunk.count;
+      } while (chunk.count < kChunkEdges && first + chunk.count < n);
+      first += chunk.count;
+      chunkItems.emplace_back(chunk.lo, chunk.hi);
+      chunks_.push_back(chunk);
+    }
+  }
+  items.insert(items.end(), chunkItems.begin(), chunkItems.end());
+  if (!items.empty()) grid_.emplace(items, 16.0 * tol_, 0.25);
+}
+
+double Bug2Bound::firstContact(const Chunk& chunk, const Vec2& s, const Vec2& d) const {
+  const double pad = 16.0 * tol_;
+  if (boxEntry(s, d, chunk.lo, chunk.hi, pad) == kNone) return kNone;
+  const double dLen = d.norm();
+  double best = kNone;
+  for (int k = 0; k < chunk.count; ++k) {
+    const auto [a, b] = space_.edge(chunk.ring, chunk.first + k);
+    const Vec2 e = b - a;
+    const double eLen = e.norm();
+    const double denom = cross(d, e);
+    if (std::abs(denom) <= 1e-12 * dLen * eLen) {
+      // Parallel (or a point): the edge's box decides, conservatively.
+      best = std::min(best, boxEntry(s, d, a.cwiseMin(b), a.cwiseMax(b), pad));
+      continue;
+    }
+    const Vec2 w = a - s;
+    const double t = cross(w, e) / denom;  // along the segment
+    const double u = cross(w, d) / denom;  // along the edge
+    const double dt = pad / dLen, du = eLen > 0.0 ? pad / eLen : 1.0;
+    if (t >= -dt && t <= 1.0 + dt && u >= -du && u <= 1.0 + du) best = std::min(best, std::max(0.0, t - dt));
+  }
+  return best;
+}
+
+double Bug2Bound::operator()(const Vec2& start, const Vec2& goal) const {
+  const double straight = (goal - start).norm();
+  if (!grid_ || !(straight > 0.0) || !std::isfinite(straight)) return straight;
+  // BugRun::run: a goal in the blocked band is aimed at through its nearest free point, which the
+  // path ends at before its last step; a start there first steps onto its nearest boundary point.
+  const Vec2 target = space_.nearestFreePoint(goal);
+  Vec2 from = start;
+  int startRing = -1;  // the ring the m-line starts on, when it starts on one
+  if (space_.blocked(start)) {
+    const BoundaryPoint b = space_.nearestBoundaryPoint(start);
+    if (b.ring < 0 || space_.entersObstacle(b, target - b.point)) return straight;
+    from = b.point;
+    startRing = b.ring;
+  }
+  const Vec2 d = target - from;
+  const double length = d.norm();
+  // Within the sensor range of the goal from a motion start, the robot may drive straight to it.
+  if (!(length > 0.0) || std::min(straight, (goal - from).norm()) <= sensorRange_) return straight;
+
+  struct Crossing {
+    double tIn, tOut, detour;
+  };
+  std::array<Crossing, kMaxCrossings> crossings;
+  int count = 0;
+  double danger = kNone;  // where the m-line first meets a ring that is not convex
+  const int convexCount = static_cast<int>(convex_.size());
+  const auto& rings = space_.rings();
+  // A contact with the start's own ring right at the start is the m-line leaving it.
+  const double leaving = 64.0 * tol_ / length;
+  // The convex obstacles of the cell being walked: each is taken in the cell where the segment
+  // enters its box (so once, without a list of those seen; one whose entry rounding puts in a
+  // cell that does not hold it is missed, which only loosens the bound).
+  std::array<int, kMaxCellItems> cell;
+  int cellCount = 0;
+  double cellIn = 0.0;
+
+  auto visit = [&](int id) {
+    if (id >= convexCount) {
+      const Chunk& chunk = chunks_[static_cast<std::size_t>(id - convexCount)];
+      const double t = firstContact(chunk, from, d);
+      if (chunk.ring == startRing && t <= leaving) return;
+      danger = std::min(danger, t);
+      return;
+    }
+    if (cellCount == kMaxCellItems) {  // too many to keep: count none from this cell on
+      danger = std::min(danger, cellIn);
+      return;
+    }
+    cell[static_cast<std::size_t>(cellCount++)] = id;
+  };
+  auto crossing = [&](int id, double cellOut) {
+    const Convex& c = convex_[static_cast<std::size_t>(id)];
+    const double entry = boxEntry(from, d, c.lo, c.hi, 0.0);
+    if (entry == kNone || entry < cellIn || entry >= cellOut) return;
+    if (count == kMaxCrossings) {  // too many to keep: count none from here on
+      danger = std::min(danger, entry);
+      return;
+    }
+    const std::vector<Vec2>& ring = rings[static_cast<std::size_t>(c.ring)];
+    const int n = static_cast<int>(ring.size());
+    // The edges where the line through the m-line changes side (0 or 2 for a convex ring).
+    int edges[2];
+    double us[2];
+    int found = 0;
+    double prev = cross(d, ring[static_cast<std::size_t>(n - 1)] - from);
+    for (int k = 0; k < n; ++k) {
+      const double cur = cross(d, ring[static_cast<std::size_t>(k)] - from);
+      if ((prev >= 0.0) != (cur >= 0.0)) {
+        if (found == 2) return;  // not convex after all (rounding): count nothing
+        edges[found] = (k + n - 1) % n;
+        us[found] = prev / (prev - cur);
+        ++found;
+      }
+      prev = cur;
+    }
+    if (found != 2) return;
+    double ts[2], pos[2];
+    Vec2 points[2];
+    for (int k = 0; k < 2; ++k) {
+      const Vec2& a = ring[static_cast<std::size_t>(edges[k])];
+      const Vec2& b = ring[static_cast<std::size_t>((edges[k] + 1) % n)];
+      points[k] = a + us[k] * (b - a);
+      ts[k] = (points[k] - from).dot(d) / (length * length);
+      pos[k] = c.along[static_cast<std::size_t>(edges[k])] + us[k] * (b - a).norm();
+    }
+    const int in = ts[0] <= ts[1] ? 0 : 1, out = 1 - in;
+    if (ts[in] < 0.0 || ts[out] > 1.0) return;
+    // The target next to this obstacle: the walk may end at it.
+    if (boxEntry(target, Vec2(0.0, 0.0), c.lo, c.hi, 2.0 * goalTolerance_) != kNone) return;
+    const double perimeter = c.along.back();
+    double forward = pos[out] - pos[in];  // ring order (+1) from entry to exit
+    if (forward < 0.0) forward += perimeter;
+    const double backward = perimeter - forward;
+    double walk = std::min(forward, backward);
+    int dir = direction_;
+    if (dir == 0) {
+      // BugRun::chooseDirection at the entry, where it is clear: inside an edge, away from its ends.
+      const Vec2& a = ring[static_cast<std::size_t>(edges[in])];
+      const Vec2& b = ring[static_cast<std::size_t>((edges[in] + 1) % n)];
+      const double edgeLen = (b - a).norm();
+      const double fromEnds = std::min(us[in], 1.0 - us[in]) * edgeLen;
+      const Vec2 want = target - points[in];
+      if (fromEnds > 1e3 * tol_ && want.norm() > 0.0) {
+        const double f = (b - a).normalized().dot(want.normalized());
+        if (std::abs(f) > 1e-6) dir = f < 0.0 ? -1 : 1;
+      }
+    }
+    const double chord = (points[out] - points[in]).norm();
+    // Where the m-line only grazes the obstacle, whether Bug2 hits it at all is a question of
+    // rounding: then no more than the shorter way round.
+    if (chord <= 1e3 * tol_) dir = 0;
+    if (dir > 0) walk = forward;
+    if (dir < 0) walk = backward;
+    const double rounding = (2.0 * n + 8.0) * tol_;
+    crossings[static_cast<std::size_t>(count++)] = {ts[in], ts[out], std::max(0.0, walk - chord - rounding)};
+  };
+  grid_->walk(from, target, visit, [&](double cellOut) {
+    for (int k = 0; k < cellCount; ++k) crossing(cell[static_cast<std::size_t>(k)], cellOut);
+    cellCount = 0;
+    cellIn = cellOut;
+    return cellOut >= danger;
+  });
+
+  // In the order Bug2 meets them, up to the first other ring, while each motion start (where the
+  // robot may sense the way to the goal open) is beyond the sensor range.
+  std::sort(crossings.begin(), crossings.begin() + count,
+            [](const Crossing& a, const Crossing& b) { return a.tIn < b.tIn; });
+  // The path up to the exit of the last obstacle counted is the m-line with those detours; from
+  // there it reaches the goal somehow (straight from within the sensor range, or through the
+  // target), so by at least the distance.
+  double along = 0.0, detours = 0.0;
+  for (int k = 0; k < count; ++k) {
+    const Crossing& c = crossings[static_cast<std::size_t>(k)];
+    if (c.tOut >= danger) break;
+    along = c.tOut;
+    detours += c.detour;
+    if ((goal - (from + c.tOut * d)).norm() <= sensorRange_) break;
+  }
+  const double bound = (from - start).norm() + along * length + detours + (goal - (from + along * d)).norm();
+  return std::max(straight, bound);
+}
+
+}  // namespace rbso::planning_detail

@@ -1,0 +1,77 @@
+#pragma once
+// An admissible lower bound on the length of Bug2's path from s to g (private to planning/;
+// BugPlanner::solveLengthBounds). Written here because it is a property of our Bug2, not of any
+// library's.
+//
+// Bug2 drives the m-line from s to g; at each C-obstacle it hits it follows the boundary to the
+// first m-line point closer to g from which the way to g is free, and drives on. Where the
+// obstacle is a convex hole ring (an isolated convex C-obstacle: every rectangle that overlaps no
+// other), that point is the m-line's exit from it, so the walk is one of the ring's two arcs
+// between entry H and exit L. The path is then |g - s| plus, for each such obstacle, arc - |H L|.
+// The bound adds that detour for the convex obstacles the m-line crosses, in order from s, while
+// nothing else can change what Bug2 does:
+// - it stops at the first contact of the m-line with any other ring (the outer boundary, merged
+//   obstacles): a walk round those may pass several m-line crossings at once;
+// - it counts no obstacle entered within the sensor range of g: from there the robot may drive
+//   straight to g when the exact swept-disc test finds the way open (through the thin band the
+//   polygons block round corners);
+// - it counts no obstacle whose box lies within the goal tolerance of g (the walk would end there);
+// - s or g in the blocked band (free_space.hpp): the straight-line distance.
+// The arc is the one the following rule picks (`auto`: the side whose first edge points more
+// towards g; `left`, `right`) where that choice is clear, else the shorter one. Each counted
+// detour is lowered by the rounding the path's polyline may absorb (points within the tolerance
+// merged). So the bound is never above the length of Bug2's exact solution, and equal to it
+// (up to that rounding) when the m-line meets only convex obstacles outside the sensor range.
+//
+// Cost: one walk of a coarse grid of ring boxes along the segment, and for each convex obstacle
+// whose box the segment meets, one pass over its vertices (no boundary walk, no collision query):
+// about a tenth of a Bug2 query on the 1,000-robot map.
+
+#include "box_grid.hpp"
+
+#include "rbso/planning/free_space.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace rbso::planning_detail {
+
+class Bug2Bound {
+ public:
+  /// @param space the free space Bug2 runs in (must outlive this object).
+  /// @param sensorRange units, > 0: BugParams::sensorRange.
+  /// @param goalTolerance units, >= 0: BugParams::goalTolerance.
+  /// @param direction +1 left, -1 right, 0 auto (BugParams::direction).
+  Bug2Bound(const FreeSpace& space, double sensorRange, double goalTolerance, int direction);
+
+  /// The bound for the disc's centre from s to g (see the file comment). Thread-safe.
+  double operator()(const Vec2& s, const Vec2& g) const;
+
+ private:
+  struct Convex {
+    int ring = 0;
+    Vec2 lo, hi;                // bounding box
+    std::vector<double> along;  // arc length from vertex 0 to vertex k, k = 0..n (along[n]: perimeter)
+  };
+  struct Chunk {  // a run of consecutive edges of a ring that is not convex
+    int ring = 0;
+    int first = 0;  // edges first .. first + count - 1
+    int count = 0;
+    Vec2 lo, hi;
+  };
+
+  // Where the segment s + t d, t in [0, 1], first comes within the tolerance of the chunk's edges;
+  // 2 (beyond the segment) when it does not.
+  double firstContact(const Chunk& chunk, const Vec2& s, const Vec2& d) const;
+
+  const FreeSpace& space_;
+  double sensorRange_;
+  double goalTolerance_;
+  int direction_;
+  double tol_;
+  std::vector<Convex> convex_;
+  std::vector<Chunk> chunks_;
+  std::optional<BoxGrid> grid_;  // items: convex_ (ids 0 ..), then chunks_ (ids convex_.size() ..)
+};
+
+}  // namespace rbso::planning_detail
