@@ -54,12 +54,12 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
   std::vector<int> batchSize(static_cast<std::size_t>(rows), 1);
   std::vector<std::pair<double, int>> candidates;
   // With a model that refines its bounds, an entry is refined before it is planned: a row whose
-  // assigned entry is a plain bound refines it (with its next candidates, 4, 8, ... 256 at a time:
+  // assigned entry is a plain bound refines it (with its next candidates, 16, 32, ... 256 at a time:
   // refining costs a fraction of planning), and only a refined assigned entry is planned. Rounds
   // that refine plan nothing, so no pair is planned for an assignment that refining would change.
   const bool refining = model_.refinesBounds();
   std::vector<char> refined(refining ? bounds.values.size() : 0, 0);
-  std::vector<int> refineBatchSize(static_cast<std::size_t>(rows), 4);
+  std::vector<int> refineBatchSize(static_cast<std::size_t>(rows), 16);
   // The `size` cells of row r with the least reduced costs under the current duals, other than
   // column `except`, among those not yet planned and, with a refining model, refined or not as
   // `wantRefined` says (planning candidates are refined ones, refining candidates the others).

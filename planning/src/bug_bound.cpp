@@ -17,23 +17,33 @@ constexpr int kMaxCrossings = 128;
 // Most convex obstacles taken from one grid cell; a cell with more counts none from there on.
 constexpr int kMaxCellItems = 256;
 
-// Where segment s + t d (t in [0, 1]) first meets the closed box [lo, hi] grown by pad; kNone when
-// it does not.
-double boxEntry(const Vec2& s, const Vec2& d, const Vec2& lo, const Vec2& hi, double pad) {
-  double t0 = 0.0, t1 = 1.0;
-  for (int axis = 0; axis < 2; ++axis) {
-    const double a = lo[axis] - pad - s[axis], b = hi[axis] + pad - s[axis];
-    if (d[axis] == 0.0) {
-      if (a > 0.0 || b < 0.0) return kNone;
-      continue;
+// The segment s + t d, t in [0, 1], with the reciprocals its box tests use.
+struct Segment {
+  Vec2 s, d, inv;
+  Segment(const Vec2& start, const Vec2& direction)
+      : s(start), d(direction), inv(1.0 / direction.x(), 1.0 / direction.y()) {}
+
+  // Where it first meets the closed box [lo, hi] grown by pad; kNone when it does not.
+  double boxEntry(const Vec2& lo, const Vec2& hi, double pad) const {
+    double t0 = 0.0, t1 = 1.0;
+    for (int axis = 0; axis < 2; ++axis) {
+      const double a = lo[axis] - pad - s[axis], b = hi[axis] + pad - s[axis];
+      if (d[axis] == 0.0) {
+        if (a > 0.0 || b < 0.0) return kNone;
+        continue;
+      }
+      double ta = a * inv[axis], tb = b * inv[axis];
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+      if (t0 > t1) return kNone;
     }
-    double ta = a / d[axis], tb = b / d[axis];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-    if (t0 > t1) return kNone;
+    return t0;
   }
-  return t0;
+};
+
+bool inBox(const Vec2& p, const Vec2& lo, const Vec2& hi, double pad) {
+  return p.x() >= lo.x() - pad && p.x() <= hi.x() + pad && p.y() >= lo.y() - pad && p.y() <= hi.y() + pad;
 }
 
 bool isConvexHole(const std::vector<Vec2>& ring) {
@@ -116,7 +126,8 @@ Bug2Bound::Bug2Bound(const FreeSpace& space, double sensorRange, double goalTole
 
 double Bug2Bound::firstContact(const Chunk& chunk, const Vec2& s, const Vec2& d) const {
   const double pad = 16.0 * tol_;
-  if (boxEntry(s, d, chunk.lo, chunk.hi, pad) == kNone) return kNone;
+  const Segment segment(s, d);
+  if (segment.boxEntry(chunk.lo, chunk.hi, pad) == kNone) return kNone;
   const double dLen = d.norm();
   double best = kNone;
   for (int k = 0; k < chunk.count; ++k) {
@@ -126,7 +137,7 @@ double Bug2Bound::firstContact(const Chunk& chunk, const Vec2& s, const Vec2& d)
     const double denom = cross(d, e);
     if (std::abs(denom) <= 1e-12 * dLen * eLen) {
       // Parallel (or a point): the edge's box decides, conservatively.
-      best = std::min(best, boxEntry(s, d, a.cwiseMin(b), a.cwiseMax(b), pad));
+      best = std::min(best, segment.boxEntry(a.cwiseMin(b), a.cwiseMax(b), pad));
       continue;
     }
     const Vec2 w = a - s;
@@ -154,6 +165,7 @@ double Bug2Bound::operator()(const Vec2& start, const Vec2& goal) const {
   }
   const Vec2 d = target - from;
   const double length = d.norm();
+  const Segment segment(from, d);
   // Within the sensor range of the goal from a motion start, the robot may drive straight to it.
   if (!(length > 0.0) || std::min(straight, (goal - from).norm()) <= sensorRange_) return straight;
 
@@ -190,7 +202,7 @@ double Bug2Bound::operator()(const Vec2& start, const Vec2& goal) const {
   };
   auto crossing = [&](int id, double cellOut) {
     const Convex& c = convex_[static_cast<std::size_t>(id)];
-    const double entry = boxEntry(from, d, c.lo, c.hi, 0.0);
+    const double entry = segment.boxEntry(c.lo, c.hi, 0.0);
     if (entry == kNone || entry < cellIn || entry >= cellOut) return;
     if (count == kMaxCrossings) {  // too many to keep: count none from here on
       danger = std::min(danger, entry);
@@ -226,7 +238,7 @@ double Bug2Bound::operator()(const Vec2& start, const Vec2& goal) const {
     const int in = ts[0] <= ts[1] ? 0 : 1, out = 1 - in;
     if (ts[in] < 0.0 || ts[out] > 1.0) return;
     // The target next to this obstacle: the walk may end at it.
-    if (boxEntry(target, Vec2(0.0, 0.0), c.lo, c.hi, 2.0 * goalTolerance_) != kNone) return;
+    if (inBox(target, c.lo, c.hi, 2.0 * goalTolerance_)) return;
     const double perimeter = c.along.back();
     double forward = pos[out] - pos[in];  // ring order (+1) from entry to exit
     if (forward < 0.0) forward += perimeter;

@@ -34,6 +34,7 @@ nlohmann::json timeless(nlohmann::json results) {
   results.erase("wall_time_s");
   results["planning"].erase("time_s");
   results["allocation"].erase("assignment_time_s");
+  results["allocation"].erase("bound_time_s");
   return results;
 }
 

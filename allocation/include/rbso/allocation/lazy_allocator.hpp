@@ -12,6 +12,14 @@
 /// previous duals stay feasible), until the assignment uses planned entries only. The optimal total
 /// equals the full evaluation's; the assignment itself too unless two assignments tie exactly.
 ///
+/// A model whose bounds can be refined (CostModel::refinesBounds: Bug2's length bound, exact where
+/// its m-line meets only isolated convex obstacles, at a fraction of a query's price) adds a tier:
+/// an assigned entry that is a plain bound is refined first (with its row's next candidates by
+/// reduced cost, 16, 32, ... 256 at a time), and only a refined assigned entry is planned (with its
+/// row's refined candidates, as above). A round refines or plans, never both, so nothing is planned
+/// for an assignment that refining would still change. The refined bounds are bounds too, so the
+/// optimality argument is the same.
+///
 /// Paths are kept for at most 4 pairs per robot (plus a batch in flight): past that budget the paths
 /// of pairs not assigned in the current round are dropped, and an assigned pair whose path was
 /// dropped is planned once more at the end (deterministic planners return the same path and cost;
