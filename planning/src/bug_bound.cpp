@@ -121,6 +121,7 @@ Bug2Bound::Bug2Bound(const FreeSpace& space, double sensorRange, double goalTole
     }
   }
   items.insert(items.end(), chunkItems.begin(), chunkItems.end());
+  // Cells of a quarter of the area per item: a long m-line meets fewer boxes it does not enter.
   if (!items.empty()) grid_.emplace(items, 16.0 * tol_, 0.25);
 }
 

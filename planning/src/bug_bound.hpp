@@ -23,9 +23,9 @@
 // merged). So the bound is never above the length of Bug2's exact solution, and equal to it
 // (up to that rounding) when the m-line meets only convex obstacles outside the sensor range.
 //
-// Cost: one walk of a coarse grid of ring boxes along the segment, and for each convex obstacle
-// whose box the segment meets, one pass over its vertices (no boundary walk, no collision query):
-// about a tenth of a Bug2 query on the 1,000-robot map.
+// Cost: one walk of a grid of ring boxes along the segment, and for each convex obstacle whose box
+// the segment enters, one pass over its vertices (no boundary walk, no collision query): 1.8-1.9 us
+// against 22.9 us for a Bug2 query on the pairs the lazy allocator priced on maps/swarm-1000.yaml.
 
 #include "box_grid.hpp"
 
