@@ -7,11 +7,14 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -37,6 +40,28 @@ void hungarianUniform(benchmark::State& state) {
 // The cold solve inside the lazy allocator (square, column-reduced start).
 void dynamicHungarianUniform(benchmark::State& state) {
   const rbso::CostMatrix& m = uniformMatrix(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(rbso::DynamicHungarian(m).assignment());
+  state.counters["total"] = rbso::assignmentCost(m, rbso::DynamicHungarian(m).assignment());
+}
+
+// The lazy allocator's first matrix at 1,000 robots: straight-line distances from robots spread
+// uniformly over a 10,000 x 10,000 map to goals drawn round two centres (steps of up to 0.7 x the
+// side, clamped onto the map), as BSO draws them (maps/swarm-1000.yaml).
+void dynamicHungarianMission(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  rbso::Rng rng(7);
+  std::vector<rbso::Vec2> robots, goals;
+  for (int i = 0; i < n; ++i) robots.emplace_back(rng.uniform(5.0, 9995.0), rng.uniform(5.0, 9995.0));
+  const rbso::Vec2 centres[2] = {{5300.0, 5000.0}, {4500.0, 4200.0}};
+  for (int j = 0; j < n; ++j) {
+    const double step = 7000.0 * rng.uniform() * rng.uniform(), angle = rng.uniform(0.0, 6.283185307179586);
+    const rbso::Vec2 g = centres[j % 2] + step * rbso::Vec2(std::cos(angle), std::sin(angle));
+    goals.emplace_back(std::clamp(g.x(), 5.0, 9995.0), std::clamp(g.y(), 5.0, 9995.0));
+  }
+  rbso::CostMatrix m(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) m(i, j) = (goals[j] - robots[i]).norm();
+  }
   for (auto _ : state) benchmark::DoNotOptimize(rbso::DynamicHungarian(m).assignment());
   state.counters["total"] = rbso::assignmentCost(m, rbso::DynamicHungarian(m).assignment());
 }
@@ -73,5 +98,6 @@ void greedyUniform(benchmark::State& state) {
 
 BENCHMARK(hungarianUniform)->Arg(20)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(dynamicHungarianUniform)->Arg(20)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(dynamicHungarianMission)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(hungarianFromFile)->Unit(benchmark::kMicrosecond);
 BENCHMARK(greedyUniform)->Arg(20)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
