@@ -90,10 +90,15 @@ Placement placeEntities(const Scenario& s) {
     return placement;
   }
 
-  // A quick capacity check first, so that an impossible swarm gets a clear message at once.
+  // A quick capacity check first, so that an impossible swarm gets a clear message at once. The
+  // free area is sampled (200 x 200 points, each against every obstacle: 0.6 s on the 1,000-robot
+  // map) only when the swarm needs more than half of what the obstacles' total area surely leaves.
   const double needed = swarm.robots * M_PI * swarm.radius * swarm.radius;
-  const double region =
-      swarm.start.aroundSet ? M_PI * std::pow(swarm.start.spread + swarm.radius, 2) : s.world.freeArea(200);
+  double surelyFree = s.world.bounds.width() * s.world.bounds.height();
+  for (const Shape& obstacle : s.world.obstacles) surelyFree -= area(obstacle);
+  const double region = swarm.start.aroundSet        ? M_PI * std::pow(swarm.start.spread + swarm.radius, 2)
+                        : needed <= 0.5 * surelyFree ? surelyFree
+                                                     : s.world.freeArea(200);
   if (needed > 0.9 * region) {
     requireRoomForOneRobot(s);
     throw ConfigError(s.where("swarm.robots"), "swarm.robots",

@@ -1,6 +1,7 @@
 // The mission engine with small scripted components, so every expectation can be hand-derived.
 
 #include "rbso/collision/collision_world.hpp"
+#include "rbso/core/error.hpp"
 #include "rbso/engine/mission.hpp"
 #include "rbso/formats/scenario.hpp"
 
@@ -110,6 +111,31 @@ targets: [[100, 50]]
   EXPECT_NEAR(r.pathLengthTotal, 40.0, 1e-9);
   ASSERT_EQ(r.trajectory.size(), 41u);  // steps 0..40, one robot
   EXPECT_EQ(r.stepOfCapture(1), 40);
+}
+
+// The capacity check before placement: 15 discs of radius 10 (4,712 units^2) cannot take 90% of
+// the 4,000 units^2 the obstacle leaves; 2 of them pass it and are placed, also when the obstacle
+// is listed twice (the obstacles' total area then exceeds what they cover).
+TEST(Mission, ASwarmThatCannotFitIsAClearErrorBeforePlacement) {
+  const std::string map =
+      R"(map: {bounds: {min: [0, 0], max: [100, 100]}, obstacles: [{rect: {min: [40, 0], max: [100, 100]}}]}
+targets: [[20, 50]]
+)";
+  Harness tooMany("swarm: {robots: 15, radius: 10}\n" + map, {{20, 20}});
+  try {
+    tooMany.run();
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot fit in the free space"), std::string::npos) << e.what();
+  }
+  Harness few("swarm: {robots: 2, radius: 10}\n" + map, {{20, 20}, {20, 80}});
+  EXPECT_EQ(few.run().robotStarts.size(), 2u);
+  Harness twice(R"(swarm: {robots: 2, radius: 10}
+map: {bounds: {min: [0, 0], max: [100, 100]}, obstacles: [{rect: {min: [40, 0], max: [100, 100]}}, {rect: {min: [40, 0], max: [100, 100]}}]}
+targets: [[20, 50]]
+)",
+                {{20, 20}, {20, 80}});
+  EXPECT_EQ(twice.run().robotStarts.size(), 2u);
 }
 
 TEST(Mission, IterationsLastAtMostMsStepsAndTheMissionAtMostTg) {
