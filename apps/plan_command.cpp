@@ -93,6 +93,9 @@ int plan(const PlanArgs& args) {
     j["solved"] = result.solved();
     j["status"] = toString(result.status);
     j["length"] = result.length;
+    // What lazy allocation prices the pair at before planning it (the straight line unless the
+    // planner knows a tighter bound: Bug2).
+    j["length_bound"] = planner->lengthBounds({{start, goal, args.radius}}).front();
     j["time_s"] = seconds;
     j["planner"] = args.planner;
     j["path"] = result.path;

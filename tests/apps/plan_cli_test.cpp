@@ -59,6 +59,10 @@ TEST(PlanCli, JsonPathJoinsStartAndGoalAndIsCollisionFree) {
     for (const rbso::Shape& s : world.obstacles) EXPECT_GE(rbso::segmentDistance(s, a, b), 5.0 - 1e-9) << i;
   }
   EXPECT_NEAR(j["length"].get<double>(), length, 1e-6);
+  // The default planner (Bug2) bounds its length: above the straight line (the diagonal crosses
+  // obstacles), never above the path.
+  EXPECT_GT(j["length_bound"].get<double>(), std::hypot(960.0, 960.0) + 1.0);
+  EXPECT_LE(j["length_bound"].get<double>(), j["length"].get<double>());
 }
 
 TEST(PlanCli, StartInCollisionOrOutsideIsBadInput) {
