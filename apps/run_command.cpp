@@ -112,7 +112,9 @@ int run(const RunArgs& args) {
   if (args.trace) written.push_back("iterations.jsonl");
   if (args.render) {
     std::vector<int> steps = args.renderSteps;
-    steps.push_back(record.steps);
+    steps.push_back(record.steps);  // the last step too, drawn once when it was asked for as well
+    std::sort(steps.begin(), steps.end());
+    steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
     for (int s : steps) {
       if (s > record.steps) continue;
       const std::string name = "snapshot-" + std::to_string(s) + ".svg";

@@ -210,6 +210,24 @@ TEST(CliBadInput, TextThatIsNotUtf8IsRefusedOrRepairedWhereItIsRead) {
   EXPECT_EQ(svg.find('\xff'), std::string::npos);
 }
 
+// A snapshot asked for at the last step (which is always drawn) is drawn and listed once.
+TEST(CliRender, TheLastStepIsDrawnOnce) {
+  const fs::path out = rbso::test::scratchDir("render-last");
+  const Outcome run =
+      runRbso("run '" + (kSource / "maps/paper.yaml").string() +
+              "' --set mission.max_steps=20 --render --render-steps 20 1 --no-trajectory --out '" +
+              out.string() + "'");
+  ASSERT_EQ(run.code, 0) << run.err;
+  std::size_t listed = 0;
+  for (std::size_t at = run.out.find("snapshot-20.svg"); at != std::string::npos;
+       at = run.out.find("snapshot-20.svg", at + 1)) {
+    ++listed;
+  }
+  EXPECT_EQ(listed, 1u) << run.out;
+  EXPECT_TRUE(fs::exists(out / "snapshot-20.svg"));
+  EXPECT_TRUE(fs::exists(out / "snapshot-1.svg"));
+}
+
 // An output folder holds the files of one complete run: a second writer is refused while the
 // first holds the folder, a later run replaces every file of the earlier one (no trajectory.csv of
 // seed 1 beside the results.json of seed 2), and leftovers of killed runs are removed.
