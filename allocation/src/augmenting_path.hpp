@@ -20,6 +20,10 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define RBSO_AVX2_CLONES 1  // relax() and leastLabelled() also in AVX2, picked at run time
+#endif
 
 namespace rbso {
 namespace detail {
@@ -39,11 +43,22 @@ class AugmentingPathSolver {
         remaining_(cols),
         tieRank_(cols),
         rankHolder_(cols) {
+    setWideVectors(true);
     scanned_.reserve(static_cast<std::size_t>(cols));
     scannedV_.reserve(static_cast<std::size_t>(cols));
   }
 
   int rows() const { return rows_; }
+  /// Whether the AVX2 clones run (where the processor has AVX2). Tests turn them off to compare
+  /// them with the baseline code; both make the same choices.
+  bool wideVectors() const { return avx2_; }
+  void setWideVectors(bool on) {
+#if defined(RBSO_AVX2_CLONES)
+    avx2_ = on && __builtin_cpu_supports("avx2");
+#else
+    (void)on;
+#endif
+  }
   int cols() const { return cols_; }
 
   /// Adds the free row `current` to the matching (row-major costs `c` with `cols` columns).
@@ -120,6 +135,7 @@ class AugmentingPathSolver {
 
   int rows_;
   int cols_;
+  bool avx2_ = false;  // the processor runs AVX2: relax() and leastLabelled() four columns at a time
 
  public:
   std::vector<double> u, v;
@@ -178,7 +194,12 @@ class AugmentingPathSolver {
   // least label. All columns are scanned, settled ones too (their labels stay +inf, see augment):
   // a contiguous pass the processor runs two columns at a time, with the same arithmetic as
   // visiting a list of the remaining columns one by one (which scipy does, and this did).
+  // The AVX2 clones do the same operations on each column, in the same order, so they make the
+  // same choices bit for bit; only the width differs.
   double relax(const double* row, double ui, double minVal, int i) {
+#if defined(RBSO_AVX2_CLONES)
+    if (avx2_) return relaxAvx2(row, ui, minVal, i);
+#endif
     double* label = label_.data();
     double* pathRow = pathRow_.data();
     const double* vv = v.data();
@@ -204,16 +225,65 @@ class AugmentingPathSolver {
     _mm_storeu_pd(lanes, least);
     lowest = std::min(lanes[0], lanes[1]);
 #endif
+    return relaxFrom(j, row, ui, minVal, i, lowest);
+  }
+
+  // relax()'s scalar steps, from column j to the end; returns the least of `lowest` and their labels.
+  double relaxFrom(int j, const double* row, double ui, double minVal, int i, double lowest) {
+    const double from = i;
     for (; j < cols_; ++j) {
-      const double reduced = minVal + row[j] - ui - vv[j];
-      if (reduced < label[j]) {
-        label[j] = reduced;
-        pathRow[j] = from;
+      const double reduced = minVal + row[j] - ui - v[j];
+      if (reduced < label_[j]) {
+        label_[j] = reduced;
+        pathRow_[j] = from;
       }
-      lowest = std::min(lowest, label[j]);
+      lowest = std::min(lowest, label_[j]);
     }
     return lowest;
   }
+
+#if defined(RBSO_AVX2_CLONES)
+  __attribute__((target("avx2"))) double relaxAvx2(const double* row, double ui, double minVal, int i) {
+    double* label = label_.data();
+    double* pathRow = pathRow_.data();
+    const double* vv = v.data();
+    const double from = i;
+    const __m256d vMin = _mm256_set1_pd(minVal), vU = _mm256_set1_pd(ui), vFrom = _mm256_set1_pd(from);
+    __m256d least = _mm256_set1_pd(std::numeric_limits<double>::infinity());
+    int j = 0;
+    for (; j + 4 <= cols_; j += 4) {
+      const __m256d reduced = _mm256_sub_pd(_mm256_sub_pd(_mm256_add_pd(vMin, _mm256_loadu_pd(row + j)), vU),
+                                            _mm256_loadu_pd(vv + j));
+      const __m256d old = _mm256_loadu_pd(label + j);
+      const __m256d fell = _mm256_cmp_pd(reduced, old, _CMP_LT_OQ);
+      const __m256d now = _mm256_blendv_pd(old, reduced, fell);
+      _mm256_storeu_pd(label + j, now);
+      _mm256_storeu_pd(pathRow + j, _mm256_blendv_pd(_mm256_loadu_pd(pathRow + j), vFrom, fell));
+      least = _mm256_min_pd(least, now);
+    }
+    double lanes[4];
+    _mm256_storeu_pd(lanes, least);
+    double lowest = std::min(std::min(lanes[0], lanes[1]), std::min(lanes[2], lanes[3]));
+    return relaxFrom(j, row, ui, minVal, i, lowest);
+  }
+
+  __attribute__((target("avx2"))) int leastLabelledAvx2(double lowest) const {
+    const double* label = label_.data();
+    const __m256d target = _mm256_set1_pd(lowest);
+    int chosen = -1;
+    int j = 0;
+    for (; j + 8 <= cols_; j += 8) {  // two vectors a step: one well-predicted branch per 8 columns
+      const int mask = _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(label + j), target, _CMP_EQ_OQ)) |
+                       _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(label + j + 4), target, _CMP_EQ_OQ))
+                           << 4;
+      for (int bits = mask; bits != 0; bits &= bits - 1) consider(j + __builtin_ctz(bits), chosen);
+    }
+    for (; j < cols_; ++j) {
+      if (label[j] == lowest) consider(j, chosen);
+    }
+    return chosen;
+  }
+#endif
 
   // relax() for small problems, where scanning settled columns costs more than it saves: visits
   // the `count` remaining columns (the list stays sorted, so the row is read front to back) and
@@ -259,11 +329,29 @@ class AugmentingPathSolver {
   // (nothing reachable).
   int leastLabelled(double lowest) const {
     if (!(lowest < std::numeric_limits<double>::infinity())) return -1;
+#if defined(RBSO_AVX2_CLONES)
+    if (avx2_) return leastLabelledAvx2(lowest);
+#endif
+    const double* label = label_.data();
     int chosen = -1;
-    for (int j = 0; j < cols_; ++j) {
-      if (label_[j] == lowest && (chosen < 0 || preferOnTie(j, chosen))) chosen = j;
+    int j = 0;
+#if defined(__SSE2__)
+    const __m128d target = _mm_set1_pd(lowest);
+    for (; j + 4 <= cols_; j += 4) {
+      const int mask = _mm_movemask_pd(_mm_cmpeq_pd(_mm_loadu_pd(label + j), target)) |
+                       _mm_movemask_pd(_mm_cmpeq_pd(_mm_loadu_pd(label + j + 2), target)) << 2;
+      for (int bits = mask; bits != 0; bits &= bits - 1) consider(j + __builtin_ctz(bits), chosen);
+    }
+#endif
+    for (; j < cols_; ++j) {
+      if (label[j] == lowest) consider(j, chosen);
     }
     return chosen;
+  }
+
+  // leastLabelled()'s step: column j, labelled `lowest`, replaces `chosen` if preferred.
+  void consider(int j, int& chosen) const {
+    if (chosen < 0 || preferOnTie(j, chosen)) chosen = j;
   }
 
   std::vector<double> label_;              // per column: the shortest distance found so far (+inf settled)
