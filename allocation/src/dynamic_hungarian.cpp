@@ -76,6 +76,15 @@ double DynamicHungarian::reducedCost(int row, int col) const {
   return s.c[static_cast<std::size_t>(row) * s.n + col] - s.solver.u[row] - s.solver.v[col];
 }
 
+void DynamicHungarian::reducedCosts(int row, std::vector<double>& out) const {
+  const State& s = *state_;
+  out.resize(static_cast<std::size_t>(costs_.cols));
+  const double* c = s.c.data() + static_cast<std::size_t>(row) * s.n;
+  const double u = s.solver.u[row];
+  for (int col = 0; col < costs_.cols; ++col)
+    out[static_cast<std::size_t>(col)] = c[col] - u - s.solver.v[col];
+}
+
 void DynamicHungarian::raise(const std::vector<CostRaise>& updates) {
   std::unordered_map<long long, double> pending;  // entries updated earlier in this call
   for (const CostRaise& u : updates) {

@@ -53,6 +53,7 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
   // twice the queries it needs, and only log2 as many rounds and re-solves.
   std::vector<int> batchSize(static_cast<std::size_t>(rows), 1);
   std::vector<std::pair<double, int>> candidates;
+  std::vector<double> reduced;
   // With a model that refines its bounds, an entry is refined before it is planned: a row whose
   // assigned entry is a plain bound refines it (with its next candidates, 16, 32, ... 256 at a time:
   // refining costs a fraction of planning), and only a refined assigned entry is planned. Rounds
@@ -65,14 +66,17 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
   // `wantRefined` says (planning candidates are refined ones, refining candidates the others).
   const auto cheapest = [&](int r, int except, int size, bool wantRefined, std::vector<MatrixCell>& cells) {
     candidates.clear();
+    solver.reducedCosts(r, reduced);
     for (int c = 0; c < cols; ++c) {
       const std::size_t k = static_cast<std::size_t>(key(r, c));
       if (c == except || out.exact[k] || (refining && (refined[k] != 0) != wantRefined)) continue;
-      candidates.emplace_back(solver.reducedCost(r, c), c);
+      candidates.emplace_back(reduced[static_cast<std::size_t>(c)], c);
     }
+    // The `extra` least (reduced cost, column) pairs in order (distinct columns: a total order).
     const std::size_t extra = std::min(candidates.size(), static_cast<std::size_t>(size));
-    std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(extra),
-                      candidates.end());
+    const auto last = candidates.begin() + static_cast<std::ptrdiff_t>(extra);
+    if (extra < candidates.size()) std::nth_element(candidates.begin(), last, candidates.end());
+    std::sort(candidates.begin(), last);
     for (std::size_t k = 0; k < extra; ++k) cells.push_back({r, candidates[k].second});
   };
 

@@ -99,6 +99,19 @@ TEST(DynamicHungarian, StaysOptimalWhileEntriesRise) {
       EXPECT_EQ(solver.costs().values, m.values);
       const double optimum = small ? bruteForceOptimum(m) : assignmentCost(m, solveHungarian(m));
       ASSERT_NEAR(assignmentCost(m, assignment), optimum, tolerance(optimum)) << "round " << round;
+      // The duals stay feasible and tight on the assignment; the row form equals the entry form.
+      std::vector<double> reduced;
+      for (int r = 0; r < rows; ++r) {
+        solver.reducedCosts(r, reduced);
+        ASSERT_EQ(static_cast<int>(reduced.size()), cols);
+        for (int c = 0; c < cols; ++c) {
+          ASSERT_EQ(reduced[c], solver.reducedCost(r, c));
+          ASSERT_GE(reduced[c], -tolerance(m(r, c))) << "(" << r << ", " << c << ")";
+        }
+        if (assignment[r] >= 0) {
+          ASSERT_NEAR(reduced[assignment[r]], 0.0, tolerance(optimum));
+        }
+      }
     }
   }
 }

@@ -59,6 +59,8 @@ class DynamicHungarian {
   /// The reduced cost c - u - v of an entry under the current duals: >= 0 (up to rounding), 0 on the
   /// assignment; small values mark the entries a rise elsewhere would bring into the assignment.
   double reducedCost(int row, int col) const;
+  /// reducedCost(row, c) for every column c < cols(), into `out` (resized).
+  void reducedCosts(int row, std::vector<double>& out) const;
 
   /// Augmenting-path searches run so far (the cold solve's included): a measure of the work.
   long long augmentations() const { return augmentations_; }
