@@ -25,22 +25,29 @@ void checkMagnitude(double x, int r, int c) {
 
 struct DynamicHungarian::State {
   int n = 0;
-  std::vector<double> c;  // n x n, padded with zeros
+  std::vector<double> padded;  // n x n with zero rows or columns; empty when the matrix is square
+  double* c = nullptr;         // the n x n matrix the solver works on: `padded`, or the costs themselves
   detail::AugmentingPathSolver solver;
-  explicit State(int size) : n(size), c(static_cast<std::size_t>(size) * size, 0.0), solver(size, size) {}
+  explicit State(int size) : n(size), solver(size, size) {}
   double& at(int r, int col) { return c[static_cast<std::size_t>(r) * n + col]; }
 };
 
-DynamicHungarian::DynamicHungarian(const CostMatrix& costs) : costs_(costs) {
-  detail::checkCostMatrix(costs, "dynamic hungarian");
-  for (int r = 0; r < costs.rows; ++r) {
-    for (int c = 0; c < costs.cols; ++c) checkMagnitude(costs(r, c), r, c);
+DynamicHungarian::DynamicHungarian(CostMatrix costs) : costs_(std::move(costs)) {
+  detail::checkCostMatrix(costs_, "dynamic hungarian");
+  for (int r = 0; r < costs_.rows; ++r) {
+    for (int c = 0; c < costs_.cols; ++c) checkMagnitude(costs_(r, c), r, c);
   }
-  const int n = std::max(costs.rows, costs.cols);
+  const int n = std::max(costs_.rows, costs_.cols);
   state_ = std::make_unique<State>(n);
   State& s = *state_;
-  for (int r = 0; r < costs.rows; ++r) {
-    for (int c = 0; c < costs.cols; ++c) s.at(r, c) = costs(r, c);
+  if (costs_.rows == costs_.cols) {
+    s.c = costs_.values.data();  // no padding: work on the matrix itself (8 MB less at n = 1,000)
+  } else {
+    s.padded.assign(static_cast<std::size_t>(n) * n, 0.0);
+    s.c = s.padded.data();
+    for (int r = 0; r < costs_.rows; ++r) {
+      for (int c = 0; c < costs_.cols; ++c) s.at(r, c) = costs_(r, c);
+    }
   }
   if (n == 0) return;
   detail::AugmentingPathSolver& solver = s.solver;
@@ -48,13 +55,13 @@ DynamicHungarian::DynamicHungarian(const CostMatrix& costs) : costs_(costs) {
   // carry no sign constraint); each column's minimum row takes it when still free (Jonker &
   // Volgenant's column reduction). Rows left free are added by augmenting paths.
   for (int r = 0; r < n; ++r) {
-    const double* row = s.c.data() + static_cast<std::size_t>(r) * n;
+    const double* row = s.c + static_cast<std::size_t>(r) * n;
     solver.u[r] = *std::min_element(row, row + n);
   }
-  solver.reduceColumns(s.c.data());
+  solver.reduceColumns(s.c);
   for (int r = 0; r < n; ++r) {
     if (solver.col4row[r] < 0) {
-      solver.augment(s.c.data(), r);
+      solver.augment(s.c, r);
       ++augmentations_;
     }
   }
@@ -76,10 +83,17 @@ double DynamicHungarian::reducedCost(int row, int col) const {
   return s.c[static_cast<std::size_t>(row) * s.n + col] - s.solver.u[row] - s.solver.v[col];
 }
 
+CostMatrix DynamicHungarian::takeCosts() {
+  CostMatrix out = std::move(costs_);
+  costs_ = CostMatrix();
+  state_ = std::make_unique<State>(0);
+  return out;
+}
+
 void DynamicHungarian::reducedCosts(int row, std::vector<double>& out) const {
   const State& s = *state_;
   out.resize(static_cast<std::size_t>(costs_.cols));
-  const double* c = s.c.data() + static_cast<std::size_t>(row) * s.n;
+  const double* c = s.c + static_cast<std::size_t>(row) * s.n;
   const double u = s.solver.u[row];
   for (int col = 0; col < costs_.cols; ++col)
     out[static_cast<std::size_t>(col)] = c[col] - u - s.solver.v[col];
@@ -110,7 +124,7 @@ void DynamicHungarian::raise(const std::vector<CostRaise>& updates) {
   for (const CostRaise& u : updates) {
     if (u.cost == costs_(u.row, u.col)) continue;
     costs_(u.row, u.col) = u.cost;
-    s.at(u.row, u.col) = u.cost;
+    s.at(u.row, u.col) = u.cost;  // the same entry when square
     if (solver.col4row[u.row] == u.col) risen.push_back(u.row);
   }
   std::sort(risen.begin(), risen.end());
@@ -122,7 +136,7 @@ void DynamicHungarian::raise(const std::vector<CostRaise>& updates) {
     // matching is still optimal and no search is needed. Otherwise raise u_r as far as feasible
     // (a tighter start) and unmatch the row.
     const int matched = solver.col4row[r];
-    const double* row = s.c.data() + static_cast<std::size_t>(r) * s.n;
+    const double* row = s.c + static_cast<std::size_t>(r) * s.n;
     const double gap = row[matched] - solver.u[r] - solver.v[matched];
     double slack = std::numeric_limits<double>::infinity();
     for (int c = 0; c < s.n; ++c) {
@@ -138,7 +152,7 @@ void DynamicHungarian::raise(const std::vector<CostRaise>& updates) {
     freed.push_back(r);
   }
   for (int r : freed) {
-    solver.augment(s.c.data(), r);
+    solver.augment(s.c, r);
     ++augmentations_;
   }
 }

@@ -39,7 +39,10 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
   }
   out.exact.assign(bounds.values.size(), model_.boundIsExact() ? 1 : 0);
   auto begin = Clock::now();
-  DynamicHungarian solver(bounds);
+  // The solver keeps the matrix: the bound (plain or refined) where not priced, the cost where
+  // priced.
+  DynamicHungarian solver(std::move(bounds));
+  const CostMatrix& current = solver.costs();
   out.assignmentTime += seconds(begin);
   // Paths of the pairs planned so far. Past a budget of 4 per robot, the paths of pairs not assigned
   // now are dropped (memory stays O(N) paths); an assigned pair whose path was dropped is planned
@@ -59,7 +62,7 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
   // refining costs a fraction of planning), and only a refined assigned entry is planned. Rounds
   // that refine plan nothing, so no pair is planned for an assignment that refining would change.
   const bool refining = model_.refinesBounds();
-  std::vector<char> refined(refining ? bounds.values.size() : 0, 0);
+  std::vector<char> refined(refining ? out.exact.size() : 0, 0);
   std::vector<int> refineBatchSize(static_cast<std::size_t>(rows), 16);
   // The `size` cells of row r with the least reduced costs under the current duals, other than
   // column `except`, among those not yet planned and, with a refining model, refined or not as
@@ -124,10 +127,7 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
                       std::to_string(c) + ") is not finite");
         }
         refined[static_cast<std::size_t>(key(r, c))] = 1;
-        if (refinedBounds[k] > bounds(r, c)) {
-          bounds(r, c) = refinedBounds[k];
-          raises.push_back({r, c, refinedBounds[k]});
-        }
+        if (refinedBounds[k] > current(r, c)) raises.push_back({r, c, refinedBounds[k]});
       }
       begin = Clock::now();
       solver.raise(raises);
@@ -163,7 +163,7 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
       char& known = out.exact[static_cast<std::size_t>(key(e.row, e.col))];
       if (known) continue;  // priced before (a row answered twice): the first answer stands
       known = 1;
-      const double bound = bounds(e.row, e.col);
+      const double bound = current(e.row, e.col);
       if (!(e.cost >= bound - 1e-9 * std::max(1.0, std::abs(bound)))) {
         throw Error("lazy allocation: the cost model's lower bound " + std::to_string(bound) + " of (" +
                     std::to_string(e.row) + ", " + std::to_string(e.col) + ") is above its cost " +
@@ -207,7 +207,7 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
     auto it = plans.find(key(r, out.assignment[r]));
     if (it != plans.end()) out.plans[r] = std::move(it->second);
   }
-  out.costs = solver.costs();
+  out.costs = solver.takeCosts();
   return out;
 }
 

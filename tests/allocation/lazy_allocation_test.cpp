@@ -113,6 +113,10 @@ TEST(DynamicHungarian, StaysOptimalWhileEntriesRise) {
         }
       }
     }
+    const CostMatrix taken = solver.takeCosts();  // square (no padding) and rectangular alike
+    EXPECT_EQ(taken.rows, rows);
+    EXPECT_EQ(taken.values, m.values);
+    EXPECT_TRUE(solver.costs().values.empty());
   }
 }
 

@@ -40,7 +40,7 @@ class DynamicHungarian {
   /// Solves `costs` from scratch.
   /// @param costs finite entries of magnitude <= 1e300 (no rescaling happens across re-solves).
   /// @throws Error for a non-finite or out-of-range entry or a malformed matrix.
-  explicit DynamicHungarian(const CostMatrix& costs);
+  explicit DynamicHungarian(CostMatrix costs);
   ~DynamicHungarian();
   DynamicHungarian(const DynamicHungarian&) = delete;
   DynamicHungarian& operator=(const DynamicHungarian&) = delete;
@@ -49,6 +49,8 @@ class DynamicHungarian {
   std::vector<int> assignment() const;
   /// The current matrix (rows x cols, without the padding).
   const CostMatrix& costs() const { return costs_; }
+  /// Moves the current matrix out and leaves an empty 0 x 0 problem (for a caller that is done).
+  CostMatrix takeCosts();
 
   /// Raises entries and re-solves from the previous duals; the assignment is then optimal for the
   /// raised matrix. An update to the same value is a no-op.
