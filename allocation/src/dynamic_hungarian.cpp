@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <unordered_map>
@@ -28,6 +29,8 @@ struct DynamicHungarian::State {
   std::vector<double> padded;  // n x n with zero rows or columns; empty when the matrix is square
   double* c = nullptr;         // the n x n matrix the solver works on: `padded`, or the costs themselves
   detail::AugmentingPathSolver solver;
+  std::vector<std::uint32_t> stamp;  // per entry: the number of the last raise() call that updated it
+  std::uint32_t epoch = 0;
   explicit State(int size) : n(size), solver(size, size) {}
   double& at(int r, int col) { return c[static_cast<std::size_t>(r) * n + col]; }
 };
@@ -100,7 +103,18 @@ void DynamicHungarian::reducedCosts(int row, std::vector<double>& out) const {
 }
 
 void DynamicHungarian::raise(const std::vector<CostRaise>& updates) {
-  std::unordered_map<long long, double> pending;  // entries updated earlier in this call
+  State& s = *state_;
+  // Validation before anything changes. An update must not fall below the entry's value before
+  // it: the matrix's, or an earlier update's of the same entry in this call. Entries are stamped
+  // with the call's number; only a call that updates an entry twice needs the map of pending values.
+  if (s.stamp.empty()) s.stamp.assign(costs_.values.size(), 0);
+  ++s.epoch;
+  bool repeated = false;
+  const auto fallsError = [](const CostRaise& u, double before) {
+    return Error("dynamic hungarian: cost (" + std::to_string(u.row) + ", " + std::to_string(u.col) +
+                 ") would fall from " + std::to_string(before) + " to " + std::to_string(u.cost) +
+                 " (costs may only rise)");
+  };
   for (const CostRaise& u : updates) {
     if (u.row < 0 || u.row >= costs_.rows || u.col < 0 || u.col >= costs_.cols) {
       throw Error("dynamic hungarian: entry (" + std::to_string(u.row) + ", " + std::to_string(u.col) +
@@ -108,17 +122,24 @@ void DynamicHungarian::raise(const std::vector<CostRaise>& updates) {
                   " matrix");
     }
     checkMagnitude(u.cost, u.row, u.col);
-    const long long key = static_cast<long long>(u.row) * costs_.cols + u.col;
-    auto it = pending.find(key);
-    const double before = it != pending.end() ? it->second : costs_(u.row, u.col);
-    if (u.cost < before) {
-      throw Error("dynamic hungarian: cost (" + std::to_string(u.row) + ", " + std::to_string(u.col) +
-                  ") would fall from " + std::to_string(before) + " to " + std::to_string(u.cost) +
-                  " (costs may only rise)");
+    const std::size_t key = static_cast<std::size_t>(u.row) * costs_.cols + u.col;
+    if (s.stamp[key] == s.epoch) {
+      repeated = true;
+      continue;
     }
-    pending[key] = u.cost;
+    s.stamp[key] = s.epoch;
+    if (u.cost < costs_.values[key]) throw fallsError(u, costs_.values[key]);
   }
-  State& s = *state_;
+  if (repeated) {
+    std::unordered_map<std::size_t, double> pending;  // entries updated earlier in this call
+    for (const CostRaise& u : updates) {
+      const std::size_t key = static_cast<std::size_t>(u.row) * costs_.cols + u.col;
+      auto it = pending.find(key);
+      const double before = it != pending.end() ? it->second : costs_.values[key];
+      if (u.cost < before) throw fallsError(u, before);
+      pending[key] = u.cost;
+    }
+  }
   detail::AugmentingPathSolver& solver = s.solver;
   std::vector<int> risen;  // matched rows whose matched entry rose
   for (const CostRaise& u : updates) {
