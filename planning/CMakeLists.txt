@@ -1,6 +1,7 @@
 rbso_add_library(planning
   SOURCES
     src/free_space.cpp
+    src/polygon_union.cpp
     src/bug_planner.cpp
     src/bug_run.cpp
     src/bug_bound.cpp

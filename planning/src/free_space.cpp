@@ -1,6 +1,7 @@
 #include "rbso/planning/free_space.hpp"
 
 #include "box_grid.hpp"
+#include "polygon_union.hpp"
 
 #include "rbso/core/error.hpp"
 #include "rbso/core/parallel.hpp"
@@ -21,9 +22,9 @@ namespace bg = boost::geometry;
 namespace rbso {
 namespace {
 
-using BgPoint = bg::model::point<double, 2, bg::cs::cartesian>;
-using BgPolygon = bg::model::polygon<BgPoint, /*ClockWise=*/false, /*Closed=*/true>;
-using BgMulti = bg::model::multi_polygon<BgPolygon>;
+using planning_detail::BgMulti;
+using planning_detail::BgPoint;
+using planning_detail::BgPolygon;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -167,31 +168,6 @@ std::vector<std::vector<Vec2>> grownPieces(const Shape& shape, const std::vector
       },
       shape);
   return pieces;
-}
-
-// Pairwise union of pieces [lo, hi): O(total log count) merges instead of a quadratic fold. The two
-// halves run on the thread budget (the same merges in the same order whatever the threads, so the
-// same result).
-BgMulti uniteRange(const std::vector<BgPolygon>& pieces, std::size_t lo, std::size_t hi) {
-  if (hi - lo == 1) return BgMulti{pieces[lo]};
-  const std::size_t mid = lo + (hi - lo) / 2;
-  BgMulti a, b;
-  parallelInvoke(
-      threadsFor(hi - lo), [&] { a = uniteRange(pieces, lo, mid); },
-      [&] { b = uniteRange(pieces, mid, hi); });
-  BgMulti out;
-  try {
-    // g++ 12 warns, once this call is inlined here, that Boost 1.74's rescale policy may copy an
-    // unset `factor`: get_rescale_policy.hpp leaves it unset only when both inputs are empty, and
-    // then nothing is rescaled.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-    bg::union_(a, b, out);
-#pragma GCC diagnostic pop
-  } catch (const bg::exception& e) {
-    throw GeometryError(std::string("free space: union of grown obstacles failed: ") + e.what());
-  }
-  return out;
 }
 
 // An open ring from a Boost ring, without repeated points, spikes and collinear vertices, so every
@@ -390,7 +366,7 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
   parallelFor(pieces.size(), threadsFor(pieces.size()),
               [&](std::size_t i) { bgPieces[i] = toBgPolygon(pieces[i]); });
   BgMulti united;
-  if (!bgPieces.empty()) united = uniteRange(bgPieces, 0, bgPieces.size());
+  if (!bgPieces.empty()) united = planning_detail::unite(bgPieces, threadsFor(bgPieces.size()));
 
   // The obstacles' outlines while the free space is cut out of the bounds.
   BgMulti freeSpace;
@@ -418,7 +394,12 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
           return;
         }
         try {
+          // The same g++ 12 warning as in polygon_union.cpp: Boost 1.74's rescale policy leaves
+          // `factor` unset only when both inputs are empty, and `united` is not.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
           bg::difference(box, united, freeSpace);
+#pragma GCC diagnostic pop
         } catch (const bg::exception& e) {
           throw GeometryError(std::string("free space: subtracting the obstacles failed: ") + e.what());
         }

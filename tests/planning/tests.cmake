@@ -1,6 +1,7 @@
 # planning tests: target_sources(rbso_unit_tests PRIVATE ...) with paths relative to tests/
 target_sources(rbso_unit_tests PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/free_space_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/planning/polygon_union_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/bug_planner_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/bug_bound_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/ompl_planner_test.cpp
