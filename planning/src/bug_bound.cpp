@@ -121,8 +121,10 @@ Bug2Bound::Bug2Bound(const FreeSpace& space, double sensorRange, double goalTole
     }
   }
   items.insert(items.end(), chunkItems.begin(), chunkItems.end());
-  // Cells of a quarter of the area per item: a long m-line meets fewer boxes it does not enter.
-  if (!items.empty()) grid_.emplace(items, 16.0 * tol_, 0.25);
+  // Cells of the area per item: on 331,000 m-lines of the 1,000-robot map a bound took 1.58 us
+  // with these, 1.74 us with cells of a quarter of it and 1.72 us with 16 times it (the same
+  // bounds, bit for bit).
+  if (!items.empty()) grid_.emplace(items, 16.0 * tol_, 1.0);
 }
 
 double Bug2Bound::firstContact(const Chunk& chunk, const Vec2& s, const Vec2& d) const {
