@@ -15,10 +15,19 @@
 namespace rbso {
 namespace {
 
-// Row-major n x n entries from one of three families: uniform, small integers (ties everywhere),
-// straight-line-like distances with a few penalties (the allocator's matrices).
+// Row-major n x n entries from one of four families: uniform, small integers (ties everywhere),
+// straight-line-like distances with a few penalties (the allocator's matrices), and pairs of equal
+// columns.
 std::vector<double> drawMatrix(int n, int family, Rng& rng) {
   std::vector<double> c(static_cast<std::size_t>(n) * n);
+  if (family % 4 == 3) {  // pairs of equal columns: ties between neighbours, often in one lane
+    for (int r = 0; r < n; ++r) {
+      for (int j = 0; j < n; ++j) {
+        c[static_cast<std::size_t>(r) * n + j] = static_cast<double>((r * 7 + (j / 2) * 3) % 5);
+      }
+    }
+    return c;
+  }
   for (double& x : c) {
     switch (family % 3) {
       case 0:
@@ -42,7 +51,7 @@ TEST(AugmentingPathSolver, Avx2AndBaselineCodeMakeTheSameChoices) {
     if (!probe.wideVectors()) GTEST_SKIP() << "this processor has no AVX2: only the baseline code runs";
   }
   Rng rng(11077);
-  for (int trial = 0; trial < 36; ++trial) {
+  for (int trial = 0; trial < 48; ++trial) {
     // From the contiguous scan's threshold (128 columns) on, with odd sizes for the scalar tails.
     const int n = 128 + static_cast<int>(rng.index(160));
     const std::vector<double> c = drawMatrix(n, trial, rng);
@@ -54,6 +63,17 @@ TEST(AugmentingPathSolver, Avx2AndBaselineCodeMakeTheSameChoices) {
     for (int r = 0; r < n; ++r) {
       wide.augment(c.data(), r);
       baseline.augment(c.data(), r);
+    }
+    // Warm searches as DynamicHungarian runs them: unmatch rows and add them back, so that free and
+    // matched columns of equal labels meet with ranks out of index order.
+    for (int round = 0; round < 40; ++round) {
+      const int r = static_cast<int>(rng.index(static_cast<std::uint64_t>(n)));
+      for (detail::AugmentingPathSolver* s : {&wide, &baseline}) {
+        const int col = s->col4row[r];
+        s->col4row[r] = -1;
+        s->row4col[col] = -1;
+        s->augment(c.data(), r);
+      }
     }
     EXPECT_EQ(wide.col4row, baseline.col4row);
     EXPECT_EQ(wide.u, baseline.u);  // exact comparison of doubles
