@@ -49,6 +49,7 @@ class AugmentingPathSolver {
   }
 
   int rows() const { return rows_; }
+  int cols() const { return cols_; }
   /// Whether the AVX2 clones run (where the processor has AVX2). Tests turn them off to compare
   /// them with the baseline code; both make the same choices.
   bool wideVectors() const { return avx2_; }
@@ -59,7 +60,6 @@ class AugmentingPathSolver {
     (void)on;
 #endif
   }
-  int cols() const { return cols_; }
 
   /// Adds the free row `current` to the matching (row-major costs `c` with `cols` columns).
   /// O(cols * rows visited). @throws Error when no augmenting path exists (cannot happen on finite

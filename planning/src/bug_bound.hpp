@@ -24,7 +24,7 @@
 // (up to that rounding) when the m-line meets only convex obstacles outside the sensor range.
 //
 // Cost: one walk of a grid of ring boxes along the segment, and for each convex obstacle whose box
-// the segment enters, one pass over its vertices (no boundary walk, no collision query): 1.7-1.9 us
+// the segment enters, one pass over its vertices (no boundary walk, no collision query): 1.58 us
 // against 22.9 us for a Bug2 query on the pairs the lazy allocator priced on maps/swarm-1000.yaml.
 
 #include "box_grid.hpp"

@@ -394,8 +394,8 @@ void FreeSpace::Impl::build(const World& world, double r, int n) {
           return;
         }
         try {
-          // The same g++ 12 warning as in polygon_union.cpp: Boost 1.74's rescale policy leaves
-          // `factor` unset only when both inputs are empty, and `united` is not.
+      // The same g++ 12 warning as in polygon_union.cpp: Boost 1.74's rescale policy leaves
+      // `factor` unset only when both inputs are empty, and `united` is not.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
           bg::difference(box, united, freeSpace);

@@ -128,9 +128,10 @@ TEST(DynamicHungarian, RefusesFallingOutOfRangeAndNonFiniteUpdates) {
   EXPECT_THROW(solver.raise({{0, 4, 9.0}}), Error);
   EXPECT_THROW(solver.raise({{0, 0, std::nan("")}}), Error);
   EXPECT_THROW(solver.raise({{0, 0, 1e301}}), Error);
-  EXPECT_THROW(solver.raise({{0, 0, 7.0}, {1, 1, 6.0}, {0, 0, 6.0}}), Error);  // above 5, below the 7 before it
+  EXPECT_THROW(solver.raise({{0, 0, 7.0}, {1, 1, 6.0}, {0, 0, 6.0}}),
+               Error);                         // above 5, below the 7 before it
   EXPECT_EQ(solver.costs().values, m.values);  // nothing applied
-  solver.raise({{0, 0, 6.0}, {0, 0, 7.0}});  // twice in one call, rising: the last stands
+  solver.raise({{0, 0, 6.0}, {0, 0, 7.0}});    // twice in one call, rising: the last stands
   EXPECT_EQ(solver.costs()(0, 0), 7.0);
   CostMatrix bad(2, 2, 1.0);
   bad(1, 1) = std::numeric_limits<double>::infinity();
