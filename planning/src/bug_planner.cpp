@@ -118,8 +118,13 @@ std::vector<double> BugPlanner::solveLengthBounds(const std::vector<PlanRequest>
     of[k] = it->second.get();
   }
   std::vector<double> out(requests.size());
-  parallelFor(requests.size(), workerCount(params_.threads),
-              [&](std::size_t k) { out[k] = (*of[k])(requests[k].start, requests[k].goal); });
+  // Runs of 32 per take: a bound costs ~1.8 us, and taking them one at a time from the shared
+  // counter cost 6% of the bounds' wall time on 2 threads (1,000-robot run, 9.26 -> 8.73 s).
+  const std::size_t chunk = 32;
+  parallelFor((requests.size() + chunk - 1) / chunk, workerCount(params_.threads), [&](std::size_t j) {
+    const std::size_t end = std::min(requests.size(), (j + 1) * chunk);
+    for (std::size_t k = j * chunk; k < end; ++k) out[k] = (*of[k])(requests[k].start, requests[k].goal);
+  });
   return out;
 }
 
