@@ -44,7 +44,7 @@ if [[ $which == all || $which == tsan ]]; then
   threaded='ParallelFor.*:ThreadBudget.*:GeodesicRows.*:OmplPlanner.PairsDoNotDependOnTheThreadCount'
   threaded+=':OmplPlanner.MatrixRowsEqualRowByRowAnswersWhateverTheThreadCount:FreeSpace.ConcurrentQueriesAgree'
   threaded+=':CollisionWorld.ConcurrentQueriesAgreeWithSequentialOnes:StopCondition.*:PlannerContract.*'
-  threaded+=':CostModelGeodesic.*:BenchFailures.*:Faults.*'
+  threaded+=':CostModelGeodesic.*:BenchFailures.*:Faults.*:LazyAllocator.RefiningAheadWhileSolvingChangesNothing'
   threaded+=':Baselines/EveryStrategy.RunsAShortPaperMissionWithEveryKindOfPlanner/rbso_bug'
   build-tsan/tests/rbso_unit_tests --gtest_filter="$threaded"
 fi

@@ -102,6 +102,12 @@ void DynamicHungarian::reducedCosts(int row, std::vector<double>& out) const {
     out[static_cast<std::size_t>(col)] = c[col] - u - s.solver.v[col];
 }
 
+void DynamicHungarian::duals(std::vector<double>& u, std::vector<double>& v) const {
+  const State& s = *state_;
+  u.assign(s.solver.u.begin(), s.solver.u.begin() + costs_.rows);
+  v.assign(s.solver.v.begin(), s.solver.v.begin() + costs_.cols);
+}
+
 void DynamicHungarian::raise(const std::vector<CostRaise>& updates) {
   State& s = *state_;
   // Validation before anything changes. An update must not fall below the entry's value before

@@ -2,10 +2,13 @@
 
 #include "rbso/allocation/dynamic_hungarian.hpp"
 #include "rbso/core/error.hpp"
+#include "rbso/core/parallel.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -14,6 +17,8 @@ namespace rbso {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+constexpr std::size_t kAheadChunk = 32;  // cells refined ahead per call (the stop is checked between)
 
 double seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
@@ -38,7 +43,7 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
     }
   }
   out.exact.assign(bounds.values.size(), model_.boundIsExact() ? 1 : 0);
-  auto begin = Clock::now();
+  const auto begin = Clock::now();
   // The solver keeps the matrix: the bound (plain or refined) where not priced, the cost where
   // priced.
   DynamicHungarian solver(std::move(bounds));
@@ -83,6 +88,83 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
     for (std::size_t k = 0; k < extra; ++k) cells.push_back({r, candidates[k].second});
   };
 
+  // Refining ahead: while the solver re-solves on this thread, a second one refines the cells the
+  // rows just refined or planned would ask next (each row's next batch by reduced cost under the
+  // duals before the re-solve). A refine round takes the bounds computed ahead and refines only the
+  // rest; it asks for the same cells either way, and a refined bound depends on its cell alone, so
+  // nothing but the time depends on it.
+  const bool ahead = refining && (ahead_ == RefineAhead::Everything ||
+                                  (ahead_ == RefineAhead::WhileSolving && threadBudget() >= 2));
+  const bool waitForAhead = ahead_ == RefineAhead::Everything;
+  std::vector<double> aheadBound;  // per entry: its refined bound computed ahead, NaN where none
+  if (ahead) aheadBound.assign(out.exact.size(), std::numeric_limits<double>::quiet_NaN());
+  std::vector<double> aheadU, aheadV;  // the duals before the re-solve
+  // Until `stop`. It reads only entries neither planned nor refined: the re-solve writes none.
+  const auto refineAhead = [&](const std::vector<int>& aheadRows, const std::atomic<bool>& stop) {
+    std::vector<std::pair<double, int>> next;
+    std::vector<MatrixCell> cells;
+    for (const int r : aheadRows) {
+      next.clear();
+      const double* row = current.values.data() + static_cast<std::size_t>(r) * cols;
+      for (int c = 0; c < cols; ++c) {
+        const std::size_t k = static_cast<std::size_t>(key(r, c));
+        if (out.exact[k] || refined[k] || !std::isnan(aheadBound[k])) continue;
+        next.emplace_back(row[c] - aheadU[static_cast<std::size_t>(r)] - aheadV[static_cast<std::size_t>(c)],
+                          c);
+      }
+      const std::size_t size =
+          std::min(next.size(), static_cast<std::size_t>(refineBatchSize[static_cast<std::size_t>(r)]));
+      const auto last = next.begin() + static_cast<std::ptrdiff_t>(size);
+      if (size < next.size()) std::nth_element(next.begin(), last, next.end());
+      std::sort(next.begin(), last);
+      for (std::size_t first = 0; first < size; first += kAheadChunk) {
+        if (!waitForAhead && stop.load(std::memory_order_relaxed)) return;
+        cells.clear();
+        for (std::size_t k = first; k < std::min(size, first + kAheadChunk); ++k)
+          cells.push_back({r, next[k].second});
+        std::vector<double> values;
+        try {
+          values = model_.refinedBounds(starts, goals, cells, robotRadius);
+        } catch (...) {
+          return;  // the round that asks for these cells meets the error itself
+        }
+        if (values.size() != cells.size()) return;
+        for (std::size_t k = 0; k < cells.size(); ++k) {
+          if (std::isfinite(values[k]))
+            aheadBound[static_cast<std::size_t>(key(r, cells[k].col))] = values[k];
+        }
+      }
+    }
+  };
+  // solver.raise(raises), and meanwhile refineAhead() for the rows `asked` in this round.
+  const auto raise = [&](const std::vector<CostRaise>& raises, const std::vector<MatrixCell>& asked) {
+    const auto t = Clock::now();
+    if (!ahead) {
+      solver.raise(raises);
+      out.assignmentTime += seconds(t);
+      return;
+    }
+    std::vector<int> aheadRows;
+    for (const MatrixCell& cell : asked) {
+      if (aheadRows.empty() || aheadRows.back() != cell.row) aheadRows.push_back(cell.row);
+    }
+    solver.duals(aheadU, aheadV);
+    std::atomic<bool> stop{false};
+    parallelInvoke(
+        waitForAhead ? threadBudget() : 2,
+        [&] {
+          try {
+            solver.raise(raises);
+          } catch (...) {
+            stop = true;
+            throw;
+          }
+          out.assignmentTime += seconds(t);
+          stop = true;
+        },
+        [&] { refineAhead(aheadRows, stop); });
+  };
+
   for (;;) {
     ++out.rounds;
     const std::vector<int> assignment = solver.assignment();
@@ -112,12 +194,29 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
     }
     if (!toRefine.empty()) {
       const auto refineBegin = Clock::now();
-      const std::vector<double> refinedBounds = model_.refinedBounds(starts, goals, toRefine, robotRadius);
-      out.boundTime += seconds(refineBegin);
-      if (refinedBounds.size() != toRefine.size()) {
-        throw Error("lazy allocation: the cost model refined " + std::to_string(refinedBounds.size()) +
-                    " of " + std::to_string(toRefine.size()) + " bounds");
+      std::vector<double> refinedBounds(toRefine.size());
+      std::vector<MatrixCell> rest;  // not computed ahead
+      std::vector<std::size_t> restAt;
+      for (std::size_t k = 0; k < toRefine.size(); ++k) {
+        const double known = ahead
+                                 ? aheadBound[static_cast<std::size_t>(key(toRefine[k].row, toRefine[k].col))]
+                                 : std::numeric_limits<double>::quiet_NaN();
+        if (!std::isnan(known)) {
+          refinedBounds[k] = known;
+        } else {
+          rest.push_back(toRefine[k]);
+          restAt.push_back(k);
+        }
       }
+      if (!rest.empty()) {
+        const std::vector<double> fresh = model_.refinedBounds(starts, goals, rest, robotRadius);
+        if (fresh.size() != rest.size()) {
+          throw Error("lazy allocation: the cost model refined " + std::to_string(fresh.size()) + " of " +
+                      std::to_string(rest.size()) + " bounds");
+        }
+        for (std::size_t k = 0; k < rest.size(); ++k) refinedBounds[restAt[k]] = fresh[k];
+      }
+      out.boundTime += seconds(refineBegin);
       out.bounds += static_cast<int>(toRefine.size());
       std::vector<CostRaise> raises;
       for (std::size_t k = 0; k < toRefine.size(); ++k) {
@@ -129,9 +228,7 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
         refined[static_cast<std::size_t>(key(r, c))] = 1;
         if (refinedBounds[k] > current(r, c)) raises.push_back({r, c, refinedBounds[k]});
       }
-      begin = Clock::now();
-      solver.raise(raises);
-      out.assignmentTime += seconds(begin);
+      raise(raises, toRefine);
       continue;
     }
     std::vector<MatrixCell> needed;
@@ -178,9 +275,7 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
                     std::to_string(cell.col) + ")");
       }
     }
-    begin = Clock::now();
-    solver.raise(raises);
-    out.assignmentTime += seconds(begin);
+    raise(raises, needed);
   }
 
   // Assigned pairs whose path was dropped on the way: plan them again (deterministic planners give

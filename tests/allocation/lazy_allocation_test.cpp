@@ -10,6 +10,7 @@
 
 #include "rbso/core/allocator.hpp"
 #include "rbso/core/error.hpp"
+#include "rbso/core/parallel.hpp"
 #include "rbso/core/rng.hpp"
 
 #include <gtest/gtest.h>
@@ -99,13 +100,18 @@ TEST(DynamicHungarian, StaysOptimalWhileEntriesRise) {
       EXPECT_EQ(solver.costs().values, m.values);
       const double optimum = small ? bruteForceOptimum(m) : assignmentCost(m, solveHungarian(m));
       ASSERT_NEAR(assignmentCost(m, assignment), optimum, tolerance(optimum)) << "round " << round;
-      // The duals stay feasible and tight on the assignment; the row form equals the entry form.
-      std::vector<double> reduced;
+      // The duals stay feasible and tight on the assignment; the row form equals the entry form,
+      // and both equal the cost less the duals.
+      std::vector<double> reduced, u, v;
+      solver.duals(u, v);
+      ASSERT_EQ(static_cast<int>(u.size()), rows);
+      ASSERT_EQ(static_cast<int>(v.size()), cols);
       for (int r = 0; r < rows; ++r) {
         solver.reducedCosts(r, reduced);
         ASSERT_EQ(static_cast<int>(reduced.size()), cols);
         for (int c = 0; c < cols; ++c) {
           ASSERT_EQ(reduced[c], solver.reducedCost(r, c));
+          ASSERT_EQ(reduced[c], m(r, c) - u[r] - v[c]);
           ASSERT_GE(reduced[c], -tolerance(m(r, c))) << "(" << r << ", " << c << ")";
         }
         if (assignment[r] >= 0) {
@@ -195,6 +201,32 @@ class HiddenCosts final : public CostModel {
   }
 };
 
+// A model with the same matrices and no record of what was asked.
+HiddenCosts sameCosts(const HiddenCosts& m) {
+  HiddenCosts fresh;
+  fresh.truth = m.truth;
+  fresh.bounds = m.bounds;
+  fresh.refined = m.refined;
+  fresh.wholeRows = m.wholeRows;
+  fresh.refines = m.refines;
+  return fresh;
+}
+
+// Two allocations are the same, counts included (not the times).
+void expectSameAllocation(const Allocation& a, const Allocation& b) {
+  EXPECT_EQ(a.assignment, b.assignment);
+  EXPECT_EQ(a.costs.values, b.costs.values);
+  EXPECT_EQ(a.exact, b.exact);
+  EXPECT_EQ(a.bounds, b.bounds);
+  EXPECT_EQ(a.rounds, b.rounds);
+  EXPECT_EQ(a.queries, b.queries);
+  ASSERT_EQ(a.plans.size(), b.plans.size());
+  for (std::size_t r = 0; r < a.plans.size(); ++r) {
+    ASSERT_EQ(a.plans[r].has_value(), b.plans[r].has_value()) << r;
+    if (a.plans[r]) EXPECT_EQ(a.plans[r]->path, b.plans[r]->path) << r;
+  }
+}
+
 // The robots' and goals' "positions" only carry their indices to HiddenCosts::lowerBound.
 std::vector<Vec2> indices(int n) {
   std::vector<Vec2> points;
@@ -229,8 +261,20 @@ TEST(LazyAllocator, EqualsTheFullEvaluationOn2000RandomMatrices) {
                  std::to_string(cols) + (model.refines ? ", refining" : ""));
     HungarianAssigner hungarian;
     const Allocation full = FullAllocator(model, hungarian).allocate(indices(rows), indices(cols), 1.0);
-    const Allocation lazy = LazyAllocator(model).allocate(indices(rows), indices(cols), 1.0);
+    // Refining nothing ahead, so that what the model was asked is what the rounds asked.
+    const Allocation lazy =
+        LazyAllocator(model, RefineAhead::Off).allocate(indices(rows), indices(cols), 1.0);
     ASSERT_TRUE(isValidAssignment(model.truth, lazy.assignment));
+    if (model.refines) {
+      // Refining each row's next batch ahead changes nothing but which calls computed a bound (and
+      // computes none twice, nor one already planned: HiddenCosts checks).
+      HiddenCosts again = sameCosts(model);
+      const Allocation ahead =
+          LazyAllocator(again, RefineAhead::Everything).allocate(indices(rows), indices(cols), 1.0);
+      expectSameAllocation(lazy, ahead);
+      EXPECT_GE(again.refinedAsked.size(), model.refinedAsked.size());
+      for (const auto& cell : model.refinedAsked) EXPECT_EQ(again.refinedAsked.count(cell), 1u);
+    }
     const double optimum = assignmentCost(model.truth, full.assignment);
     ASSERT_NEAR(assignmentCost(model.truth, lazy.assignment), optimum, tolerance(optimum));
     // What the assigner saw: the truth where priced, the (refined where asked) bound elsewhere;
@@ -264,6 +308,35 @@ TEST(LazyAllocator, EqualsTheFullEvaluationOn2000RandomMatrices) {
     EXPECT_LE(static_cast<int>(model.priced.size()), rows * cols);
     EXPECT_LE(lazy.queries, rows * cols + (model.wholeRows ? rows * cols : rows));
   }
+}
+
+// Refining ahead on a second thread while the solver re-solves (the default) stops at whatever
+// point the re-solve ends, and must leave the allocation as it is without (run under TSan too).
+TEST(LazyAllocator, RefiningAheadWhileSolvingChangesNothing) {
+  Rng rng(11005);
+  const std::size_t budget = threadBudget();
+  setThreadBudget(2);
+  for (int trial = 0; trial < 12; ++trial) {
+    const int rows = 150 + static_cast<int>(rng.index(60)), cols = 150 + static_cast<int>(rng.index(60));
+    HiddenCosts model;
+    model.truth = randomMatrix(rows, cols, trial % 2 == 0 ? 0 : 3, rng);
+    model.bounds = model.truth;
+    model.refined = model.truth;
+    for (int k = 0; k < rows * cols; ++k) {
+      model.bounds.values[k] *= 0.3 * rng.uniform();
+      model.refined.values[k] =
+          model.bounds.values[k] + rng.uniform() * (model.truth.values[k] - model.bounds.values[k]);
+    }
+    model.refines = true;
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    HiddenCosts again = sameCosts(model);
+    const Allocation off = LazyAllocator(model, RefineAhead::Off).allocate(indices(rows), indices(cols), 1.0);
+    const Allocation ahead =
+        LazyAllocator(again, RefineAhead::WhileSolving).allocate(indices(rows), indices(cols), 1.0);
+    expectSameAllocation(off, ahead);
+    for (const auto& cell : model.refinedAsked) EXPECT_EQ(again.refinedAsked.count(cell), 1u);
+  }
+  setThreadBudget(budget);
 }
 
 TEST(LazyAllocator, PricesOnlyTheAssignedPairsWhenTheBoundsAreTight) {

@@ -64,6 +64,11 @@ class DynamicHungarian {
   /// reducedCost(row, c) for every column c < cols(), into `out` (resized).
   void reducedCosts(int row, std::vector<double>& out) const;
 
+  /// The duals u (one per row) and v (one per column, without the padding), into the vectors
+  /// (resized): reducedCost(r, c) = costs()(r, c) - u[r] - v[c]. A copy, for a reader on another
+  /// thread while raise() runs.
+  void duals(std::vector<double>& u, std::vector<double>& v) const;
+
   /// Augmenting-path searches run so far (the cold solve's included): a measure of the work.
   long long augmentations() const { return augmentations_; }
 

@@ -74,7 +74,9 @@ class CostModel {
   virtual bool refinesBounds() const { return false; }
   /// Admissible bounds of the asked cells, in order: never above what evaluate() would give them,
   /// usually tighter than lowerBound() and far cheaper than evaluate(). The lazy allocator prices a
-  /// candidate by it before planning it. The default gives lowerBound().
+  /// candidate by it before planning it. The default gives lowerBound(). Each bound must depend on
+  /// its cell alone, not on the batch: the lazy allocator computes some ahead, in other batches and
+  /// on another thread than evaluate()'s (never two calls at once).
   /// @throws as evaluate().
   virtual std::vector<double> refinedBounds(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
                                             const std::vector<MatrixCell>& cells, double robotRadius);
