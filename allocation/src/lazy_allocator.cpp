@@ -18,7 +18,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr std::size_t kAheadChunk = 32;  // cells refined ahead per call (the stop is checked between)
+constexpr std::size_t kAheadCells = 250000;  // RefineAhead::Auto's least matrix (lazy_allocator.hpp)
+constexpr std::size_t kAheadChunk = 32;      // cells refined ahead per call (the stop is checked between)
 
 double seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
@@ -93,8 +94,9 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
   // duals before the re-solve). A refine round takes the bounds computed ahead and refines only the
   // rest; it asks for the same cells either way, and a refined bound depends on its cell alone, so
   // nothing but the time depends on it.
-  const bool ahead = refining && (ahead_ == RefineAhead::Everything ||
-                                  (ahead_ == RefineAhead::WhileSolving && threadBudget() >= 2));
+  const bool whileSolving =
+      ahead_ == RefineAhead::WhileSolving || (ahead_ == RefineAhead::Auto && out.exact.size() >= kAheadCells);
+  const bool ahead = refining && (ahead_ == RefineAhead::Everything || (whileSolving && threadBudget() >= 2));
   const bool waitForAhead = ahead_ == RefineAhead::Everything;
   std::vector<double> aheadBound;  // per entry: its refined bound computed ahead, NaN where none
   if (ahead) aheadBound.assign(out.exact.size(), std::numeric_limits<double>::quiet_NaN());

@@ -6,6 +6,7 @@
 #include "rbso/core/error.hpp"
 #include "rbso/core/parallel.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <utility>
@@ -118,10 +119,12 @@ std::vector<double> BugPlanner::solveLengthBounds(const std::vector<PlanRequest>
     of[k] = it->second.get();
   }
   std::vector<double> out(requests.size());
-  // Runs of 32 per take: a bound costs ~1.8 us, and taking them one at a time from the shared
-  // counter cost 6% of the bounds' wall time on 2 threads (1,000-robot run, 9.26 -> 8.73 s).
-  const std::size_t chunk = 32;
-  parallelFor((requests.size() + chunk - 1) / chunk, workerCount(params_.threads), [&](std::size_t j) {
+  // Runs of up to 32 per take, at least 8 runs per thread: a bound costs ~1.8 us, and taking them
+  // one at a time from the shared counter cost 6% of the bounds' wall time on 2 threads (1,000-robot
+  // run, 9.26 -> 8.73 s), while small batches still spread over the threads.
+  const std::size_t threads = workerCount(params_.threads);
+  const std::size_t chunk = std::clamp<std::size_t>(requests.size() / (8 * threads), 1, 32);
+  parallelFor((requests.size() + chunk - 1) / chunk, threads, [&](std::size_t j) {
     const std::size_t end = std::min(requests.size(), (j + 1) * chunk);
     for (std::size_t k = j * chunk; k < end; ++k) out[k] = (*of[k])(requests[k].start, requests[k].goal);
   });

@@ -223,7 +223,9 @@ void expectSameAllocation(const Allocation& a, const Allocation& b) {
   ASSERT_EQ(a.plans.size(), b.plans.size());
   for (std::size_t r = 0; r < a.plans.size(); ++r) {
     ASSERT_EQ(a.plans[r].has_value(), b.plans[r].has_value()) << r;
-    if (a.plans[r]) EXPECT_EQ(a.plans[r]->path, b.plans[r]->path) << r;
+    if (a.plans[r]) {
+      EXPECT_EQ(a.plans[r]->path, b.plans[r]->path) << r;
+    }
   }
 }
 

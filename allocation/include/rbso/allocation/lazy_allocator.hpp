@@ -26,8 +26,10 @@
 /// refine round then takes those bounds and refines only the rest. The rounds ask for the same cells
 /// either way and a refined bound depends on its cell alone (CostModel::refinedBounds), so the
 /// allocation, its counts included, is the same whatever was computed ahead; only the time differs.
-/// On the 1,000-robot scenario 15% of the refined bounds came from ahead, and the run took 25.6 s
-/// instead of 26.5 s.
+/// On the 1,000-robot scenario 15% of the refined bounds came from ahead, and the run took
+/// 26.0-26.5 s instead of 27.2-27.5 s. On smaller matrices waking the second thread for each
+/// re-solve cost more than it saved (the paper scenario and 100 robots ran 2-3% slower, 300 robots
+/// the same), hence RefineAhead::Auto.
 ///
 /// Paths are kept for at most 4 pairs per robot (plus a batch in flight): past that budget the paths
 /// of pairs not assigned in the current round are dropped, and an assigned pair whose path was
@@ -48,15 +50,16 @@ namespace rbso {
 
 /// How much is refined ahead (see the file comment).
 enum class RefineAhead {
+  Auto,          ///< WhileSolving for matrices of 250,000 cells or more, else Off (the default)
   Off,           ///< nothing
-  WhileSolving,  ///< on a second thread while the solver re-solves, until it is done (the default)
+  WhileSolving,  ///< on a second thread while the solver re-solves, until it is done
   Everything,    ///< each row's whole next batch, waiting for it (deterministic work, for tests)
 };
 
 /// See the file comment. The model must outlive the allocator. Not thread-safe.
 class LazyAllocator final : public Allocator {
  public:
-  explicit LazyAllocator(CostModel& model, RefineAhead ahead = RefineAhead::WhileSolving)
+  explicit LazyAllocator(CostModel& model, RefineAhead ahead = RefineAhead::Auto)
       : model_(model), ahead_(ahead) {}
   /// @throws Error when the cost model does, or leaves an asked cell unpriced (a broken model).
   Allocation allocate(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
