@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -20,6 +21,8 @@ using Clock = std::chrono::steady_clock;
 
 constexpr std::size_t kAheadCells = 250000;  // RefineAhead::Auto's least matrix (lazy_allocator.hpp)
 constexpr std::size_t kAheadChunk = 32;      // cells refined ahead per call (the stop is checked between)
+constexpr std::size_t kNearest = 64;         // cells per row refined ahead during the cold solve, at most
+constexpr std::size_t kAskBlock = 16;        // rows per take when a round's candidates run in parallel
 
 double seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
@@ -44,10 +47,80 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
     }
   }
   out.exact.assign(bounds.values.size(), model_.boundIsExact() ? 1 : 0);
+  const auto key = [cols](int r, int c) { return static_cast<long long>(r) * cols + c; };
+  const bool refining = model_.refinesBounds();
+  std::vector<char> refined(refining ? out.exact.size() : 0, 0);
+  const bool whileSolving =
+      ahead_ == RefineAhead::WhileSolving || (ahead_ == RefineAhead::Auto && out.exact.size() >= kAheadCells);
+  const bool ahead = refining && (ahead_ == RefineAhead::Everything || (whileSolving && threadBudget() >= 2));
+  const bool waitForAhead = ahead_ == RefineAhead::Everything;
+  std::vector<double> aheadBound;  // per entry: its refined bound computed ahead, NaN where none
+  if (ahead) aheadBound.assign(out.exact.size(), std::numeric_limits<double>::quiet_NaN());
+  // Refines `cells` ahead; false when the model failed (the round that asks for them meets the
+  // error itself).
+  const auto refineCells = [&](const std::vector<MatrixCell>& cells) {
+    std::vector<double> values;
+    try {
+      values = model_.refinedBounds(starts, goals, cells, robotRadius);
+    } catch (...) {
+      return false;
+    }
+    if (values.size() != cells.size()) return false;
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      if (std::isfinite(values[k]))
+        aheadBound[static_cast<std::size_t>(key(cells[k].row, cells[k].col))] = values[k];
+    }
+    return true;
+  };
+  // Refines ahead each row's cells nearest by the plain bound, the first 16 of every row, then the
+  // next 16, then 32 (of those the rounds asked for 55%, 39% and 29% on the 1,000-robot scenario),
+  // until `stop`. It reads nothing of the solver's: the plain bounds come from the model again.
+  const auto refineNearest = [&](const std::atomic<bool>& stop) {
+    std::vector<std::vector<int>> nearest(static_cast<std::size_t>(rows));
+    std::vector<std::pair<double, int>> row;
+    for (int r = 0; r < rows; ++r) {
+      if (stop.load(std::memory_order_relaxed)) return;
+      row.clear();
+      for (int c = 0; c < cols; ++c) row.emplace_back(model_.lowerBound(starts[r], goals[c], robotRadius), c);
+      const std::size_t size = std::min(row.size(), kNearest);
+      std::nth_element(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(size), row.end());
+      std::sort(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(size));
+      for (std::size_t k = 0; k < size; ++k) nearest[static_cast<std::size_t>(r)].push_back(row[k].second);
+    }
+    std::vector<MatrixCell> cells;
+    for (const auto& [lo, hi] : {std::pair<std::size_t, std::size_t>{0, 16}, {16, 32}, {32, kNearest}}) {
+      for (int r = 0; r < rows; ++r) {
+        const std::vector<int>& list = nearest[static_cast<std::size_t>(r)];
+        for (std::size_t k = lo; k < std::min(hi, list.size()); ++k) cells.push_back({r, list[k]});
+        if (cells.size() < kAheadChunk && r + 1 < rows) continue;
+        if (!waitForAhead && stop.load(std::memory_order_relaxed)) return;
+        if (!refineCells(cells)) return;
+        cells.clear();
+      }
+    }
+  };
   const auto begin = Clock::now();
   // The solver keeps the matrix: the bound (plain or refined) where not priced, the cost where
-  // priced.
-  DynamicHungarian solver(std::move(bounds));
+  // priced. While it solves cold, the second thread refines each row's nearest cells ahead.
+  std::optional<DynamicHungarian> solved;
+  if (ahead) {
+    std::atomic<bool> stop{false};
+    parallelInvoke(
+        waitForAhead ? threadBudget() : 2,
+        [&] {
+          try {
+            solved.emplace(std::move(bounds));
+          } catch (...) {
+            stop = true;
+            throw;
+          }
+          stop = true;
+        },
+        [&] { refineNearest(stop); });
+  } else {
+    solved.emplace(std::move(bounds));
+  }
+  DynamicHungarian& solver = *solved;
   const CostMatrix& current = solver.costs();
   out.assignmentTime += seconds(begin);
   // Paths of the pairs planned so far. Past a budget of 4 per robot, the paths of pairs not assigned
@@ -55,38 +128,59 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
   // again at the end.
   std::unordered_map<long long, PlanResult> plans;
   std::unordered_set<long long> dropped;
-  const auto key = [cols](int r, int c) { return static_cast<long long>(r) * cols + c; };
   // Cells asked per row and round: 1 at first, doubling each time the row is asked again (at
   // most 64). A row whose assigned pair keeps turning out dearer than its bound then prices its
   // next candidates (the least reduced costs under the current duals) in one batch: at most
   // twice the queries it needs, and only log2 as many rounds and re-solves.
   std::vector<int> batchSize(static_cast<std::size_t>(rows), 1);
-  std::vector<std::pair<double, int>> candidates;
-  std::vector<double> reduced;
   // With a model that refines its bounds, an entry is refined before it is planned: a row whose
   // assigned entry is a plain bound refines it (with its next candidates, 16, 32, ... 256 at a time:
   // refining costs a fraction of planning), and only a refined assigned entry is planned. Rounds
   // that refine plan nothing, so no pair is planned for an assignment that refining would change.
-  const bool refining = model_.refinesBounds();
-  std::vector<char> refined(refining ? out.exact.size() : 0, 0);
   std::vector<int> refineBatchSize(static_cast<std::size_t>(rows), 16);
-  // The `size` cells of row r with the least reduced costs under the current duals, other than
-  // column `except`, among those not yet planned and, with a refining model, refined or not as
-  // `wantRefined` says (planning candidates are refined ones, refining candidates the others).
-  const auto cheapest = [&](int r, int except, int size, bool wantRefined, std::vector<MatrixCell>& cells) {
-    candidates.clear();
-    solver.reducedCosts(r, reduced);
-    for (int c = 0; c < cols; ++c) {
-      const std::size_t k = static_cast<std::size_t>(key(r, c));
-      if (c == except || out.exact[k] || (refining && (refined[k] != 0) != wantRefined)) continue;
-      candidates.emplace_back(reduced[static_cast<std::size_t>(c)], c);
+  // For each ask {r, except, size}: the `size` cells of row r with the least reduced costs under
+  // the current duals, other than column `except`, among those not yet planned and, with a
+  // refining model, refined or not as `wantRefined` says (planning candidates are refined ones,
+  // refining candidates the others), appended to `cells` after {r, except}, ask by ask. Rows are
+  // independent (the solver is only read), so a round of many asks spreads them over the threads.
+  struct RowAsk {
+    int row, except, size;
+  };
+  const auto askWithCheapest = [&](const std::vector<RowAsk>& asks, bool wantRefined,
+                                   std::vector<MatrixCell>& cells) {
+    std::vector<std::vector<int>> lists(asks.size());
+    const auto fill = [&](std::size_t first, std::size_t end) {
+      std::vector<std::pair<double, int>> candidates;
+      std::vector<double> reduced;
+      for (std::size_t a = first; a < end; ++a) {
+        const RowAsk& ask = asks[a];
+        if (ask.size <= 0) continue;
+        candidates.clear();
+        solver.reducedCosts(ask.row, reduced);
+        for (int c = 0; c < cols; ++c) {
+          const std::size_t k = static_cast<std::size_t>(key(ask.row, c));
+          if (c == ask.except || out.exact[k] || (refining && (refined[k] != 0) != wantRefined)) continue;
+          candidates.emplace_back(reduced[static_cast<std::size_t>(c)], c);
+        }
+        // The `extra` least (reduced cost, column) pairs in order (distinct columns: a total order).
+        const std::size_t extra = std::min(candidates.size(), static_cast<std::size_t>(ask.size));
+        const auto last = candidates.begin() + static_cast<std::ptrdiff_t>(extra);
+        if (extra < candidates.size()) std::nth_element(candidates.begin(), last, candidates.end());
+        std::sort(candidates.begin(), last);
+        for (std::size_t k = 0; k < extra; ++k) lists[a].push_back(candidates[k].second);
+      }
+    };
+    const std::size_t blocks = (asks.size() + kAskBlock - 1) / kAskBlock;
+    if (blocks >= 4) {
+      parallelFor(blocks, threadBudget(),
+                  [&](std::size_t b) { fill(b * kAskBlock, std::min(asks.size(), (b + 1) * kAskBlock)); });
+    } else {
+      fill(0, asks.size());
     }
-    // The `extra` least (reduced cost, column) pairs in order (distinct columns: a total order).
-    const std::size_t extra = std::min(candidates.size(), static_cast<std::size_t>(size));
-    const auto last = candidates.begin() + static_cast<std::ptrdiff_t>(extra);
-    if (extra < candidates.size()) std::nth_element(candidates.begin(), last, candidates.end());
-    std::sort(candidates.begin(), last);
-    for (std::size_t k = 0; k < extra; ++k) cells.push_back({r, candidates[k].second});
+    for (std::size_t a = 0; a < asks.size(); ++a) {
+      cells.push_back({asks[a].row, asks[a].except});
+      for (const int c : lists[a]) cells.push_back({asks[a].row, c});
+    }
   };
 
   // Refining ahead: while the solver re-solves on this thread, a second one refines the cells the
@@ -94,12 +188,6 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
   // duals before the re-solve). A refine round takes the bounds computed ahead and refines only the
   // rest; it asks for the same cells either way, and a refined bound depends on its cell alone, so
   // nothing but the time depends on it.
-  const bool whileSolving =
-      ahead_ == RefineAhead::WhileSolving || (ahead_ == RefineAhead::Auto && out.exact.size() >= kAheadCells);
-  const bool ahead = refining && (ahead_ == RefineAhead::Everything || (whileSolving && threadBudget() >= 2));
-  const bool waitForAhead = ahead_ == RefineAhead::Everything;
-  std::vector<double> aheadBound;  // per entry: its refined bound computed ahead, NaN where none
-  if (ahead) aheadBound.assign(out.exact.size(), std::numeric_limits<double>::quiet_NaN());
   std::vector<double> aheadU, aheadV;  // the duals before the re-solve
   // Until `stop`. It reads only entries neither planned nor refined: the re-solve writes none.
   const auto refineAhead = [&](const std::vector<int>& aheadRows, const std::atomic<bool>& stop) {
@@ -124,17 +212,7 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
         cells.clear();
         for (std::size_t k = first; k < std::min(size, first + kAheadChunk); ++k)
           cells.push_back({r, next[k].second});
-        std::vector<double> values;
-        try {
-          values = model_.refinedBounds(starts, goals, cells, robotRadius);
-        } catch (...) {
-          return;  // the round that asks for these cells meets the error itself
-        }
-        if (values.size() != cells.size()) return;
-        for (std::size_t k = 0; k < cells.size(); ++k) {
-          if (std::isfinite(values[k]))
-            aheadBound[static_cast<std::size_t>(key(r, cells[k].col))] = values[k];
-        }
+        if (!refineCells(cells)) return;
       }
     }
   };
@@ -182,17 +260,18 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
     }
     std::vector<MatrixCell> toRefine;
     if (refining) {
+      std::vector<RowAsk> asks;
       for (int r = 0; r < rows; ++r) {
         const int c = assignment[r];
         if (c < 0 || out.exact[static_cast<std::size_t>(key(r, c))] ||
             refined[static_cast<std::size_t>(key(r, c))]) {
           continue;
         }
-        toRefine.push_back({r, c});
         int& size = refineBatchSize[static_cast<std::size_t>(r)];
-        cheapest(r, c, size - 1, false, toRefine);
+        asks.push_back({r, c, size - 1});
         size = std::min(2 * size, 256);
       }
+      askWithCheapest(asks, false, toRefine);
     }
     if (!toRefine.empty()) {
       const auto refineBegin = Clock::now();
@@ -234,15 +313,16 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
       continue;
     }
     std::vector<MatrixCell> needed;
-    std::vector<MatrixCell> asked;
+    std::vector<RowAsk> asks;
     for (int r = 0; r < rows; ++r) {
       if (assignment[r] < 0 || out.exact[static_cast<std::size_t>(key(r, assignment[r]))]) continue;
       needed.push_back({r, assignment[r]});
-      asked.push_back({r, assignment[r]});
       int& size = batchSize[static_cast<std::size_t>(r)];
-      if (size > 1) cheapest(r, assignment[r], size - 1, true, asked);
+      asks.push_back({r, assignment[r], size - 1});
       size = std::min(2 * size, 64);
     }
+    std::vector<MatrixCell> asked;
+    askWithCheapest(asks, true, asked);
     if (needed.empty()) {
       out.assignment = assignment;
       break;

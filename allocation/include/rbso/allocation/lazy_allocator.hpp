@@ -20,16 +20,18 @@
 /// for an assignment that refining would still change. The refined bounds are bounds too, so the
 /// optimality argument is the same.
 ///
-/// Refining ahead: each re-solve runs on one thread, so while it runs a second thread (when the
-/// thread budget has one) refines the cells the rows just refined or planned would ask next, each
-/// row's next batch by reduced cost under the duals before the re-solve, until the re-solve ends. A
+/// Refining ahead: the solver runs on one thread, so while it runs a second thread (when the
+/// thread budget has one) refines what is likely to be asked: during the cold solve each row's
+/// cells nearest by the plain bound, during each re-solve the next batch of the rows just refined
+/// or planned (by reduced cost under the duals before the re-solve), until the solver is done. A
 /// refine round then takes those bounds and refines only the rest. The rounds ask for the same cells
 /// either way and a refined bound depends on its cell alone (CostModel::refinedBounds), so the
 /// allocation, its counts included, is the same whatever was computed ahead; only the time differs.
-/// On the 1,000-robot scenario 15% of the refined bounds came from ahead, and the run took
-/// 26.0-26.5 s instead of 27.2-27.5 s. On smaller matrices waking the second thread for each
-/// re-solve cost more than it saved (the paper scenario and 100 robots ran 2-3% slower, 300 robots
-/// the same), hence RefineAhead::Auto.
+/// On the 1,000-robot scenario the re-solves' share alone (15% of the refined bounds came from
+/// ahead) took the run from 27.2-27.5 s to 26.0-26.5 s, and the cold solve's share with the
+/// round's candidate selection spread over the threads from 26.0-26.3 s to 25.2-25.5 s. On smaller matrices
+/// waking the second thread for each re-solve cost more than it saved (the paper scenario and 100 robots ran
+/// 2-3% slower, 300 robots the same), hence RefineAhead::Auto.
 ///
 /// Paths are kept for at most 4 pairs per robot (plus a batch in flight): past that budget the paths
 /// of pairs not assigned in the current round are dropped, and an assigned pair whose path was

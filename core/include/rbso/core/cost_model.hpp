@@ -65,6 +65,7 @@ class CostModel {
   /// An admissible lower bound of the cost of one pair: never above what costs() or evaluate()
   /// would give it. The default, the straight-line distance, holds for every model whose cost is a
   /// path length (no path is shorter than the segment) or the unreachable penalty (far above it).
+  /// The lazy allocator may call it from its second thread while no other call runs.
   virtual double lowerBound(const Vec2& start, const Vec2& goal, double /*robotRadius*/) const {
     return (goal - start).norm();
   }
