@@ -28,10 +28,10 @@
 /// either way and a refined bound depends on its cell alone (CostModel::refinedBounds), so the
 /// allocation, its counts included, is the same whatever was computed ahead; only the time differs.
 /// On the 1,000-robot scenario the re-solves' share alone (15% of the refined bounds came from
-/// ahead) took the run from 27.2-27.5 s to 26.0-26.5 s, and the cold solve's share with the
-/// round's candidate selection spread over the threads from 26.0-26.3 s to 25.2-25.5 s. On smaller matrices
-/// waking the second thread for each re-solve cost more than it saved (the paper scenario and 100 robots ran
-/// 2-3% slower, 300 robots the same), hence RefineAhead::Auto.
+/// ahead) took the run from 27.2-27.5 s to 26.0-26.5 s, and the cold solve's share with the round's
+/// candidate selection spread over the threads from 26.0-26.3 s to 25.2-25.5 s. On smaller matrices
+/// waking the second thread for each re-solve cost more than it saved (the paper scenario and 100
+/// robots ran 2-3% slower, 300 robots the same), hence RefineAhead::Auto.
 ///
 /// Paths are kept for at most 4 pairs per robot (plus a batch in flight): past that budget the paths
 /// of pairs not assigned in the current round are dropped, and an assigned pair whose path was
