@@ -28,6 +28,16 @@ double seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
+// Puts the `k` least (value, column) pairs first, in order (distinct columns: a total order), and
+// returns how many that is (k, or fewer when there are fewer pairs).
+std::size_t leastFirst(std::vector<std::pair<double, int>>& pairs, std::size_t k) {
+  k = std::min(k, pairs.size());
+  const auto last = pairs.begin() + static_cast<std::ptrdiff_t>(k);
+  if (k < pairs.size()) std::nth_element(pairs.begin(), last, pairs.end());
+  std::sort(pairs.begin(), last);
+  return k;
+}
+
 }  // namespace
 
 Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
@@ -82,9 +92,7 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
       if (stop.load(std::memory_order_relaxed)) return;
       row.clear();
       for (int c = 0; c < cols; ++c) row.emplace_back(model_.lowerBound(starts[r], goals[c], robotRadius), c);
-      const std::size_t size = std::min(row.size(), kNearest);
-      std::nth_element(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(size), row.end());
-      std::sort(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(size));
+      const std::size_t size = leastFirst(row, kNearest);
       for (std::size_t k = 0; k < size; ++k) nearest[static_cast<std::size_t>(r)].push_back(row[k].second);
     }
     std::vector<MatrixCell> cells;
@@ -99,24 +107,30 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
       }
     }
   };
-  const auto begin = Clock::now();
-  // The solver keeps the matrix: the bound (plain or refined) where not priced, the cost where
-  // priced. While it solves cold, the second thread refines each row's nearest cells ahead.
-  std::optional<DynamicHungarian> solved;
-  if (ahead) {
+  // solve() on this thread and refine(stop) on the second, which stops once solve() is done
+  // (unless it is to finish everything: RefineAhead::Everything).
+  const auto solveWhileRefining = [&](const auto& solve, const auto& refine) {
     std::atomic<bool> stop{false};
     parallelInvoke(
         waitForAhead ? threadBudget() : 2,
         [&] {
           try {
-            solved.emplace(std::move(bounds));
+            solve();
           } catch (...) {
             stop = true;
             throw;
           }
           stop = true;
         },
-        [&] { refineNearest(stop); });
+        [&] { refine(stop); });
+  };
+  const auto begin = Clock::now();
+  // The solver keeps the matrix: the bound (plain or refined) where not priced, the cost where
+  // priced. While it solves cold, the second thread refines each row's nearest cells ahead.
+  std::optional<DynamicHungarian> solved;
+  if (ahead) {
+    solveWhileRefining([&] { solved.emplace(std::move(bounds)); },
+                       [&](const std::atomic<bool>& stop) { refineNearest(stop); });
   } else {
     solved.emplace(std::move(bounds));
   }
@@ -162,11 +176,7 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
           if (c == ask.except || out.exact[k] || (refining && (refined[k] != 0) != wantRefined)) continue;
           candidates.emplace_back(reduced[static_cast<std::size_t>(c)], c);
         }
-        // The `extra` least (reduced cost, column) pairs in order (distinct columns: a total order).
-        const std::size_t extra = std::min(candidates.size(), static_cast<std::size_t>(ask.size));
-        const auto last = candidates.begin() + static_cast<std::ptrdiff_t>(extra);
-        if (extra < candidates.size()) std::nth_element(candidates.begin(), last, candidates.end());
-        std::sort(candidates.begin(), last);
+        const std::size_t extra = leastFirst(candidates, static_cast<std::size_t>(ask.size));
         for (std::size_t k = 0; k < extra; ++k) lists[a].push_back(candidates[k].second);
       }
     };
@@ -203,10 +213,7 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
                           c);
       }
       const std::size_t size =
-          std::min(next.size(), static_cast<std::size_t>(refineBatchSize[static_cast<std::size_t>(r)]));
-      const auto last = next.begin() + static_cast<std::ptrdiff_t>(size);
-      if (size < next.size()) std::nth_element(next.begin(), last, next.end());
-      std::sort(next.begin(), last);
+          leastFirst(next, static_cast<std::size_t>(refineBatchSize[static_cast<std::size_t>(r)]));
       for (std::size_t first = 0; first < size; first += kAheadChunk) {
         if (!waitForAhead && stop.load(std::memory_order_relaxed)) return;
         cells.clear();
@@ -229,20 +236,12 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
       if (aheadRows.empty() || aheadRows.back() != cell.row) aheadRows.push_back(cell.row);
     }
     solver.duals(aheadU, aheadV);
-    std::atomic<bool> stop{false};
-    parallelInvoke(
-        waitForAhead ? threadBudget() : 2,
+    solveWhileRefining(
         [&] {
-          try {
-            solver.raise(raises);
-          } catch (...) {
-            stop = true;
-            throw;
-          }
+          solver.raise(raises);
           out.assignmentTime += seconds(t);
-          stop = true;
         },
-        [&] { refineAhead(aheadRows, stop); });
+        [&](const std::atomic<bool>& stop) { refineAhead(aheadRows, stop); });
   };
 
   for (;;) {
