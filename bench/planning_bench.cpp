@@ -4,10 +4,14 @@
 // free space already built (the mission keeps one planner), and separately the free-space build.
 // BM_BugScaleQueries: bug2 queries between random free points of the 1,000-robot scale map
 // (maps/swarm-1000-map.yaml: 10,000 x 10,000, 2,000 rectangles), one thread: us_per_query.
+// BM_BugScaleBounds: Bug2's length bounds (Planner::lengthBounds) on the same map for the pairs a
+// lazy allocation refines, each of 1,000 random starts to its 32 nearest of 1,000 random goals and
+// to 32 others drawn at random, one thread: us_per_bound.
 #include "paper_world.hpp"
 #include "rbso/collision/collision_world.hpp"
 #include "rbso/formats/map_generator.hpp"
 #include "rbso/formats/map_io.hpp"
+#include "rbso/core/parallel.hpp"
 #include "rbso/core/planner.hpp"
 #include "rbso/core/rng.hpp"
 #include "rbso/core/world.hpp"
@@ -16,7 +20,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -93,6 +101,52 @@ void BM_BugScaleQueries(benchmark::State& state) {
       static_cast<double>(queries) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_BugScaleQueries)->Unit(benchmark::kMillisecond);
+
+void BM_BugScaleBounds(benchmark::State& state) {
+  const rbso::World world = rbso::loadMap(std::string(RBSO_SOURCE_DIR) + "/maps/swarm-1000-map.yaml");
+  rbso::Rng rng(13);
+  const std::vector<Vec2> starts = rbso::sampleFreePoints(world, 1000, kRadius, 0.0, rng);
+  const std::vector<Vec2> goals = rbso::sampleFreePoints(world, 1000, kRadius, 0.0, rng);
+  std::vector<rbso::PlanRequest> requests;
+  std::vector<std::pair<double, std::size_t>> byDistance;
+  for (const Vec2& s : starts) {
+    byDistance.clear();
+    for (std::size_t g = 0; g < goals.size(); ++g) byDistance.emplace_back((goals[g] - s).norm(), g);
+    std::partial_sort(byDistance.begin(), byDistance.begin() + 32, byDistance.end());
+    for (int k = 0; k < 32; ++k)
+      requests.push_back({s, goals[byDistance[static_cast<std::size_t>(k)].second], kRadius});
+    for (int k = 0; k < 32; ++k) requests.push_back({s, goals[rng.index(goals.size())], kRadius});
+  }
+  const rbso::CollisionWorld collision(world);
+  rbso::registerBuiltinPlanners();
+  rbso::PlannerContext context;
+  context.collision = &collision;
+  auto bug = rbso::plannerRegistry().create("bug2", context, {"bench", 0}, "planner.name");
+  const std::size_t threads = rbso::threadBudget();
+  rbso::setThreadBudget(1);
+  bug->lengthBounds({requests.front()});  // builds the free space and the bound's grid
+  double sum = 0.0;
+  std::size_t bounds = 0;
+  std::uint64_t hash = 0;  // of the bounds' bits: versions that must agree bit for bit compare it
+  for (auto _ : state) {
+    hash = 1469598103934665603ULL;
+    for (const double b : bug->lengthBounds(requests)) {
+      sum += b;
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &b, sizeof bits);
+      hash = (hash ^ bits) * 1099511628211ULL;
+    }
+    bounds += requests.size();
+  }
+  rbso::setThreadBudget(threads);
+  char label[32];
+  std::snprintf(label, sizeof label, "bounds %016llx", static_cast<unsigned long long>(hash));
+  state.SetLabel(label);
+  state.counters["mean_bound"] = sum / static_cast<double>(bounds);
+  state.counters["us_per_bound"] = benchmark::Counter(
+      static_cast<double>(bounds) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_BugScaleBounds)->Unit(benchmark::kMillisecond);
 
 void BM_FreeSpaceBuild(benchmark::State& state) {
   for (auto _ : state) {
