@@ -45,6 +45,6 @@ if [[ $which == all || $which == tsan ]]; then
   threaded+=':OmplPlanner.MatrixRowsEqualRowByRowAnswersWhateverTheThreadCount:FreeSpace.ConcurrentQueriesAgree'
   threaded+=':CollisionWorld.ConcurrentQueriesAgreeWithSequentialOnes:StopCondition.*:PlannerContract.*'
   threaded+=':CostModelGeodesic.*:BenchFailures.*:Faults.*:LazyAllocator.RefiningAheadWhileSolvingChangesNothing'
-  threaded+=':Baselines/EveryStrategy.RunsAShortPaperMissionWithEveryKindOfPlanner/rbso_bug'
+  threaded+=':Baselines/EveryStrategy.RunsAShortPaperMissionWithEveryKindOfPlanner/rbso_bug:Mission.*:ParallelInvokeBeside.*'
   build-tsan/tests/rbso_unit_tests --gtest_filter="$threaded"
 fi

@@ -2,13 +2,17 @@
 
 #include "rbso/core/error.hpp"
 #include "rbso/engine/placement.hpp"
+#include "rbso/core/parallel.hpp"
 #include "rbso/core/signal_field.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 
 namespace rbso {
 namespace {
@@ -181,6 +185,102 @@ class FreeBalls {
   std::vector<Ball> balls_;
 };
 
+// The independent count of constraint violations (paper eq. 2) over the positions after each step,
+// with a robot grid and free balls of its own, so that it can run beside the next step's moves.
+class ViolationCount {
+ public:
+  ViolationCount(const CollisionChecker& checker, const Rect& bounds, double r, double stepLength,
+                 const std::vector<Vec2>& positions)
+      : r_(r),
+        grid_(bounds, r, static_cast<int>(positions.size())),
+        balls_(checker, static_cast<int>(positions.size()), r, stepLength) {
+    for (int i = 0; i < static_cast<int>(positions.size()); ++i) {
+      grid_.insert(i, positions[static_cast<std::size_t>(i)]);
+      balls_.refresh(i, positions[static_cast<std::size_t>(i)]);
+    }
+  }
+
+  // Counts the overlaps of one step's positions (robot i at p[i]).
+  void add(const std::vector<Vec2>& p) {
+    const int n = static_cast<int>(p.size());
+    for (int i = 0; i < n; ++i) grid_.move(i, p[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < n; ++i) {
+      const Vec2& at = p[static_cast<std::size_t>(i)];
+      balls_.refresh(i, at);
+      if (!balls_.discFree(i, at)) ++robotObstacle;
+      grid_.anyNear(at, [&](int j) {
+        if (j > i && (at - p[static_cast<std::size_t>(j)]).norm() < 2.0 * r_ - 1e-9) ++robotRobot;
+        return false;
+      });
+    }
+  }
+
+  int robotRobot = 0;     // overlapping pairs, summed over the steps
+  int robotObstacle = 0;  // robots overlapping an obstacle, summed over the steps
+
+ private:
+  double r_;
+  RobotGrid grid_;
+  FreeBalls balls_;
+};
+
+// Hands each step's positions to a ViolationCount that counts them on a second thread while the
+// mission moves on: the count is a sum over the steps, so when it is taken changes nothing. Steps
+// wait in a ring of kSlots; when it is full (no second thread, or a slow one), the mission's
+// thread counts the oldest itself, so it never waits for the other thread and cannot deadlock.
+// The count itself takes turns under a mutex (uncontended but for those full moments).
+class StepAudit {
+ public:
+  StepAudit(ViolationCount& count, int robots)
+      : count_(count), slots_(kSlots, std::vector<Vec2>(static_cast<std::size_t>(robots))) {}
+
+  // The mission's thread: one step's positions.
+  void publish(const std::vector<Robot>& robots) {
+    const long step = published_.load(std::memory_order_relaxed);
+    while (step - consumed_.load(std::memory_order_acquire) >= kSlots) countNext();
+    std::vector<Vec2>& slot = slots_[static_cast<std::size_t>(step % kSlots)];
+    for (std::size_t i = 0; i < robots.size(); ++i) slot[i] = robots[i].pos;
+    published_.store(step + 1, std::memory_order_release);
+  }
+  // The mission's thread: no more steps in this phase.
+  void close() { closed_.store(true, std::memory_order_release); }
+  // The second thread: counts until close(), then what is left.
+  void countUntilClosed() {
+    for (;;) {
+      if (countNext()) continue;
+      if (closed_.load(std::memory_order_acquire)) break;
+      std::this_thread::yield();
+    }
+    while (countNext()) {
+    }
+  }
+  // After both threads: counts what is left and opens the next phase.
+  void finish() {
+    while (countNext()) {
+    }
+    closed_.store(false, std::memory_order_relaxed);
+  }
+
+ private:
+  static constexpr long kSlots = 64;
+
+  // Counts the oldest step not counted; false when there is none.
+  bool countNext() {
+    std::lock_guard<std::mutex> lock(counting_);
+    const long step = consumed_.load(std::memory_order_relaxed);
+    if (step == published_.load(std::memory_order_acquire)) return false;
+    count_.add(slots_[static_cast<std::size_t>(step % kSlots)]);
+    consumed_.store(step + 1, std::memory_order_release);
+    return true;
+  }
+
+  ViolationCount& count_;
+  std::vector<std::vector<Vec2>> slots_;
+  std::atomic<long> published_{0}, consumed_{0};
+  std::atomic<bool> closed_{false};
+  std::mutex counting_;
+};
+
 // An allocator's answer must fit the iteration (a plug-in allocator could get this wrong).
 // Its plans are driven without an obstacle test of their own (see runMission), so each must be a
 // planner's answer from the robot's position (the contract checked the rest).
@@ -317,8 +417,10 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
   // step 4); the count below would report a planner that broke it.
   RobotGrid grid(scenario.world.bounds, r, n);
   for (int i = 0; i < n; ++i) grid.insert(i, robots[i].pos);
-  FreeBalls balls(*c.collision, n, r, stepLength);  // refreshed after every step's moves
-  for (int i = 0; i < n; ++i) balls.refresh(i, robots[i].pos);
+  std::vector<Vec2> starts;
+  for (const Robot& robot : robots) starts.push_back(robot.pos);
+  ViolationCount violations(*c.collision, scenario.world.bounds, r, stepLength, starts);
+  StepAudit audit(violations, n);
   auto overlapsOtherRobot = [&](int i, const Vec2& p) {
     return grid.anyNear(p, [&](int j) { return j != i && (robots[j].pos - p).squaredNorm() < 4.0 * r * r; });
   };
@@ -417,64 +519,71 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
       if (robot.path.size() < 2) robot.arrived = true;
     }
 
-    // Execute.
+    // Execute, while a second thread counts the violations of the steps done.
     const int iterationStart = step;
     int stuckThisIteration = 0;
-    while (step < maxSteps && step - iterationStart < stepsPerIteration) {
-      if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
-        throw Interrupted("the mission was interrupted at step " + std::to_string(step));
-      }
-      ++step;
-      applyFailures(step);
-      for (int i = 0; i < n; ++i) {
-        Robot& robot = robots[i];
-        if (robot.busy()) continue;
-        Advance a = advanceAlong(robot, stepLength);
-        bool moved = false;
-        if (!overlapsOtherRobot(i, a.pos)) {
-          moved = true;
-        } else {
-          // Go as far as is safe along the path (bisection on the distance), else wait.
-          double lo = 0.0, hi = stepLength;
-          for (int k = 0; k < 12; ++k) {
-            const double mid = 0.5 * (lo + hi);
-            const Advance b = advanceAlong(robot, mid);
-            if (!overlapsOtherRobot(i, b.pos))
-              lo = mid;
-            else
-              hi = mid;
-          }
-          if (lo > 1e-6) {
-            a = advanceAlong(robot, lo);
+    const auto execute = [&] {
+      while (step < maxSteps && step - iterationStart < stepsPerIteration) {
+        if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
+          throw Interrupted("the mission was interrupted at step " + std::to_string(step));
+        }
+        ++step;
+        applyFailures(step);
+        for (int i = 0; i < n; ++i) {
+          Robot& robot = robots[i];
+          if (robot.busy()) continue;
+          Advance a = advanceAlong(robot, stepLength);
+          bool moved = false;
+          if (!overlapsOtherRobot(i, a.pos)) {
             moved = true;
+          } else {
+            // Go as far as is safe along the path (bisection on the distance), else wait.
+            double lo = 0.0, hi = stepLength;
+            for (int k = 0; k < 12; ++k) {
+              const double mid = 0.5 * (lo + hi);
+              const Advance b = advanceAlong(robot, mid);
+              if (!overlapsOtherRobot(i, b.pos))
+                lo = mid;
+              else
+                hi = mid;
+            }
+            if (lo > 1e-6) {
+              a = advanceAlong(robot, lo);
+              moved = true;
+            }
           }
+          if (moved) {
+            record.pathLengthTotal += a.travelled;
+            grid.move(i, a.pos);
+            robot.pos = a.pos;
+            robot.next = a.next;
+            robot.idleSteps = 0;
+            if (robot.next >= robot.path.size()) robot.arrived = true;
+          } else if (++robot.idleSteps >= options.stuckSteps) {
+            robot.stuck = true;
+            ++stuckThisIteration;
+          }
+          sense(i, step);
         }
-        if (moved) {
-          record.pathLengthTotal += a.travelled;
-          grid.move(i, a.pos);
-          robot.pos = a.pos;
-          robot.next = a.next;
-          robot.idleSteps = 0;
-          if (robot.next >= robot.path.size()) robot.arrived = true;
-        } else if (++robot.idleSteps >= options.stuckSteps) {
-          robot.stuck = true;
-          ++stuckThisIteration;
-        }
-        sense(i, step);
+        audit.publish(robots);  // the independent count of violations (paper eq. 2); zero by construction
+        recordPositions();
+        if (allFound()) break;
+        if (std::all_of(robots.begin(), robots.end(), [](const Robot& rb) { return rb.busy(); })) break;
       }
-      // Independent count of constraint violations (paper eq. 2); zero by construction.
-      for (int i = 0; i < n; ++i) {
-        balls.refresh(i, robots[i].pos);
-        if (!balls.discFree(i, robots[i].pos)) ++record.robotObstacleCollisions;
-        grid.anyNear(robots[i].pos, [&](int j) {
-          if (j > i && (robots[i].pos - robots[j].pos).norm() < 2.0 * r - 1e-9) ++record.robotRobotCollisions;
-          return false;
-        });
-      }
-      recordPositions();
-      if (allFound()) break;
-      if (std::all_of(robots.begin(), robots.end(), [](const Robot& rb) { return rb.busy(); })) break;
-    }
+    };
+    parallelInvokeBeside(
+        threadBudget(),
+        [&] {
+          try {
+            execute();
+          } catch (...) {
+            audit.close();
+            throw;
+          }
+          audit.close();
+        },
+        [&] { audit.countUntilClosed(); });
+    audit.finish();
 
     // End of iteration: handled targets stop broadcasting; pbest entries they produced reset.
     for (std::size_t t = 0; t < captured.size(); ++t) {
@@ -496,6 +605,8 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
     ++record.iterations;
   }
   record.steps = step;
+  record.robotRobotCollisions = violations.robotRobot;
+  record.robotObstacleCollisions = violations.robotObstacle;
   return record;
 }
 

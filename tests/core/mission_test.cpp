@@ -2,6 +2,7 @@
 
 #include "rbso/collision/collision_world.hpp"
 #include "rbso/core/error.hpp"
+#include "rbso/core/parallel.hpp"
 #include "rbso/engine/mission.hpp"
 #include "rbso/formats/scenario.hpp"
 
@@ -246,14 +247,21 @@ mission: {max_steps: 100, max_steps_per_iteration: 100}
 )",
       {{250, 50}});
   ThroughWallsPlanner planner(*h.collision);
-  const RunRecord r =
-      runMission(h.scenario, {h.strategy.get(), &h.costs, &h.assigner, &planner, h.collision.get()}, {});
-  ASSERT_EQ(r.trajectory.size(), 101u);
-  EXPECT_NEAR(r.trajectory.back().x(), 150.0, 1e-9);
-  EXPECT_EQ(r.robotObstacleCollisions, 29);
-  int overlapping = 0;
-  for (const Vec2& p : r.trajectory) overlapping += h.collision->discFree(p, 5.0) ? 0 : 1;
-  EXPECT_EQ(overlapping, 29);
+  // The count runs beside the moves when there is a second thread, and on the mission's own when
+  // not (its ring of 64 steps then fills, and the mission counts the oldest itself): the same.
+  for (const std::size_t threads : {1, 2, 3}) {
+    SCOPED_TRACE(threads);
+    setThreadBudget(threads);
+    const RunRecord r =
+        runMission(h.scenario, {h.strategy.get(), &h.costs, &h.assigner, &planner, h.collision.get()}, {});
+    setThreadBudget(0);
+    ASSERT_EQ(r.trajectory.size(), 101u);
+    EXPECT_NEAR(r.trajectory.back().x(), 150.0, 1e-9);
+    EXPECT_EQ(r.robotObstacleCollisions, 29);
+    int overlapping = 0;
+    for (const Vec2& p : r.trajectory) overlapping += h.collision->discFree(p, 5.0) ? 0 : 1;
+    EXPECT_EQ(overlapping, 29);
+  }
 }
 
 // Hands robot k the plan of robot k + 1 (rows swapped): a plan that does not start at its robot.

@@ -112,5 +112,55 @@ TEST(ParallelFor, LoopsFinishWhenThePoolIsBusy) {
   EXPECT_TRUE(std::all_of(hits.begin(), hits.end(), [](const std::atomic<int>& h) { return h.load() == 1; }));
 }
 
+// b() may wait for a(): a() runs on the caller's thread, b() beside it or after it, never in a way
+// that leaves b() waiting for an a() that cannot start. Also with every helper busy (the inner
+// calls of the outer loop) and when a() throws.
+TEST(ParallelInvokeBeside, RunsAOnTheCallerAndBBesideOrAfterIt) {
+  BudgetGuard guard;
+  for (const std::size_t threads : {1, 2, 3}) {
+    SCOPED_TRACE(threads);
+    setThreadBudget(threads);
+    std::atomic<bool> aDone{false};
+    std::thread::id aThread;
+    bool bSawA = false;
+    parallelInvokeBeside(
+        threads,
+        [&] {
+          aThread = std::this_thread::get_id();
+          aDone = true;
+        },
+        [&] {
+          while (!aDone) std::this_thread::yield();
+          bSawA = true;
+        });
+    EXPECT_EQ(aThread, std::this_thread::get_id());
+    EXPECT_TRUE(bSawA);
+  }
+  setThreadBudget(2);
+  std::vector<std::atomic<int>> done(2);
+  parallelFor(2, 2, [&](std::size_t job) {
+    setThreadBudget(2);  // more than this job's share: the pool's helper may be busy
+    std::atomic<bool> aDone{false};
+    parallelInvokeBeside(
+        2, [&] { aDone = true; },
+        [&] {
+          while (!aDone) std::this_thread::yield();
+          ++done[job];
+        });
+  });
+  EXPECT_EQ(done[0].load() + done[1].load(), 2);
+  std::atomic<bool> aDone{false};
+  EXPECT_THROW(parallelInvokeBeside(
+                   2,
+                   [&] {
+                     aDone = true;
+                     throw std::runtime_error("a");
+                   },
+                   [&] {
+                     while (!aDone) std::this_thread::yield();
+                   }),
+               std::runtime_error);
+}
+
 }  // namespace
 }  // namespace rbso

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <exception>
 #include <mutex>
+#include <thread>
 
 namespace rbso {
 
@@ -70,6 +71,25 @@ template <class A, class B>
 void parallelInvoke(std::size_t threads, const A& a, const B& b) {
   parallelFor(2, threads, [&](std::size_t k) {
     if (k == 0) {
+      a();
+    } else {
+      b();
+    }
+  });
+}
+
+/// Runs a() on the calling thread and b() beside it on a thread of the pool when `threads` >= 2 and
+/// one is free, else after a(). So b() may wait for something a() does (never the other way), and
+/// a() may call back into its caller's world (e.g. a mission's listeners) on the caller's thread.
+/// Rethrows the first exception once both have stopped.
+template <class A, class B>
+void parallelInvokeBeside(std::size_t threads, const A& a, const B& b) {
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<bool> ranA{false};
+  // Whoever takes an index: the caller runs a() first; a helper, or the caller once more when no
+  // helper came, runs b().
+  parallelFor(2, threads, [&](std::size_t) {
+    if (std::this_thread::get_id() == caller && !ranA.exchange(true)) {
       a();
     } else {
       b();
