@@ -41,6 +41,9 @@ class AugmentingPathSolver {
         settled_(cols),
         pathRow_(cols, -1.0),
         remaining_(cols),
+        listLabel_(cols),
+        listV_(cols),
+        listPath_(cols),
         tieRank_(cols),
         rankHolder_(cols) {
     setWideVectors(true);
@@ -68,13 +71,19 @@ class AugmentingPathSolver {
     constexpr double kInf = std::numeric_limits<double>::infinity();
     scanned_.clear();
     scannedV_.clear();
-    std::fill(label_.begin(), label_.end(), kInf);
     for (int j = 0; j < cols_; ++j) tieRank_[j] = rankHolder_[j] = remaining_[j] = j;
     double minVal = 0.0;
     int sink = -1;
     try {
-      sink = cols_ >= kContiguousFrom ? search<true>(c, current, cols_, minVal)
-                                      : search<false>(c, current, cols_, minVal);
+      if (cols_ >= kContiguousFrom) {
+        std::fill(label_.begin(), label_.end(), kInf);
+        sink = search<true>(c, current, cols_, minVal);
+      } else {
+        // Every column listed, unlabelled (a list search writes label_ only as it settles).
+        std::fill(listLabel_.begin(), listLabel_.end(), kInf);
+        std::copy(v.begin(), v.end(), listV_.begin());
+        sink = search<false>(c, current, cols_, minVal);
+      }
     } catch (...) {
       for (std::size_t k = 0; k < scanned_.size(); ++k) v[scanned_[k]] = scannedV_[k];  // as before
       throw;
@@ -128,9 +137,9 @@ class AugmentingPathSolver {
 
  private:
   // From this many columns on, a search step scans every column two at a time (relax()) instead
-  // of the list of remaining ones (relaxRemaining()). Measured on uniform matrices, cold: the
-  // contiguous scan is 1.7x slower at 50 and 100 columns, 1.2x faster at 120, 1.4-1.6x at 150-300,
-  // 1.2-1.4x at 1,000. Both make the same choices.
+  // of the list of remaining ones (relaxRemaining()). Measured on uniform matrices, cold, when the
+  // list scan was a scalar loop: the contiguous scan is 1.7x slower at 50 and 100 columns, 1.2x
+  // faster at 120, 1.4-1.6x at 150-300, 1.2-1.4x at 1,000. Both make the same choices.
   static constexpr int kContiguousFrom = 128;
 
   int rows_;
@@ -145,7 +154,7 @@ class AugmentingPathSolver {
   // The Dijkstra search, from row i with numRemaining columns unsettled, to the nearest free
   // column (returned; its distance in minVal), settling columns in scanned_. One loop per scan, so
   // each stays tight. A contiguous search whose settled columns outnumber a third of all goes on
-  // with the list of the others (the list scan costs about 1.5x as much per column visited).
+  // with the list of the others (the list scan costs more per column visited: it gathers the row).
   template <bool kContiguous>
   int search(const double* c, int i, int numRemaining, double& minVal) {
     constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -160,8 +169,17 @@ class AugmentingPathSolver {
       } else {
         const int at = relaxRemaining(row, u[i], minVal, i, numRemaining, lowest);
         j = at < 0 ? -1 : remaining_[at];
-        if (at >= 0)
-          std::copy(remaining_.begin() + at + 1, remaining_.begin() + numRemaining, remaining_.begin() + at);
+        if (at >= 0) {
+          // Back to the column's own entries for what follows, and out of the list (swap with the
+          // last: the choices do not depend on the list's order, only on the ranks).
+          label_[j] = listLabel_[at];
+          pathRow_[j] = listPath_[at];
+          const int last = numRemaining - 1;
+          remaining_[at] = remaining_[last];
+          listLabel_[at] = listLabel_[last];
+          listV_[at] = listV_[last];
+          listPath_[at] = listPath_[last];
+        }
       }
       if (j < 0) throw Error("hungarian: internal error (no finite augmenting path)");
       minVal = lowest;
@@ -183,6 +201,7 @@ class AugmentingPathSolver {
           for (int col = 0; col < cols_; ++col) {
             if (v[col] != -kInf) remaining_[k++] = col;  // settled columns carry v = -inf
           }
+          startList(numRemaining);
           return search<false>(c, i, numRemaining, minVal);
         }
       }
@@ -252,19 +271,28 @@ class AugmentingPathSolver {
     __m256d least = _mm256_set1_pd(std::numeric_limits<double>::infinity());
     int j = 0;
     for (; j + 4 <= cols_; j += 4) {
-      const __m256d reduced = _mm256_sub_pd(_mm256_sub_pd(_mm256_add_pd(vMin, _mm256_loadu_pd(row + j)), vU),
-                                            _mm256_loadu_pd(vv + j));
-      const __m256d old = _mm256_loadu_pd(label + j);
-      const __m256d fell = _mm256_cmp_pd(reduced, old, _CMP_LT_OQ);
-      const __m256d now = _mm256_blendv_pd(old, reduced, fell);
-      _mm256_storeu_pd(label + j, now);
-      _mm256_storeu_pd(pathRow + j, _mm256_blendv_pd(_mm256_loadu_pd(pathRow + j), vFrom, fell));
-      least = _mm256_min_pd(least, now);
+      least = _mm256_min_pd(
+          least, relaxFour(_mm256_loadu_pd(row + j), vv + j, label + j, pathRow + j, vMin, vU, vFrom));
     }
     double lanes[4];
     _mm256_storeu_pd(lanes, least);
     double lowest = std::min(std::min(lanes[0], lanes[1]), std::min(lanes[2], lanes[3]));
     return relaxFrom(j, row, ui, minVal, i, lowest);
+  }
+
+  // Four columns' step of both scans: label = min(label, minVal + entry - u_i - v_j) and the path
+  // row `from` where it fell, in the scalar steps' order of operations; returns the new labels.
+  __attribute__((target("avx2"))) static __m256d relaxFour(__m256d entries, const double* vv, double* label,
+                                                           double* path, __m256d vMin, __m256d vU,
+                                                           __m256d vFrom) {
+    const __m256d reduced =
+        _mm256_sub_pd(_mm256_sub_pd(_mm256_add_pd(vMin, entries), vU), _mm256_loadu_pd(vv));
+    const __m256d old = _mm256_loadu_pd(label);
+    const __m256d fell = _mm256_cmp_pd(reduced, old, _CMP_LT_OQ);
+    const __m256d now = _mm256_blendv_pd(old, reduced, fell);
+    _mm256_storeu_pd(label, now);
+    _mm256_storeu_pd(path, _mm256_blendv_pd(_mm256_loadu_pd(path), vFrom, fell));
+    return now;
   }
 
   __attribute__((target("avx2"))) int leastLabelledAvx2(double lowest) const {
@@ -285,33 +313,103 @@ class AugmentingPathSolver {
   }
 #endif
 
-  // relax() for small problems, where scanning settled columns costs more than it saves: visits
-  // the `count` remaining columns (the list stays sorted, so the row is read front to back) and
-  // returns the list position of the column to settle (as leastLabelled() chooses), its label in
-  // `lowest`; -1 when no label is finite.
-  int relaxRemaining(const double* row, double ui, double minVal, int i, int count, double& lowest) {
-    lowest = std::numeric_limits<double>::infinity();
-    int at = -1;
-    const double from = i;
+  // The list of the `count` unsettled columns in remaining_, with each one's label, v and path row
+  // beside it, so that a list scan reads them in order and gathers only the row's entries.
+  void startList(int count) {
     for (int it = 0; it < count; ++it) {
       const int j = remaining_[it];
-      const double reduced = minVal + row[j] - ui - v[j];
-      double label = label_[j];
-      if (reduced < label) {
-        pathRow_[j] = from;
-        label_[j] = label = reduced;
+      listLabel_[it] = label_[j];
+      listV_[it] = v[j];
+      listPath_[it] = pathRow_[j];
+    }
+  }
+
+  // relax() for small problems and for searches that settled a third of the columns, where
+  // scanning settled columns costs more than it saves: visits the `count` listed columns and
+  // returns the list position of the column to settle (as leastLabelled() chooses), its label in
+  // `lowest`; -1 when no label is finite. The same arithmetic per column as relax(), so the same
+  // labels; the AVX2 clone does the same operations four columns at a time.
+  int relaxRemaining(const double* row, double ui, double minVal, int i, int count, double& lowest) {
+#if defined(RBSO_AVX2_CLONES)
+    if (avx2_) return relaxRemainingAvx2(row, ui, minVal, i, count, lowest);
+#endif
+    lowest = relaxListFrom(0, count, row, ui, minVal, i, std::numeric_limits<double>::infinity());
+    return leastListed(lowest, count);
+  }
+
+  // relaxRemaining()'s scalar steps, list positions `first` to `count`; returns the least of
+  // `lowest` and their labels.
+  double relaxListFrom(int first, int count, const double* row, double ui, double minVal, int i,
+                       double lowest) {
+    const double from = i;
+    for (int it = first; it < count; ++it) {
+      const double reduced = minVal + row[remaining_[it]] - ui - listV_[it];
+      if (reduced < listLabel_[it]) {
+        listLabel_[it] = reduced;
+        listPath_[it] = from;
       }
-      if (label <= lowest) {  // one comparison for the common case (4-15% faster than two)
-        if (label < lowest) {
-          lowest = label;
-          at = it;
-        } else if (at >= 0 && preferOnTie(j, remaining_[at])) {
-          at = it;
-        }
-      }
+      lowest = std::min(lowest, listLabel_[it]);
+    }
+    return lowest;
+  }
+
+  // The list position of the column to settle among the listed ones labelled `lowest` (see
+  // preferOnTie); -1 when it is +inf.
+  int leastListed(double lowest, int count) const {
+    if (!(lowest < std::numeric_limits<double>::infinity())) return -1;
+    int at = -1;
+    int it = 0;
+#if defined(RBSO_AVX2_CLONES)
+    if (avx2_) it = leastListedAvx2(lowest, count, at);
+#endif
+    for (; it < count; ++it) {
+      if (listLabel_[it] == lowest) considerListed(it, at);
     }
     return at;
   }
+
+  // leastListed()'s step: list position `it`, labelled `lowest`, replaces `at` if preferred.
+  void considerListed(int it, int& at) const {
+    if (at < 0 || preferOnTie(remaining_[it], remaining_[at])) at = it;
+  }
+
+#if defined(RBSO_AVX2_CLONES)
+  __attribute__((target("avx2"))) int relaxRemainingAvx2(const double* row, double ui, double minVal, int i,
+                                                         int count, double& lowest) {
+    const int* listed = remaining_.data();
+    double* label = listLabel_.data();
+    double* path = listPath_.data();
+    const double* vv = listV_.data();
+    const __m256d vMin = _mm256_set1_pd(minVal), vU = _mm256_set1_pd(ui), vFrom = _mm256_set1_pd(i);
+    __m256d least = _mm256_set1_pd(std::numeric_limits<double>::infinity());
+    int it = 0;
+    for (; it + 4 <= count; it += 4) {
+      // Four loads rather than a gather instruction (faster on the AMD Zen measured).
+      const __m256d entries =
+          _mm256_set_pd(row[listed[it + 3]], row[listed[it + 2]], row[listed[it + 1]], row[listed[it]]);
+      least = _mm256_min_pd(least, relaxFour(entries, vv + it, label + it, path + it, vMin, vU, vFrom));
+    }
+    double lanes[4];
+    _mm256_storeu_pd(lanes, least);
+    lowest = relaxListFrom(it, count, row, ui, minVal, i,
+                           std::min(std::min(lanes[0], lanes[1]), std::min(lanes[2], lanes[3])));
+    return leastListed(lowest, count);
+  }
+
+  // leastListed()'s first positions, eight at a time; returns where the scalar steps go on.
+  __attribute__((target("avx2"))) int leastListedAvx2(double lowest, int count, int& at) const {
+    const double* label = listLabel_.data();
+    const __m256d target = _mm256_set1_pd(lowest);
+    int it = 0;
+    for (; it + 8 <= count; it += 8) {
+      const int mask = _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(label + it), target, _CMP_EQ_OQ)) |
+                       _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(label + it + 4), target, _CMP_EQ_OQ))
+                           << 4;
+      for (int bits = mask; bits != 0; bits &= bits - 1) considerListed(it + __builtin_ctz(bits), at);
+    }
+    return it;
+  }
+#endif
 
   // Among columns of the same label, whether to settle j rather than `chosen`: a free column (it
   // ends the search sooner); among free columns the latest-ranked, among matched ones the
@@ -357,7 +455,9 @@ class AugmentingPathSolver {
   std::vector<double> label_;              // per column: the shortest distance found so far (+inf settled)
   std::vector<double> settled_;            // per settled column: its final distance
   std::vector<double> pathRow_;            // per column: the row its label came from (a double, for relax)
-  std::vector<int> remaining_;             // relaxRemaining(): the unsettled columns, ascending
+  std::vector<int> remaining_;             // relaxRemaining(): the unsettled columns (any order)
+  std::vector<double> listLabel_, listV_;  // beside each listed column: its label and v
+  std::vector<double> listPath_;           // and the row its label came from
   std::vector<int> tieRank_, rankHolder_;  // a column's rank; the column holding a rank
   std::vector<int> scanned_;               // settled columns in order; the last is the sink
   std::vector<double> scannedV_;           // their v before the search

@@ -51,9 +51,10 @@ TEST(AugmentingPathSolver, Avx2AndBaselineCodeMakeTheSameChoices) {
     if (!probe.wideVectors()) GTEST_SKIP() << "this processor has no AVX2: only the baseline code runs";
   }
   Rng rng(11077);
-  for (int trial = 0; trial < 48; ++trial) {
-    // From the contiguous scan's threshold (128 columns) on, with odd sizes for the scalar tails.
-    const int n = 128 + static_cast<int>(rng.index(160));
+  for (int trial = 0; trial < 64; ++trial) {
+    // From the contiguous scan's threshold (128 columns) on, with odd sizes for the scalar tails;
+    // the last 16 below it, where every search scans the list of remaining columns.
+    const int n = trial < 48 ? 128 + static_cast<int>(rng.index(160)) : 5 + static_cast<int>(rng.index(123));
     const std::vector<double> c = drawMatrix(n, trial, rng);
     SCOPED_TRACE("trial " + std::to_string(trial) + ", n = " + std::to_string(n));
     detail::AugmentingPathSolver wide(n, n), baseline(n, n);
