@@ -222,21 +222,24 @@ double Bug2Bound::operator()(const Vec2& start, const Vec2& goal) const {
       const double cur = cross(d, ring[static_cast<std::size_t>(k)] - from);
       if ((prev >= 0.0) != (cur >= 0.0)) {
         if (found == 2) return;  // not convex after all (rounding): count nothing
-        edges[found] = (k + n - 1) % n;
+        edges[found] = k == 0 ? n - 1 : k - 1;
         us[found] = prev / (prev - cur);
         ++found;
       }
       prev = cur;
     }
     if (found != 2) return;
-    double ts[2], pos[2];
-    Vec2 points[2];
+    double ts[2], pos[2], edgeLength[2];
+    Vec2 points[2], edge[2];
     for (int k = 0; k < 2; ++k) {
       const Vec2& a = ring[static_cast<std::size_t>(edges[k])];
-      const Vec2& b = ring[static_cast<std::size_t>((edges[k] + 1) % n)];
-      points[k] = a + us[k] * (b - a);
+      // The edge's other end (no modulo: a division, in this loop of every bound).
+      const Vec2& b = ring[static_cast<std::size_t>(edges[k] + 1 < n ? edges[k] + 1 : 0)];
+      edge[k] = b - a;
+      edgeLength[k] = edge[k].norm();
+      points[k] = a + us[k] * edge[k];
       ts[k] = (points[k] - from).dot(d) / (length * length);
-      pos[k] = c.along[static_cast<std::size_t>(edges[k])] + us[k] * (b - a).norm();
+      pos[k] = c.along[static_cast<std::size_t>(edges[k])] + us[k] * edgeLength[k];
     }
     const int in = ts[0] <= ts[1] ? 0 : 1, out = 1 - in;
     if (ts[in] < 0.0 || ts[out] > 1.0) return;
@@ -250,13 +253,11 @@ double Bug2Bound::operator()(const Vec2& start, const Vec2& goal) const {
     int dir = direction_;
     if (dir == 0) {
       // BugRun::chooseDirection at the entry, where it is clear: inside an edge, away from its ends.
-      const Vec2& a = ring[static_cast<std::size_t>(edges[in])];
-      const Vec2& b = ring[static_cast<std::size_t>((edges[in] + 1) % n)];
-      const double edgeLen = (b - a).norm();
-      const double fromEnds = std::min(us[in], 1.0 - us[in]) * edgeLen;
+      const double fromEnds = std::min(us[in], 1.0 - us[in]) * edgeLength[in];
       const Vec2 want = target - points[in];
       if (fromEnds > 1e3 * tol_ && want.norm() > 0.0) {
-        const double f = (b - a).normalized().dot(want.normalized());
+        // The edge's direction: what normalized() gives, from the length already known (> 0 here).
+        const double f = (edge[in] / edgeLength[in]).dot(want.normalized());
         if (std::abs(f) > 1e-6) dir = f < 0.0 ? -1 : 1;
       }
     }
