@@ -21,6 +21,10 @@ namespace {
 constexpr std::uint64_t kStrategyStream = 0x737472617465677aULL;
 constexpr std::uint64_t kFailureStream = 0x6661696c75726573ULL;
 constexpr std::uint64_t kNoiseStream = 0x6e6f697365736565ULL;
+// From this many robots on, the violation count runs beside the moves on a second thread (StepAudit).
+// Below it, waking the thread for each iteration cost more than the count: the paper's 20 robots
+// ran 7% slower that way (0.0285 -> 0.0307 s, medians of 16 runs).
+constexpr int kCountBesideFrom = 64;
 
 struct Robot {
   Vec2 pos{0.0, 0.0};
@@ -572,7 +576,7 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
       }
     };
     parallelInvokeBeside(
-        threadBudget(),
+        n >= kCountBesideFrom ? threadBudget() : 1,
         [&] {
           try {
             execute();

@@ -264,6 +264,40 @@ mission: {max_steps: 100, max_steps_per_iteration: 100}
   }
 }
 
+// From 64 robots on the count runs on a second thread beside the moves (mission.cpp): 64 robots
+// driving through the wall of the test above, 20 units apart, each overlapping it at 29 positions.
+TEST(Mission, TheObstacleCountBesideTheMovesIsTheCountOfEveryRobotStep) {
+  constexpr int kRobots = 64;
+  std::string positions;
+  std::vector<Vec2> goals;
+  for (int k = 0; k < kRobots; ++k) {
+    positions += (k > 0 ? ", [50, " : "[50, ") + std::to_string(10 + 20 * k) + "]";
+    goals.emplace_back(250.0, 10.0 + 20.0 * k);
+  }
+  Harness h(
+      R"(map: {bounds: {min: [0, 0], max: [300, 1290]}, obstacles: [{rect: {min: [100, 0], max: [120, 1290]}}]}
+swarm: {robots: 64, start: {positions: [)" +
+          positions + R"(]}}
+targets: [[290, 1285]]
+mission: {max_steps: 100, max_steps_per_iteration: 100}
+)",
+      goals);
+  ThroughWallsPlanner planner(*h.collision);
+  for (const std::size_t threads : {1, 2, 3}) {
+    SCOPED_TRACE(threads);
+    setThreadBudget(threads);
+    const RunRecord r =
+        runMission(h.scenario, {h.strategy.get(), &h.costs, &h.assigner, &planner, h.collision.get()}, {});
+    setThreadBudget(0);
+    ASSERT_EQ(r.trajectory.size(), 101u * kRobots);
+    int overlapping = 0;
+    for (const Vec2& p : r.trajectory) overlapping += h.collision->discFree(p, 5.0) ? 0 : 1;
+    EXPECT_EQ(overlapping, 29 * kRobots);
+    EXPECT_EQ(r.robotObstacleCollisions, overlapping);
+    EXPECT_EQ(r.robotRobotCollisions, 0);
+  }
+}
+
 // Hands robot k the plan of robot k + 1 (rows swapped): a plan that does not start at its robot.
 class SwappedPlansAllocator : public Allocator {
  public:
