@@ -235,6 +235,22 @@ class ThroughWallsPlanner : public Planner {
   }
 };
 
+// The harness's mission with `planner` on a thread budget of `threads`.
+RunRecord runOnBudget(Harness& h, Planner& planner, std::size_t threads) {
+  setThreadBudget(threads);
+  const RunRecord r =
+      runMission(h.scenario, {h.strategy.get(), &h.costs, &h.assigner, &planner, h.collision.get()}, {});
+  setThreadBudget(0);
+  return r;
+}
+
+// The recorded positions whose disc overlaps an obstacle, by the collision world's exact test.
+int overlappingPositions(const Harness& h, const RunRecord& r) {
+  int overlapping = 0;
+  for (const Vec2& p : r.trajectory) overlapping += h.collision->discFree(p, 5.0) ? 0 : 1;
+  return overlapping;
+}
+
 TEST(Mission, MovesFollowThePlannedPathAndTheObstacleCountReportsAPlannerThatBrokeTheContract) {
   // A wall x in [100, 120] between the robot (x = 50) and its goal (x = 250); robot radius 5 (the
   // default), 1 unit a step. The robot drives straight through it: its disc overlaps the wall
@@ -247,20 +263,15 @@ mission: {max_steps: 100, max_steps_per_iteration: 100}
 )",
       {{250, 50}});
   ThroughWallsPlanner planner(*h.collision);
-  // The count runs beside the moves when there is a second thread, and on the mission's own when
-  // not (its ring of 64 steps then fills, and the mission counts the oldest itself): the same.
+  // One robot: the mission counts on its own thread (its ring of 64 steps fills, and it counts the
+  // oldest itself), whatever the budget.
   for (const std::size_t threads : {1, 2, 3}) {
     SCOPED_TRACE(threads);
-    setThreadBudget(threads);
-    const RunRecord r =
-        runMission(h.scenario, {h.strategy.get(), &h.costs, &h.assigner, &planner, h.collision.get()}, {});
-    setThreadBudget(0);
+    const RunRecord r = runOnBudget(h, planner, threads);
     ASSERT_EQ(r.trajectory.size(), 101u);
     EXPECT_NEAR(r.trajectory.back().x(), 150.0, 1e-9);
     EXPECT_EQ(r.robotObstacleCollisions, 29);
-    int overlapping = 0;
-    for (const Vec2& p : r.trajectory) overlapping += h.collision->discFree(p, 5.0) ? 0 : 1;
-    EXPECT_EQ(overlapping, 29);
+    EXPECT_EQ(overlappingPositions(h, r), 29);
   }
 }
 
@@ -285,15 +296,10 @@ mission: {max_steps: 100, max_steps_per_iteration: 100}
   ThroughWallsPlanner planner(*h.collision);
   for (const std::size_t threads : {1, 2, 3}) {
     SCOPED_TRACE(threads);
-    setThreadBudget(threads);
-    const RunRecord r =
-        runMission(h.scenario, {h.strategy.get(), &h.costs, &h.assigner, &planner, h.collision.get()}, {});
-    setThreadBudget(0);
+    const RunRecord r = runOnBudget(h, planner, threads);
     ASSERT_EQ(r.trajectory.size(), 101u * kRobots);
-    int overlapping = 0;
-    for (const Vec2& p : r.trajectory) overlapping += h.collision->discFree(p, 5.0) ? 0 : 1;
-    EXPECT_EQ(overlapping, 29 * kRobots);
-    EXPECT_EQ(r.robotObstacleCollisions, overlapping);
+    EXPECT_EQ(overlappingPositions(h, r), 29 * kRobots);
+    EXPECT_EQ(r.robotObstacleCollisions, 29 * kRobots);
     EXPECT_EQ(r.robotRobotCollisions, 0);
   }
 }
