@@ -23,7 +23,8 @@ constexpr std::uint64_t kFailureStream = 0x6661696c75726573ULL;
 constexpr std::uint64_t kNoiseStream = 0x6e6f697365736565ULL;
 // From this many robots on, the violation count runs beside the moves on a second thread (StepAudit).
 // Below it, waking the thread for each iteration cost more than the count: the paper's 20 robots
-// ran 7% slower that way (0.0285 -> 0.0307 s, medians of 16 runs).
+// ran 7% slower that way (0.0285 -> 0.0307 s, medians of 16 runs), and 4% through the ring on one
+// thread; below it the mission counts each step itself, with its own robot grid.
 constexpr int kCountBesideFrom = 64;
 
 struct Robot {
@@ -204,16 +205,22 @@ class ViolationCount {
     }
   }
 
-  // Counts the overlaps of one step's positions (robot i at p[i]).
+  // Counts the overlaps of one step's positions (robot i at p[i]), with this count's own grid.
   void add(const std::vector<Vec2>& p) {
     const int n = static_cast<int>(p.size());
     for (int i = 0; i < n; ++i) grid_.move(i, p[static_cast<std::size_t>(i)]);
+    add(
+        n, [&](int i) -> const Vec2& { return p[static_cast<std::size_t>(i)]; }, grid_);
+  }
+  // The same on the mission's thread: robot i at position(i), with the mission's grid of them.
+  template <class PositionOf>
+  void add(int n, const PositionOf& position, const RobotGrid& grid) {
     for (int i = 0; i < n; ++i) {
-      const Vec2& at = p[static_cast<std::size_t>(i)];
+      const Vec2& at = position(i);
       balls_.refresh(i, at);
       if (!balls_.discFree(i, at)) ++robotObstacle;
-      grid_.anyNear(at, [&](int j) {
-        if (j > i && (at - p[static_cast<std::size_t>(j)]).norm() < 2.0 * r_ - 1e-9) ++robotRobot;
+      grid.anyNear(at, [&](int j) {
+        if (j > i && (at - position(j)).norm() < 2.0 * r_ - 1e-9) ++robotRobot;
         return false;
       });
     }
@@ -425,6 +432,8 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
   for (const Robot& robot : robots) starts.push_back(robot.pos);
   ViolationCount violations(*c.collision, scenario.world.bounds, r, stepLength, starts);
   StepAudit audit(violations, n);
+  // The count runs beside the moves where there is a second thread for it and enough to count.
+  const bool countBeside = n >= kCountBesideFrom && threadBudget() >= 2;
   auto overlapsOtherRobot = [&](int i, const Vec2& p) {
     return grid.anyNear(p, [&](int j) { return j != i && (robots[j].pos - p).squaredNorm() < 4.0 * r * r; });
   };
@@ -569,25 +578,35 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
           }
           sense(i, step);
         }
-        audit.publish(robots);  // the independent count of violations (paper eq. 2); zero by construction
+        // The independent count of violations (paper eq. 2); zero by construction.
+        if (countBeside) {
+          audit.publish(robots);
+        } else {
+          violations.add(
+              n, [&](int k) -> const Vec2& { return robots[k].pos; }, grid);
+        }
         recordPositions();
         if (allFound()) break;
         if (std::all_of(robots.begin(), robots.end(), [](const Robot& rb) { return rb.busy(); })) break;
       }
     };
-    parallelInvokeBeside(
-        n >= kCountBesideFrom ? threadBudget() : 1,
-        [&] {
-          try {
-            execute();
-          } catch (...) {
+    if (countBeside) {
+      parallelInvokeBeside(
+          threadBudget(),
+          [&] {
+            try {
+              execute();
+            } catch (...) {
+              audit.close();
+              throw;
+            }
             audit.close();
-            throw;
-          }
-          audit.close();
-        },
-        [&] { audit.countUntilClosed(); });
-    audit.finish();
+          },
+          [&] { audit.countUntilClosed(); });
+      audit.finish();
+    } else {
+      execute();
+    }
 
     // End of iteration: handled targets stop broadcasting; pbest entries they produced reset.
     for (std::size_t t = 0; t < captured.size(); ++t) {

@@ -277,15 +277,14 @@ mission: {max_steps: 100, max_steps_per_iteration: 100}
 
 // From 64 robots on the count runs on a second thread beside the moves (mission.cpp): 64 robots
 // driving through the wall of the test above, 20 units apart, each overlapping it at 29 positions.
-TEST(Mission, TheObstacleCountBesideTheMovesIsTheCountOfEveryRobotStep) {
-  constexpr int kRobots = 64;
+std::unique_ptr<Harness> sixtyFourThroughTheWall() {
   std::string positions;
   std::vector<Vec2> goals;
-  for (int k = 0; k < kRobots; ++k) {
+  for (int k = 0; k < 64; ++k) {
     positions += (k > 0 ? ", [50, " : "[50, ") + std::to_string(10 + 20 * k) + "]";
     goals.emplace_back(250.0, 10.0 + 20.0 * k);
   }
-  Harness h(
+  return std::make_unique<Harness>(
       R"(map: {bounds: {min: [0, 0], max: [300, 1290]}, obstacles: [{rect: {min: [100, 0], max: [120, 1290]}}]}
 swarm: {robots: 64, start: {positions: [)" +
           positions + R"(]}}
@@ -293,15 +292,35 @@ targets: [[290, 1285]]
 mission: {max_steps: 100, max_steps_per_iteration: 100}
 )",
       goals);
-  ThroughWallsPlanner planner(*h.collision);
+}
+
+TEST(Mission, TheObstacleCountBesideTheMovesIsTheCountOfEveryRobotStep) {
+  const auto expectCounted = [](const Harness& h, const RunRecord& r) {
+    ASSERT_EQ(r.trajectory.size(), 101u * 64u);
+    EXPECT_EQ(overlappingPositions(h, r), 29 * 64);
+    EXPECT_EQ(r.robotObstacleCollisions, 29 * 64);
+    EXPECT_EQ(r.robotRobotCollisions, 0);
+  };
+  // One thread: the mission counts each step itself; two and three: beside the moves.
+  const std::unique_ptr<Harness> h = sixtyFourThroughTheWall();
+  ThroughWallsPlanner planner(*h->collision);
   for (const std::size_t threads : {1, 2, 3}) {
     SCOPED_TRACE(threads);
-    const RunRecord r = runOnBudget(h, planner, threads);
-    ASSERT_EQ(r.trajectory.size(), 101u * kRobots);
-    EXPECT_EQ(overlappingPositions(h, r), 29 * kRobots);
-    EXPECT_EQ(r.robotObstacleCollisions, 29 * kRobots);
-    EXPECT_EQ(r.robotRobotCollisions, 0);
+    expectCounted(*h, runOnBudget(*h, planner, threads));
   }
+  // Two missions at once, each on a budget of 2: a mission that finds the pool's helpers busy runs
+  // its count after its moves, counting the oldest steps itself whenever the ring of 64 fills.
+  std::vector<std::unique_ptr<Harness>> harnesses;
+  std::vector<std::unique_ptr<ThroughWallsPlanner>> planners;
+  std::vector<RunRecord> records(2);
+  for (int k = 0; k < 2; ++k) {
+    harnesses.push_back(sixtyFourThroughTheWall());
+    planners.push_back(std::make_unique<ThroughWallsPlanner>(*harnesses.back()->collision));
+  }
+  setThreadBudget(2);
+  parallelFor(2, 2, [&](std::size_t k) { records[k] = runOnBudget(*harnesses[k], *planners[k], 2); });
+  setThreadBudget(0);
+  for (int k = 0; k < 2; ++k) expectCounted(*harnesses[k], records[k]);
 }
 
 // Hands robot k the plan of robot k + 1 (rows swapped): a plan that does not start at its robot.
