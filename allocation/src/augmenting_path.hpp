@@ -154,7 +154,8 @@ class AugmentingPathSolver {
   // The Dijkstra search, from row i with numRemaining columns unsettled, to the nearest free
   // column (returned; its distance in minVal), settling columns in scanned_. One loop per scan, so
   // each stays tight. A contiguous search whose settled columns outnumber a third of all goes on
-  // with the list of the others (the list scan costs more per column visited: it gathers the row).
+  // with the list of the others (the list scan costs more per column visited: it loads the row's
+  // entries by index).
   template <bool kContiguous>
   int search(const double* c, int i, int numRemaining, double& minVal) {
     constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -314,7 +315,7 @@ class AugmentingPathSolver {
 #endif
 
   // The list of the `count` unsettled columns in remaining_, with each one's label, v and path row
-  // beside it, so that a list scan reads them in order and gathers only the row's entries.
+  // beside it, so that a list scan reads them in order and loads only the row's entries by index.
   void startList(int count) {
     for (int it = 0; it < count; ++it) {
       const int j = remaining_[it];

@@ -11,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -22,9 +23,9 @@ constexpr std::uint64_t kStrategyStream = 0x737472617465677aULL;
 constexpr std::uint64_t kFailureStream = 0x6661696c75726573ULL;
 constexpr std::uint64_t kNoiseStream = 0x6e6f697365736565ULL;
 // From this many robots on, the violation count runs beside the moves on a second thread (StepAudit).
-// Below it, waking the thread for each iteration cost more than the count: the paper's 20 robots
-// ran 7% slower that way (0.0285 -> 0.0307 s, medians of 16 runs), and 4% through the ring on one
-// thread; below it the mission counts each step itself, with its own robot grid.
+// Below it, waking the thread for each iteration cost more than the count (the paper's 20 robots ran
+// 7% slower that way, 0.0285 -> 0.0307 s, medians of 16 runs), so the mission counts each step
+// itself there, with the robot grid its moves keep.
 constexpr int kCountBesideFrom = 64;
 
 struct Robot {
@@ -431,9 +432,9 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
   std::vector<Vec2> starts;
   for (const Robot& robot : robots) starts.push_back(robot.pos);
   ViolationCount violations(*c.collision, scenario.world.bounds, r, stepLength, starts);
-  StepAudit audit(violations, n);
   // The count runs beside the moves where there is a second thread for it and enough to count.
-  const bool countBeside = n >= kCountBesideFrom && threadBudget() >= 2;
+  std::optional<StepAudit> audit;
+  if (n >= kCountBesideFrom && threadBudget() >= 2) audit.emplace(violations, n);
   auto overlapsOtherRobot = [&](int i, const Vec2& p) {
     return grid.anyNear(p, [&](int j) { return j != i && (robots[j].pos - p).squaredNorm() < 4.0 * r * r; });
   };
@@ -532,7 +533,7 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
       if (robot.path.size() < 2) robot.arrived = true;
     }
 
-    // Execute, while a second thread counts the violations of the steps done.
+    // Execute (and, with an audit, count the steps done on a second thread meanwhile).
     const int iterationStart = step;
     int stuckThisIteration = 0;
     const auto execute = [&] {
@@ -579,8 +580,8 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
           sense(i, step);
         }
         // The independent count of violations (paper eq. 2); zero by construction.
-        if (countBeside) {
-          audit.publish(robots);
+        if (audit) {
+          audit->publish(robots);
         } else {
           violations.add(
               n, [&](int k) -> const Vec2& { return robots[k].pos; }, grid);
@@ -590,20 +591,20 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
         if (std::all_of(robots.begin(), robots.end(), [](const Robot& rb) { return rb.busy(); })) break;
       }
     };
-    if (countBeside) {
+    if (audit) {
       parallelInvokeBeside(
           threadBudget(),
           [&] {
             try {
               execute();
             } catch (...) {
-              audit.close();
+              audit->close();
               throw;
             }
-            audit.close();
+            audit->close();
           },
-          [&] { audit.countUntilClosed(); });
-      audit.finish();
+          [&] { audit->countUntilClosed(); });
+      audit->finish();
     } else {
       execute();
     }
