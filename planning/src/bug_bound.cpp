@@ -60,6 +60,69 @@ bool isConvexHole(const std::vector<Vec2>& ring) {
 
 }  // namespace
 
+bool lineCrossesConvexRing(const Vec2* ring, int n, const Vec2& from, const Vec2& d, double clear,
+                           int edges[2], double us[2]) {
+  const auto side = [&](int k) { return cross(d, ring[k] - from); };
+  int found = 0;
+  // Every change from vertex k - 1 to vertex k for k in (first, last], with `prev` the side of
+  // vertex `first` (k = n is vertex 0); false when there are more than two in all.
+  const auto scan = [&](int first, int last, double prev) {
+    for (int k = first + 1; k <= last; ++k) {
+      const double cur = side(k == n ? 0 : k);
+      if ((prev >= 0.0) != (cur >= 0.0)) {
+        if (found == 2) return false;
+        edges[found] = k - 1;
+        us[found] = prev / (prev - cur);
+        ++found;
+      }
+      prev = cur;
+    }
+    return true;
+  };
+  // Every vertex, starting from vertex 0 with n - 1 before it: the order edges are reported in.
+  const auto everyVertex = [&] {
+    found = 0;
+    const double last = side(n - 1);
+    const double zero = side(0);
+    if ((last >= 0.0) != (zero >= 0.0)) {
+      edges[0] = n - 1;
+      us[0] = last / (last - zero);
+      found = 1;
+    }
+    return scan(0, n - 1, zero) && found == 2;
+  };
+  constexpr int kMaxSamples = 64;
+  int step = 3;  // about sqrt(n / 2), which makes n / step + 2 step least
+  while (2 * step * step < n) ++step;
+  const int samples = (n + step - 1) / step;  // vertices 0, step, 2 step, ...; then vertex n = 0
+  if (n < 16 || samples + 1 > kMaxSamples) return everyVertex();
+  double at[kMaxSamples];
+  for (int j = 0; j < samples; ++j) {
+    at[j] = side(j * step);
+    if (std::abs(at[j]) <= clear) return everyVertex();
+  }
+  at[samples] = at[0];
+  int runs[2];
+  int changes = 0;
+  for (int j = 0; j < samples; ++j) {
+    if ((at[j] >= 0.0) != (at[j + 1] >= 0.0)) {
+      if (changes == 2) return everyVertex();
+      runs[changes++] = j;
+    }
+  }
+  if (changes != 2) return everyVertex();  // none seen: both may lie between two samples
+  for (const int j : runs) {
+    if (!scan(j * step, std::min((j + 1) * step, n), at[j])) return everyVertex();
+  }
+  if (found != 2) return everyVertex();
+  // The full scan meets edge n - 1 (vertex n - 1 to 0) first.
+  if (edges[1] == n - 1) {
+    std::swap(edges[0], edges[1]);
+    std::swap(us[0], us[1]);
+  }
+  return true;
+}
+
 Bug2Bound::Bug2Bound(const FreeSpace& space, double sensorRange, double goalTolerance, int direction)
     : space_(space),
       sensorRange_(sensorRange),
@@ -75,16 +138,22 @@ Bug2Bound::Bug2Bound(const FreeSpace& space, double sensorRange, double goalTole
     if (ring.empty()) continue;
     if (space.isHole(r) && isConvexHole(ring)) {
       Convex c;
-      c.ring = r;
+      c.first = static_cast<int>(vertices_.size());
+      c.count = static_cast<int>(ring.size());
       c.lo = c.hi = ring.front();
-      c.along.assign(ring.size() + 1, 0.0);
+      double along = 0.0;
       for (std::size_t k = 0; k < ring.size(); ++k) {
         c.lo = c.lo.cwiseMin(ring[k]);
         c.hi = c.hi.cwiseMax(ring[k]);
-        c.along[k + 1] = c.along[k] + (ring[(k + 1) % ring.size()] - ring[k]).norm();
+        const Vec2 e = ring[(k + 1) % ring.size()] - ring[k];
+        const double length = e.norm();
+        vertices_.push_back(ring[k]);
+        edges_.push_back({along, length, length > 0.0 ? Vec2(e / length) : Vec2::Zero()});
+        along += length;
       }
+      c.perimeter = along;
       items.emplace_back(c.lo, c.hi);
-      convex_.push_back(std::move(c));
+      convex_.push_back(c);
       continue;
     }
     pending.push_back(r);
@@ -152,16 +221,31 @@ double Bug2Bound::firstContact(const Chunk& chunk, const Vec2& s, const Vec2& d)
   return best;
 }
 
+Bug2Bound::Start Bug2Bound::start(const Vec2& point) const {
+  Start out;
+  out.point = point;
+  out.blocked = space_.blocked(point);
+  if (out.blocked) out.onBoundary = space_.nearestBoundaryPoint(point);
+  return out;
+}
+
+Vec2 Bug2Bound::target(const Vec2& goal) const { return space_.nearestFreePoint(goal); }
+
 double Bug2Bound::operator()(const Vec2& start, const Vec2& goal) const {
+  return (*this)(this->start(start), goal, target(goal));
+}
+
+double Bug2Bound::operator()(const Start& begin, const Vec2& goal, const Vec2& target) const {
+  const Vec2& start = begin.point;
   const double straight = (goal - start).norm();
   if (!grid_ || !(straight > 0.0) || !std::isfinite(straight)) return straight;
-  // BugRun::run: a goal in the blocked band is aimed at through its nearest free point, which the
-  // path ends at before its last step; a start there first steps onto its nearest boundary point.
-  const Vec2 target = space_.nearestFreePoint(goal);
+  // BugRun::run: a goal in the blocked band is aimed at through its nearest free point (target),
+  // which the path ends at before its last step; a start there first steps onto its nearest
+  // boundary point.
   Vec2 from = start;
   int startRing = -1;  // the ring the m-line starts on, when it starts on one
-  if (space_.blocked(start)) {
-    const BoundaryPoint b = space_.nearestBoundaryPoint(start);
+  if (begin.blocked) {
+    const BoundaryPoint& b = begin.onBoundary;
     if (b.ring < 0 || space_.entersObstacle(b, target - b.point)) return straight;
     from = b.point;
     startRing = b.ring;
@@ -179,7 +263,6 @@ double Bug2Bound::operator()(const Vec2& start, const Vec2& goal) const {
   int count = 0;
   double danger = kNone;  // where the m-line first meets a ring that is not convex
   const int convexCount = static_cast<int>(convex_.size());
-  const auto& rings = space_.rings();
   // A contact with the start's own ring right at the start is the m-line leaving it.
   const double leaving = 64.0 * tol_ / length;
   // The convex obstacles of the cell being walked: each is taken in the cell where the segment
@@ -211,41 +294,30 @@ double Bug2Bound::operator()(const Vec2& start, const Vec2& goal) const {
       danger = std::min(danger, entry);
       return;
     }
-    const std::vector<Vec2>& ring = rings[static_cast<std::size_t>(c.ring)];
-    const int n = static_cast<int>(ring.size());
-    // The edges where the line through the m-line changes side (0 or 2 for a convex ring).
+    const Vec2* ring = vertices_.data() + c.first;
+    const Edge* edgeOf = edges_.data() + c.first;
+    const int n = c.count;
+    // The edges where the line through the m-line changes side (0 or 2 for a convex ring; more
+    // only by rounding, and then nothing is counted).
     int edges[2];
     double us[2];
-    int found = 0;
-    double prev = cross(d, ring[static_cast<std::size_t>(n - 1)] - from);
-    for (int k = 0; k < n; ++k) {
-      const double cur = cross(d, ring[static_cast<std::size_t>(k)] - from);
-      if ((prev >= 0.0) != (cur >= 0.0)) {
-        if (found == 2) return;  // not convex after all (rounding): count nothing
-        edges[found] = k == 0 ? n - 1 : k - 1;
-        us[found] = prev / (prev - cur);
-        ++found;
-      }
-      prev = cur;
-    }
-    if (found != 2) return;
-    double ts[2], pos[2], edgeLength[2];
-    Vec2 points[2], edge[2];
+    const double clear = 1e-8 * length * (length + (c.hi - c.lo).sum() + from.cwiseAbs().sum());
+    if (!lineCrossesConvexRing(ring, n, from, d, clear, edges, us)) return;
+    double ts[2], pos[2];
+    Vec2 points[2];
     for (int k = 0; k < 2; ++k) {
-      const Vec2& a = ring[static_cast<std::size_t>(edges[k])];
+      const Vec2& a = ring[edges[k]];
       // The edge's other end (no modulo: a division, in this loop of every bound).
-      const Vec2& b = ring[static_cast<std::size_t>(edges[k] + 1 < n ? edges[k] + 1 : 0)];
-      edge[k] = b - a;
-      edgeLength[k] = edge[k].norm();
-      points[k] = a + us[k] * edge[k];
+      const Vec2& b = ring[edges[k] + 1 < n ? edges[k] + 1 : 0];
+      points[k] = a + us[k] * (b - a);
       ts[k] = (points[k] - from).dot(d) / (length * length);
-      pos[k] = c.along[static_cast<std::size_t>(edges[k])] + us[k] * edgeLength[k];
+      pos[k] = edgeOf[edges[k]].along + us[k] * edgeOf[edges[k]].length;
     }
     const int in = ts[0] <= ts[1] ? 0 : 1, out = 1 - in;
     if (ts[in] < 0.0 || ts[out] > 1.0) return;
     // The target next to this obstacle: the walk may end at it.
     if (inBox(target, c.lo, c.hi, 2.0 * goalTolerance_)) return;
-    const double perimeter = c.along.back();
+    const double perimeter = c.perimeter;
     double forward = pos[out] - pos[in];  // ring order (+1) from entry to exit
     if (forward < 0.0) forward += perimeter;
     const double backward = perimeter - forward;
@@ -253,11 +325,11 @@ double Bug2Bound::operator()(const Vec2& start, const Vec2& goal) const {
     int dir = direction_;
     if (dir == 0) {
       // BugRun::chooseDirection at the entry, where it is clear: inside an edge, away from its ends.
-      const double fromEnds = std::min(us[in], 1.0 - us[in]) * edgeLength[in];
+      const Edge& entered = edgeOf[edges[in]];
+      const double fromEnds = std::min(us[in], 1.0 - us[in]) * entered.length;
       const Vec2 want = target - points[in];
       if (fromEnds > 1e3 * tol_ && want.norm() > 0.0) {
-        // The edge's direction: what normalized() gives, from the length already known (> 0 here).
-        const double f = (edge[in] / edgeLength[in]).dot(want.normalized());
+        const double f = entered.direction.dot(want.normalized());
         if (std::abs(f) > 1e-6) dir = f < 0.0 ? -1 : 1;
       }
     }

@@ -24,8 +24,11 @@
 // (up to that rounding) when the m-line meets only convex obstacles outside the sensor range.
 //
 // Cost: one walk of a grid of ring boxes along the segment, and for each convex obstacle whose box
-// the segment enters, one pass over its vertices (no boundary walk, no collision query): 1.58 us
-// against 22.9 us for a Bug2 query on the pairs the lazy allocator priced on maps/swarm-1000.yaml.
+// the segment enters, the side of the line at every few of its vertices and then at those between
+// the two samples where it changes (lineCrossesConvexRing; no boundary walk, no collision query):
+// 1.58 us against 22.9 us for a Bug2 query on the pairs the lazy allocator priced on
+// maps/swarm-1000.yaml, with a pass over every vertex; 1.47 us against 1.62 us on BM_BugScaleBounds'
+// pairs now (with the flat arrays below and a batch's start found once per run).
 
 #include "box_grid.hpp"
 
@@ -35,6 +38,21 @@
 #include <vector>
 
 namespace rbso::planning_detail {
+
+/// Where the line through `from` along d changes side between consecutive vertices of a convex
+/// ring of n >= 3 vertices (either orientation): the edges (vertex k to k + 1, mod n) and the
+/// fractions along them, in the order a pass over vertices 0 .. n - 1 (with n - 1 before 0) meets
+/// them; true when there are exactly two.
+///
+/// The answer is that pass's, each side evaluated the same way (cross(d, v - from)), in about
+/// 2 sqrt(2 n) evaluations instead of n: it evaluates every s-th vertex (s ~ sqrt(n / 2)) first,
+/// then only the two runs between samples of different sides. On a convex ring the side between
+/// two samples on one side is that side (the signed distance is unimodal round the ring), so this
+/// holds unless a sample lies within `clear` / |d| of the line, where rounding could tell; then,
+/// and where the samples do not show two changes, it passes over every vertex. `clear` must exceed
+/// the rounding of cross(d, v - from) by far (the caller: 1e-8 |d| (|d| + ring size + |from|)).
+bool lineCrossesConvexRing(const Vec2* ring, int n, const Vec2& from, const Vec2& d, double clear,
+                           int edges[2], double us[2]);
 
 class Bug2Bound {
  public:
@@ -47,11 +65,33 @@ class Bug2Bound {
   /// The bound for the disc's centre from s to g (see the file comment). Thread-safe.
   double operator()(const Vec2& s, const Vec2& g) const;
 
+  /// What the bound needs of a start whatever the goal, so that a row's bounds find it once:
+  /// whether it lies in the blocked band, and then its nearest boundary point.
+  struct Start {
+    Vec2 point;
+    bool blocked = false;
+    BoundaryPoint onBoundary;
+  };
+  Start start(const Vec2& s) const;
+  /// What the bound needs of a goal: the point Bug2 aims at (its nearest free point).
+  Vec2 target(const Vec2& g) const;
+  /// operator()(s.point, g), given start(s.point) and target(g).
+  double operator()(const Start& s, const Vec2& g, const Vec2& target) const;
+
  private:
+  // A convex ring's vertices are vertices_[first, first + count), its edges (vertex k to k + 1,
+  // mod count) edges_[first, first + count): one array each, so that the pass over a ring's
+  // vertices reads only those, in order (3.5% of a bound on the 1,000-robot map, against a
+  // vector per ring), and an edge's length and direction are computed once, not per crossing.
   struct Convex {
-    int ring = 0;
-    Vec2 lo, hi;                // bounding box
-    std::vector<double> along;  // arc length from vertex 0 to vertex k, k = 0..n (along[n]: perimeter)
+    Vec2 lo, hi;  // bounding box
+    int first = 0, count = 0;
+    double perimeter = 0.0;
+  };
+  struct Edge {
+    double along = 0.0;   // arc length from vertex 0 to the edge's start
+    double length = 0.0;  // |e|
+    Vec2 direction;       // e / |e| (zero for a point)
   };
   struct Chunk {  // a run of consecutive edges of a ring that is not convex
     int ring = 0;
@@ -70,6 +110,8 @@ class Bug2Bound {
   int direction_;
   double tol_;
   std::vector<Convex> convex_;
+  std::vector<Vec2> vertices_;  // of the convex rings
+  std::vector<Edge> edges_;
   std::vector<Chunk> chunks_;
   std::optional<BoxGrid> grid_;  // items: convex_ (ids 0 ..), then chunks_ (ids convex_.size() ..)
 };

@@ -7,6 +7,7 @@
 #include "rbso/core/parallel.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <utility>
@@ -124,9 +125,20 @@ std::vector<double> BugPlanner::solveLengthBounds(const std::vector<PlanRequest>
   // run, 9.26 -> 8.73 s), while small batches still spread over the threads.
   const std::size_t threads = workerCount(params_.threads);
   const std::size_t chunk = std::clamp<std::size_t>(requests.size() / (8 * threads), 1, 32);
+  // A run's requests are mostly one start's (the allocator asks row by row), so each finds what the
+  // bound needs of its start once per run of equal starts.
   parallelFor((requests.size() + chunk - 1) / chunk, threads, [&](std::size_t j) {
     const std::size_t end = std::min(requests.size(), (j + 1) * chunk);
-    for (std::size_t k = j * chunk; k < end; ++k) out[k] = (*of[k])(requests[k].start, requests[k].goal);
+    const planning_detail::Bug2Bound* bound = nullptr;
+    planning_detail::Bug2Bound::Start start;
+    for (std::size_t k = j * chunk; k < end; ++k) {
+      const PlanRequest& q = requests[k];
+      if (of[k] != bound || std::memcmp(q.start.data(), start.point.data(), sizeof(double) * 2) != 0) {
+        bound = of[k];
+        start = bound->start(q.start);
+      }
+      out[k] = (*bound)(start, q.goal, bound->target(q.goal));
+    }
   });
   return out;
 }

@@ -3,7 +3,9 @@
 // shipped maps (rectangles, polygons, circles, merged grid cells) with starts and goals anywhere,
 // on the walls (where BSO clamps its goals) and on obstacle boundaries, for every following
 // direction and two sensor ranges; equal to the path where the m-line crosses only isolated convex
-// obstacles; the straight line for the other variants.
+// obstacles; the straight line for the other variants. A batch that shares starts between
+// requests gives each request's own bound, and the sampled crossing search the pass over every
+// vertex it replaces.
 
 #include "rbso/collision/collision_world.hpp"
 #include "rbso/core/error.hpp"
@@ -14,6 +16,7 @@
 #include "rbso/planning/builtin_planners.hpp"
 #include "rbso/planning/free_space.hpp"
 
+#include "bug_bound.hpp"
 #include "make_planner.hpp"
 
 #include <gtest/gtest.h>
@@ -151,6 +154,146 @@ TEST(BugLengthBound, IsTheStraightLineForTheOtherVariants) {
   EXPECT_THROW(bug->lengthBounds({{{20.0, 100.0}, {380.0, 100.0}, -1.0}}), GeometryError);
   const double nan = std::nan("");
   EXPECT_EQ(bug->lengthBounds({{{nan, 100.0}, {380.0, 100.0}, 5.0}}).front(), 0.0);
+}
+
+// Requests in runs of one start (as the lazy allocator asks), the runs interleaved with other
+// starts, with starts in the blocked band (on the walls) and on boundaries: a batch finds each
+// start's part once per run, and each bound is the one the request gets alone.
+TEST(BugLengthBound, ABatchGivesEachRequestItsOwnBound) {
+  const World world = loadMap(std::string(RBSO_SOURCE_DIR) + "/maps/swarm-100-map.yaml");
+  const CollisionWorld collision(world);
+  Rng rng(4242);
+  const std::vector<Vec2> points = askedPoints(world, 5.0, 40, rng);
+  auto bug = makePlanner("bug2", collision);
+  std::vector<PlanRequest> requests;
+  for (int run = 0; run < 60; ++run) {
+    const Vec2& s = points[rng.index(points.size())];
+    const int length = 1 + static_cast<int>(rng.index(40));
+    for (int k = 0; k < length; ++k) requests.push_back({s, points[rng.index(points.size())], 5.0});
+    if (run % 3 == 0) requests.push_back({points[rng.index(points.size())], s, 5.0});  // a run of one
+  }
+  const std::vector<double> together = bug->lengthBounds(requests);
+  ASSERT_EQ(together.size(), requests.size());
+  int tighter = 0;
+  for (std::size_t k = 0; k < requests.size(); ++k) {
+    EXPECT_EQ(together[k], bug->lengthBounds({requests[k]}).front()) << k;  // bit for bit
+    if (together[k] > (requests[k].goal - requests[k].start).norm() * (1.0 + 1e-9)) ++tighter;
+  }
+  EXPECT_GT(tighter, 50);  // bounds that depend on the start's obstacles, not only straight lines
+}
+
+// The pass over every vertex that planning_detail::lineCrossesConvexRing() stands for.
+bool crossingsOfEveryVertex(const std::vector<Vec2>& ring, const Vec2& from, const Vec2& d, int edges[2],
+                            double us[2]) {
+  const int n = static_cast<int>(ring.size());
+  int found = 0;
+  double prev = cross(d, ring[static_cast<std::size_t>(n - 1)] - from);
+  for (int k = 0; k < n; ++k) {
+    const double cur = cross(d, ring[static_cast<std::size_t>(k)] - from);
+    if ((prev >= 0.0) != (cur >= 0.0)) {
+      if (found == 2) return false;
+      edges[found] = k == 0 ? n - 1 : k - 1;
+      us[found] = prev / (prev - cur);
+      ++found;
+    }
+    prev = cur;
+  }
+  return found == 2;
+}
+
+// Convex rings as FreeSpace grows rectangles (straight sides and circumscribed quarter circles,
+// clockwise), regular polygons of 3 to 300 vertices in either orientation and with collinear
+// vertices, against lines at random, through vertices, along edges and grazing corners.
+TEST(LineCrossesConvexRing, IsThePassOverEveryVertex) {
+  Rng rng(90210);
+  int crossed = 0, trials = 0;
+  for (int shape = 0; shape < 400; ++shape) {
+    std::vector<Vec2> ring;
+    const Vec2 centre(rng.uniform(-5000.0, 5000.0), rng.uniform(-5000.0, 5000.0));
+    if (shape % 2 == 0) {  // a rectangle grown by r, q segments a quarter circle
+      const double w = rng.uniform(1.0, 60.0), h = rng.uniform(1.0, 60.0), r = rng.uniform(0.1, 10.0);
+      const int q = 1 + static_cast<int>(rng.index(32));
+      const double grown = r / std::cos(M_PI / (4.0 * q));
+      const Vec2 corners[4] = {{w, h}, {w, -h}, {-w, -h}, {-w, h}};
+      for (int c = 0; c < 4; ++c) {
+        const double a0 = M_PI / 2.0 - c * M_PI / 2.0;  // clockwise from the top
+        // The tangent points where the sides meet the arc, and the q circumscribing vertices between.
+        for (int k = 0; k <= q + 1; ++k) {
+          const double a = a0 - (k == 0 ? 0.0 : k > q ? M_PI / 2.0 : (k - 0.5) * M_PI / (2.0 * q));
+          const double rr = (k == 0 || k > q) ? r : grown;
+          ring.push_back(centre + corners[c] + rr * Vec2(std::cos(a), std::sin(a)));
+        }
+      }
+    } else {  // a regular polygon, perhaps anticlockwise, perhaps with each edge split in three
+      const int n = 3 + static_cast<int>(rng.index(298));
+      const double radius = rng.uniform(0.5, 100.0);
+      const bool split = rng.uniform() < 0.3;
+      const double sense = rng.uniform() < 0.5 ? 1.0 : -1.0;
+      for (int k = 0; k < n; ++k) {
+        const Vec2 a = centre + radius * Vec2(std::cos(sense * 2.0 * M_PI * k / n),
+                                              std::sin(sense * 2.0 * M_PI * k / n));
+        const Vec2 b = centre + radius * Vec2(std::cos(sense * 2.0 * M_PI * (k + 1) / n),
+                                              std::sin(sense * 2.0 * M_PI * (k + 1) / n));
+        ring.push_back(a);
+        if (split) {
+          ring.push_back(a + (b - a) / 3.0);
+          ring.push_back(a + 2.0 * (b - a) / 3.0);
+        }
+      }
+    }
+    const int n = static_cast<int>(ring.size());
+    Vec2 lo = ring.front(), hi = ring.front();
+    for (const Vec2& v : ring) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    for (int line = 0; line < 40; ++line) {
+      const Vec2& a = ring[rng.index(ring.size())];
+      const Vec2& b = ring[rng.index(ring.size())];
+      const Vec2 box = hi - lo;
+      Vec2 from, d;
+      switch (line % 5) {
+        case 0:  // at random across the ring's box
+          from = lo - box + Vec2(rng.uniform(), rng.uniform()).cwiseProduct(3.0 * box);
+          d = lo + Vec2(rng.uniform(), rng.uniform()).cwiseProduct(box) - from;
+          break;
+        case 1:  // through two vertices
+          from = a;
+          d = b - a;
+          break;
+        case 2: {  // along an edge
+          const int k = static_cast<int>(rng.index(ring.size()));
+          from = ring[static_cast<std::size_t>(k)];
+          d = ring[static_cast<std::size_t>((k + 1) % n)] - from;
+          break;
+        }
+        case 3:  // from far away through a vertex
+          from = a + Vec2(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)) * 1e4;
+          d = a - from;
+          break;
+        default:  // grazing: through a vertex, nudged off it by a tiny amount
+          from = lo - box;
+          d = a + Vec2(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)) * 1e-9 - from;
+      }
+      if (!(d.norm() > 0.0)) continue;
+      SCOPED_TRACE("shape " + std::to_string(shape) + " (" + std::to_string(n) + " vertices), line " +
+                   std::to_string(line));
+      const double clear = 1e-8 * d.norm() * (d.norm() + box.sum() + from.cwiseAbs().sum());
+      int edges[2] = {-1, -1}, expectedEdges[2] = {-1, -1};
+      double us[2] = {0.0, 0.0}, expectedUs[2] = {0.0, 0.0};
+      const bool expected = crossingsOfEveryVertex(ring, from, d, expectedEdges, expectedUs);
+      ASSERT_EQ(planning_detail::lineCrossesConvexRing(ring.data(), n, from, d, clear, edges, us), expected);
+      ++trials;
+      if (!expected) continue;
+      ++crossed;
+      for (int k = 0; k < 2; ++k) {
+        EXPECT_EQ(edges[k], expectedEdges[k]);
+        EXPECT_EQ(us[k], expectedUs[k]);  // bit for bit
+      }
+    }
+  }
+  EXPECT_GT(crossed, trials / 4);
+  EXPECT_LT(crossed, trials);
 }
 
 }  // namespace
