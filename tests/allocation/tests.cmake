@@ -3,6 +3,7 @@ target_sources(rbso_unit_tests PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/allocation/hungarian_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/allocation/augmenting_path_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/allocation/greedy_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/allocation/least_first_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/allocation/lazy_allocation_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/allocation/lazy_missions_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/allocation/cost_models_test.cpp
