@@ -92,9 +92,12 @@ CostTable PathLengthCostModel::costs(const std::vector<Vec2>& starts, const std:
 }
 
 void PathLengthCostModel::checkCells(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
-                                     const std::vector<MatrixCell>& cells, double robotRadius) const {
-  checkPoints(starts, "start");
-  checkPoints(goals, "goal");
+                                     const std::vector<MatrixCell>& cells, double robotRadius,
+                                     bool onlyTheCellsPoints) const {
+  if (!onlyTheCellsPoints) {
+    checkPoints(starts, "start");
+    checkPoints(goals, "goal");
+  }
   checkRadius(robotRadius);
   const int rows = static_cast<int>(starts.size());
   const int cols = static_cast<int>(goals.size());
@@ -103,6 +106,12 @@ void PathLengthCostModel::checkCells(const std::vector<Vec2>& starts, const std:
       throw Error("path_length cost model: cell (" + std::to_string(cell.row) + ", " +
                   std::to_string(cell.col) + ") is outside the " + std::to_string(rows) + " x " +
                   std::to_string(cols) + " matrix");
+    }
+    if (onlyTheCellsPoints) {
+      if (!starts[cell.row].allFinite())
+        throw Error("cost model: start " + std::to_string(cell.row) + " is not finite");
+      if (!goals[cell.col].allFinite())
+        throw Error("cost model: goal " + std::to_string(cell.col) + " is not finite");
     }
   }
 }
@@ -113,7 +122,9 @@ std::vector<double> PathLengthCostModel::refinedBounds(const std::vector<Vec2>& 
                                                        const std::vector<Vec2>& goals,
                                                        const std::vector<MatrixCell>& cells,
                                                        double robotRadius) {
-  checkCells(starts, goals, cells, robotRadius);
+  // Only the cells' points: the lazy allocator refines 32 cells a call ahead of its rounds, and
+  // checking all 2,000 points of a 1,000-robot matrix each time cost 4% of those calls.
+  checkCells(starts, goals, cells, robotRadius, true);
   std::vector<PlanRequest> requests;
   requests.reserve(cells.size());
   for (const MatrixCell& cell : cells) requests.push_back({starts[cell.row], goals[cell.col], robotRadius});

@@ -147,6 +147,23 @@ TEST(CostModelPathLength, RefusesMissingComponentsParametersAndBadInput) {
   EXPECT_THROW(model.costs(kStarts, kGoals, std::nan("")), Error);
   EXPECT_THROW(model.costs({{std::nan(""), 1.0}}, kGoals, 5.0), Error);
   EXPECT_THROW(model.costs(kStarts, {{1.0, INFINITY}}, 5.0), Error);
+
+  // Refined bounds check the points their cells name (the lazy allocator asks a few cells at a time).
+  const std::vector<Vec2> starts = {kStarts[0], {std::nan(""), 1.0}};
+  const std::vector<Vec2> goals = {kGoals[0], {1.0, INFINITY}};
+  EXPECT_EQ(model.refinedBounds(starts, goals, {{0, 0}}, 5.0).size(), 1u);
+  for (const auto& [cell, message] :
+       std::vector<std::pair<MatrixCell, std::string>>{{{1, 0}, "start 1 is not finite"},
+                                                       {{0, 1}, "goal 1 is not finite"},
+                                                       {{2, 0}, "outside the 2 x 2"}}) {
+    try {
+      model.refinedBounds(starts, goals, {{0, 0}, cell}, 5.0);
+      ADD_FAILURE() << message << ": accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(model.refinedBounds(starts, goals, {{0, 0}}, 0.0), Error);
 }
 
 // A planner with a bug: its path does not start at the start. The planner contract (Planner's

@@ -59,7 +59,7 @@ class PathLengthCostModel final : public CostModel {
   /// The planner's caps().lengthBounds.
   bool refinesBounds() const override;
   /// Planner::lengthBounds of the asked pairs (at most the penalty, which bounds every unsolved
-  /// pair's cost). @throws as evaluate().
+  /// pair's cost). @throws as evaluate(), for the points the cells name.
   std::vector<double> refinedBounds(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
                                     const std::vector<MatrixCell>& cells, double robotRadius) override;
 
@@ -69,9 +69,11 @@ class PathLengthCostModel final : public CostModel {
  private:
   // The cost of a planned pair (see the class comment); counts a failure.
   double price(const PlanResult& result, const Vec2& start, const Vec2& goal, int& failures) const;
-  // The checks of evaluate()'s arguments. @throws as evaluate().
+  // The checks of evaluate()'s arguments (of every point, or of only those the cells name: a
+  // planner that answers whole rows gets every goal). @throws as evaluate().
   void checkCells(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
-                  const std::vector<MatrixCell>& cells, double robotRadius) const;
+                  const std::vector<MatrixCell>& cells, double robotRadius,
+                  bool onlyTheCellsPoints = false) const;
   // Planner::planRows, checked to answer every start and goal.
   std::vector<std::vector<PlanResult>> planRows(const std::vector<Vec2>& starts,
                                                 const std::vector<Vec2>& goals, double robotRadius) const;
