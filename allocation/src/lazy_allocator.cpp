@@ -161,15 +161,15 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
       for (std::size_t a = first; a < end; ++a) {
         const RowAsk& ask = asks[a];
         if (ask.size <= 0) continue;
-        candidates.clear();
         solver.reducedCosts(ask.row, reduced);
-        for (int c = 0; c < cols; ++c) {
-          const std::size_t k = static_cast<std::size_t>(key(ask.row, c));
-          if (c == ask.except || out.exact[k] || (refining && (refined[k] != 0) != wantRefined)) continue;
-          candidates.emplace_back(reduced[static_cast<std::size_t>(c)], c);
-        }
-        const std::size_t extra = leastFirst(candidates, static_cast<std::size_t>(ask.size));
-        for (std::size_t k = 0; k < extra; ++k) lists[a].push_back(candidates[k].second);
+        const std::size_t first = static_cast<std::size_t>(key(ask.row, 0));
+        allocation_detail::appendLeastColumns(
+            reduced.data(), cols, static_cast<std::size_t>(ask.size),
+            [&](int c) {
+              const std::size_t k = first + static_cast<std::size_t>(c);
+              return c != ask.except && !out.exact[k] && (!refining || (refined[k] != 0) == wantRefined);
+            },
+            candidates, lists[a]);
       }
     };
     const std::size_t blocks = (asks.size() + kAskBlock - 1) / kAskBlock;
