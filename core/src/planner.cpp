@@ -247,25 +247,34 @@ std::vector<PlanResult> Planner::planPairs(const std::vector<PlanRequest>& reque
 
 std::vector<double> Planner::lengthBounds(const std::vector<PlanRequest>& requests) {
   std::vector<double> bounds(requests.size(), 0.0);
+  const auto finite = [](const PlanRequest& q) { return q.start.allFinite() && q.goal.allFinite(); };
+  bool allFinite = true;
+  for (std::size_t k = 0; k < requests.size(); ++k) {
+    if (k == 0 || requests[k].robotRadius != requests[k - 1].robotRadius)
+      checkRadius(requests[k].robotRadius);
+    allFinite = allFinite && finite(requests[k]);
+  }
+  // A request with a non-finite end keeps 0; the others are bounded, as they are when that is all
+  // of them (the lazy allocator's batches: no copy).
   std::vector<PlanRequest> valid;
   std::vector<std::size_t> of;
-  for (std::size_t k = 0; k < requests.size(); ++k) {
-    const PlanRequest& q = requests[k];
-    checkRadius(q.robotRadius);
-    if (q.start.allFinite() && q.goal.allFinite()) {
-      valid.push_back(q);
+  if (!allFinite) {
+    for (std::size_t k = 0; k < requests.size(); ++k) {
+      if (!finite(requests[k])) continue;
+      valid.push_back(requests[k]);
       of.push_back(k);
     }
   }
-  if (valid.empty()) return bounds;
-  const std::vector<double> solved = solveLengthBounds(valid);
-  if (solved.size() != valid.size())
+  const std::vector<PlanRequest>& asked = allFinite ? requests : valid;
+  if (asked.empty()) return bounds;
+  const std::vector<double> solved = solveLengthBounds(asked);
+  if (solved.size() != asked.size())
     throw Error(what_ + ": planner bug: solveLengthBounds answered the wrong count");
   for (std::size_t a = 0; a < solved.size(); ++a) {
     if (!(std::isfinite(solved[a]) && solved[a] >= 0.0)) {
       throw Error(what_ + ": planner bug: length bound " + std::to_string(solved[a]));
     }
-    bounds[of[a]] = solved[a];
+    bounds[allFinite ? a : of[a]] = solved[a];
   }
   return bounds;
 }

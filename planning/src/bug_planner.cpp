@@ -110,6 +110,10 @@ std::vector<double> BugPlanner::solveLengthBounds(const std::vector<PlanRequest>
   std::vector<const planning_detail::Bug2Bound*> of(requests.size());
   for (std::size_t k = 0; k < requests.size(); ++k) {
     const double r = requests[k].robotRadius;
+    if (k > 0 && r == requests[k - 1].robotRadius) {  // one radius in a mission: no lookup
+      of[k] = of[k - 1];
+      continue;
+    }
     auto it = bounds_.find(r);
     if (it == bounds_.end()) {
       it = bounds_

@@ -154,6 +154,15 @@ TEST(BugLengthBound, IsTheStraightLineForTheOtherVariants) {
   EXPECT_THROW(bug->lengthBounds({{{20.0, 100.0}, {380.0, 100.0}, -1.0}}), GeometryError);
   const double nan = std::nan("");
   EXPECT_EQ(bug->lengthBounds({{{nan, 100.0}, {380.0, 100.0}, 5.0}}).front(), 0.0);
+  // In a batch, a request with a non-finite end gets 0 and the others their own bounds.
+  const PlanRequest across{{20.0, 100.0}, {380.0, 100.0}, 5.0}, back{{380.0, 90.0}, {20.0, 110.0}, 5.0};
+  const std::vector<double> mixed = bug->lengthBounds({across, {{nan, 1.0}, {2.0, 3.0}, 5.0}, back});
+  ASSERT_EQ(mixed.size(), 3u);
+  EXPECT_EQ(mixed[0], bug->lengthBounds({across}).front());
+  EXPECT_EQ(mixed[1], 0.0);
+  EXPECT_EQ(mixed[2], bug->lengthBounds({back}).front());
+  EXPECT_GT(mixed[0], (across.goal - across.start).norm() + 10.0);  // round the box
+  EXPECT_THROW(bug->lengthBounds({across, {{20.0, 100.0}, {380.0, 100.0}, -1.0}}), GeometryError);
 }
 
 // Requests in runs of one start (as the lazy allocator asks), the runs interleaved with other
