@@ -1,12 +1,15 @@
 #include "bug_bound.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <array>
 #include <cmath>
 #include <limits>
 
 namespace rbso::planning_detail {
 namespace {
+
+std::atomic<std::uint64_t> nextBoundId{1};  // Bug2Bound::id()
 
 constexpr double kNone = 2.0;  // a segment parameter beyond the segment: no contact
 // Edges per chunk of a ring that is not convex: the boxes stay small, so the m-lines that pass a
@@ -124,7 +127,8 @@ bool lineCrossesConvexRing(const Vec2* ring, int n, const Vec2& from, const Vec2
 }
 
 Bug2Bound::Bug2Bound(const FreeSpace& space, double sensorRange, double goalTolerance, int direction)
-    : space_(space),
+    : id_(nextBoundId.fetch_add(1, std::memory_order_relaxed)),
+      space_(space),
       sensorRange_(sensorRange),
       goalTolerance_(std::max(goalTolerance, space.tolerance())),
       direction_(direction),

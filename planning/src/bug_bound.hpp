@@ -34,6 +34,7 @@
 
 #include "rbso/planning/free_space.hpp"
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -64,6 +65,9 @@ class Bug2Bound {
 
   /// The bound for the disc's centre from s to g (see the file comment). Thread-safe.
   double operator()(const Vec2& s, const Vec2& g) const;
+
+  /// A number no other Bug2Bound of this process has had (> 0), for caches of its answers.
+  std::uint64_t id() const { return id_; }
 
   /// What the bound needs of a start whatever the goal, so that a row's bounds find it once:
   /// whether it lies in the blocked band, and then its nearest boundary point.
@@ -104,6 +108,7 @@ class Bug2Bound {
   // 2 (beyond the segment) when it does not.
   double firstContact(const Chunk& chunk, const Vec2& s, const Vec2& d) const;
 
+  std::uint64_t id_;
   const FreeSpace& space_;
   double sensorRange_;
   double goalTolerance_;

@@ -7,6 +7,8 @@
 #include "rbso/core/parallel.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -103,6 +105,35 @@ std::vector<std::vector<PlanResult>> BugPlanner::solveRows(const RowsRequest& re
   return rows;
 }
 
+namespace {
+
+// Bug2Bound::target() of the goals this thread asked last, a direct-mapped cache of 1,024: a
+// batch asks each goal for many rows, and whether a goal lies in the blocked band cost 5% of a
+// bound (BM_BugScaleBounds). An entry names its bound by Bug2Bound::id(), never reused.
+const Vec2& cachedTarget(const planning_detail::Bug2Bound& bound, const Vec2& goal) {
+  struct Entry {
+    std::uint64_t bound = 0;  // 0: empty
+    std::uint64_t bits[2] = {0, 0};
+    Vec2 target;
+  };
+  constexpr int kBits = 10;
+  thread_local std::array<Entry, std::size_t{1} << kBits> entries;
+  std::uint64_t bits[2];
+  std::memcpy(bits, goal.data(), sizeof bits);
+  const std::size_t slot = static_cast<std::size_t>(
+      (bits[0] * 0x9E3779B97F4A7C15ULL ^ bits[1] * 0xC2B2AE3D27D4EB4FULL) >> (64 - kBits));
+  Entry& e = entries[slot];
+  if (e.bound != bound.id() || e.bits[0] != bits[0] || e.bits[1] != bits[1]) {
+    e.bound = bound.id();
+    e.bits[0] = bits[0];
+    e.bits[1] = bits[1];
+    e.target = bound.target(goal);
+  }
+  return e.target;
+}
+
+}  // namespace
+
 std::vector<double> BugPlanner::solveLengthBounds(const std::vector<PlanRequest>& requests) {
   if (!caps().lengthBounds) return Planner::solveLengthBounds(requests);
   // The structures first (the only state this changes); then the bounds only read.
@@ -130,7 +161,8 @@ std::vector<double> BugPlanner::solveLengthBounds(const std::vector<PlanRequest>
   const std::size_t threads = workerCount(params_.threads);
   const std::size_t chunk = std::clamp<std::size_t>(requests.size() / (8 * threads), 1, 32);
   // A run's requests are mostly one start's (the allocator asks row by row), so each finds what the
-  // bound needs of its start once per run of equal starts.
+  // bound needs of its start once per run of equal starts; a goal's, once per thread while it
+  // stays in that thread's cache.
   parallelFor((requests.size() + chunk - 1) / chunk, threads, [&](std::size_t j) {
     const std::size_t end = std::min(requests.size(), (j + 1) * chunk);
     const planning_detail::Bug2Bound* bound = nullptr;
@@ -141,7 +173,7 @@ std::vector<double> BugPlanner::solveLengthBounds(const std::vector<PlanRequest>
         bound = of[k];
         start = bound->start(q.start);
       }
-      out[k] = (*bound)(start, q.goal, bound->target(q.goal));
+      out[k] = (*bound)(start, q.goal, cachedTarget(*bound, q.goal));
     }
   });
   return out;

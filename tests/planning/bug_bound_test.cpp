@@ -166,8 +166,9 @@ TEST(BugLengthBound, IsTheStraightLineForTheOtherVariants) {
 }
 
 // Requests in runs of one start (as the lazy allocator asks), the runs interleaved with other
-// starts, with starts in the blocked band (on the walls) and on boundaries: a batch finds each
-// start's part once per run, and each bound is the one the request gets alone.
+// starts, with starts and goals in the blocked band (on the walls) and on boundaries: a batch
+// finds each start's part once per run and each goal's once while a thread's cache holds it, and
+// each bound is the one the bound itself gives the request alone.
 TEST(BugLengthBound, ABatchGivesEachRequestItsOwnBound) {
   const World world = loadMap(std::string(RBSO_SOURCE_DIR) + "/maps/swarm-100-map.yaml");
   const CollisionWorld collision(world);
@@ -181,14 +182,25 @@ TEST(BugLengthBound, ABatchGivesEachRequestItsOwnBound) {
     for (int k = 0; k < length; ++k) requests.push_back({s, points[rng.index(points.size())], 5.0});
     if (run % 3 == 0) requests.push_back({points[rng.index(points.size())], s, 5.0});  // a run of one
   }
+  // And 3,000 goals more, so that goals share the slots of the threads' caches of goal targets.
+  for (const Vec2& g : sampleFreePoints(world, 3000, 5.0, 0.0, rng)) requests.push_back({points[0], g, 5.0});
   const std::vector<double> together = bug->lengthBounds(requests);
   ASSERT_EQ(together.size(), requests.size());
-  int tighter = 0;
+  // Against the bound itself, with nothing found once for several requests (the planner's
+  // defaults: sensor range 50, goal tolerance 1e-6, auto direction, 32 circle segments).
+  const FreeSpace space(world, 5.0, 32);
+  const planning_detail::Bug2Bound direct(space, 50.0, 1e-6, 0);
+  int tighter = 0, blockedGoals = 0;
   for (std::size_t k = 0; k < requests.size(); ++k) {
-    EXPECT_EQ(together[k], bug->lengthBounds({requests[k]}).front()) << k;  // bit for bit
+    EXPECT_EQ(together[k], direct(requests[k].start, requests[k].goal)) << k;  // bit for bit
+    if (k % 50 == 0) {
+      EXPECT_EQ(together[k], bug->lengthBounds({requests[k]}).front()) << k;
+    }
     if (together[k] > (requests[k].goal - requests[k].start).norm() * (1.0 + 1e-9)) ++tighter;
+    if (space.blocked(requests[k].goal)) ++blockedGoals;
   }
-  EXPECT_GT(tighter, 50);  // bounds that depend on the start's obstacles, not only straight lines
+  EXPECT_GT(tighter, 50);        // bounds that depend on the start's obstacles, not only straight lines
+  EXPECT_GT(blockedGoals, 100);  // goals whose target is not the goal (on the walls)
 }
 
 // The pass over every vertex that planning_detail::lineCrossesConvexRing() stands for.
