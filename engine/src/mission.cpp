@@ -398,6 +398,7 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
   auto allFound = [&] { return record.targetsFound() == static_cast<int>(placement.targets.size()); };
 
   // Reads the signal at a robot's position, updates its pbest and captures a target in reach.
+  const bool captureGivesSignal = field.captureThreshold() > 0.0;  // false only if exp() underflows
   auto sense = [&](int i, int step) {
     Robot& robot = robots[i];
     if (robot.failed) return;
@@ -408,6 +409,9 @@ RunRecord runMission(const Scenario& scenario, const MissionComponents& c, const
       robot.pbestPos = robot.pos;
     }
     if (robot.handling >= 0) return;
+    // An active target within epsilon gives at least captureThreshold() > 0, so a reading with no
+    // source has none (most positions, away from every target: 0.4 s of the 1,000-robot run).
+    if (reading.source < 0 && captureGivesSignal) return;
     // The first target in index order within epsilon (<= R, so among the field's candidates).
     const double eps = scenario.signal.captureDistance;
     int hit = -1;
