@@ -114,6 +114,22 @@ targets: [[100, 50]]
   EXPECT_EQ(r.stepOfCapture(1), 40);
 }
 
+// A signal so steep that it is 0 in doubles at the capture distance (exp(-10 / 0.05^2)): the
+// capture does not depend on reading it (the mission skips the capture search only where a
+// target in reach would be heard).
+TEST(Mission, CapturesATargetWhoseSignalUnderflowsAtEpsilon) {
+  Harness h(R"(map: {bounds: {min: [0, 0], max: [300, 100]}}
+swarm: {robots: 1, start: {positions: [[50, 50]]}}
+targets: [[100, 50]]
+signal: {a: 0.05}
+)",
+            {{250, 50}});
+  const RunRecord r = h.run();
+  ASSERT_EQ(r.captures.size(), 1u);
+  EXPECT_EQ(r.captures[0].step, 40);
+  EXPECT_NEAR(r.captures[0].position.x(), 90.0, 1e-9);
+}
+
 // The capacity check before placement: 15 discs of radius 10 (4,712 units^2) cannot take 90% of
 // the 4,000 units^2 the obstacle leaves; 2 of them pass it and are placed, also when the obstacle
 // is listed twice (the obstacles' total area then exceeds what they cover).
