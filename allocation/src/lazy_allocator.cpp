@@ -193,29 +193,24 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
   std::vector<double> aheadU, aheadV;  // the duals before the re-solve
   // Until `stop`. It reads only entries neither planned nor refined: the re-solve writes none.
   const auto refineAhead = [&](const std::vector<int>& aheadRows, const std::atomic<bool>& stop) {
-    std::vector<double> reduced(static_cast<std::size_t>(cols));
-    std::vector<std::pair<double, int>> scratch;
-    std::vector<int> next;
+    std::vector<std::pair<double, int>> next;
     std::vector<MatrixCell> cells;
     for (const int r : aheadRows) {
-      const double* row = current.values.data() + static_cast<std::size_t>(r) * cols;
-      for (int c = 0; c < cols; ++c)
-        reduced[static_cast<std::size_t>(c)] =
-            row[c] - aheadU[static_cast<std::size_t>(r)] - aheadV[static_cast<std::size_t>(c)];
-      const std::size_t first = static_cast<std::size_t>(key(r, 0));
       next.clear();
-      allocation_detail::appendLeastColumns(
-          reduced.data(), cols, static_cast<std::size_t>(refineBatchSize[static_cast<std::size_t>(r)]),
-          [&](int c) {
-            const std::size_t k = first + static_cast<std::size_t>(c);
-            return !out.exact[k] && !refined[k] && std::isnan(aheadBound[k]);
-          },
-          scratch, next);
-      for (std::size_t at = 0; at < next.size(); at += kAheadChunk) {
+      const double* row = current.values.data() + static_cast<std::size_t>(r) * cols;
+      for (int c = 0; c < cols; ++c) {
+        const std::size_t k = static_cast<std::size_t>(key(r, c));
+        if (out.exact[k] || refined[k] || !std::isnan(aheadBound[k])) continue;
+        next.emplace_back(row[c] - aheadU[static_cast<std::size_t>(r)] - aheadV[static_cast<std::size_t>(c)],
+                          c);
+      }
+      const std::size_t size =
+          leastFirst(next, static_cast<std::size_t>(refineBatchSize[static_cast<std::size_t>(r)]));
+      for (std::size_t first = 0; first < size; first += kAheadChunk) {
         if (!waitForAhead && stop.load(std::memory_order_relaxed)) return;
         cells.clear();
-        for (std::size_t k = at; k < std::min(next.size(), at + kAheadChunk); ++k)
-          cells.push_back({r, next[k]});
+        for (std::size_t k = first; k < std::min(size, first + kAheadChunk); ++k)
+          cells.push_back({r, next[k].second});
         if (!refineCells(cells)) return;
       }
     }
