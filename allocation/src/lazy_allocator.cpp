@@ -191,7 +191,9 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
   // rest; it asks for the same cells either way, and a refined bound depends on its cell alone, so
   // nothing but the time depends on it.
   std::vector<double> aheadU, aheadV;  // the duals before the re-solve
-  // Until `stop`. It reads only entries neither planned nor refined: the re-solve writes none.
+  // Until `stop`. It reads only entries neither planned nor refined: the re-solve writes none, but
+  // it writes the others meanwhile, so an entry is tested before it is read (reading a whole row
+  // first was a data race that TSan caught).
   const auto refineAhead = [&](const std::vector<int>& aheadRows, const std::atomic<bool>& stop) {
     std::vector<std::pair<double, int>> next;
     std::vector<MatrixCell> cells;
