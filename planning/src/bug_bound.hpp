@@ -27,8 +27,9 @@
 // the segment enters, the side of the line at every few of its vertices and then at those between
 // the two samples where it changes (lineCrossesConvexRing; no boundary walk, no collision query):
 // 1.58 us against 22.9 us for a Bug2 query on the pairs the lazy allocator priced on
-// maps/swarm-1000.yaml, with a pass over every vertex; 1.47 us against 1.62 us on BM_BugScaleBounds'
-// pairs now (with the flat arrays below and a batch's start found once per run).
+// maps/swarm-1000.yaml, with a pass over every vertex; 1.43 us against 1.62 us on BM_BugScaleBounds'
+// pairs now (with the flat arrays below, and BugPlanner::solveLengthBounds finding a start's part
+// once per run of requests and a goal's target through each thread's cache).
 
 #include "box_grid.hpp"
 
