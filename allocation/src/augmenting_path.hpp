@@ -13,6 +13,7 @@
 #include "rbso/core/error.hpp"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -45,7 +46,8 @@ class AugmentingPathSolver {
         listV_(cols),
         listPath_(cols),
         tieRank_(cols),
-        rankHolder_(cols) {
+        rankHolder_(cols),
+        blockLeast_(static_cast<std::size_t>(cols / kBlock * 4)) {
     setWideVectors(true);
     scanned_.reserve(static_cast<std::size_t>(cols));
     scannedV_.reserve(static_cast<std::size_t>(cols));
@@ -141,6 +143,8 @@ class AugmentingPathSolver {
   // list scan was a scalar loop: the contiguous scan is 1.7x slower at 50 and 100 columns, 1.2x
   // faster at 120, 1.4-1.6x at 150-300, 1.2-1.4x at 1,000. Both make the same choices.
   static constexpr int kContiguousFrom = 128;
+  // Columns (or list positions) per block of blockLeast_: four AVX2 vectors.
+  static constexpr int kBlock = 16;
 
   int rows_;
   int cols_;
@@ -270,7 +274,20 @@ class AugmentingPathSolver {
     const double from = i;
     const __m256d vMin = _mm256_set1_pd(minVal), vU = _mm256_set1_pd(ui), vFrom = _mm256_set1_pd(from);
     __m256d least = _mm256_set1_pd(std::numeric_limits<double>::infinity());
+    double* blocks = blockLeast_.data();
     int j = 0;
+    for (; j + kBlock <= cols_; j += kBlock) {
+      const __m256d block = _mm256_min_pd(
+          _mm256_min_pd(relaxFour(_mm256_loadu_pd(row + j), vv + j, label + j, pathRow + j, vMin, vU, vFrom),
+                        relaxFour(_mm256_loadu_pd(row + j + 4), vv + j + 4, label + j + 4, pathRow + j + 4,
+                                  vMin, vU, vFrom)),
+          _mm256_min_pd(relaxFour(_mm256_loadu_pd(row + j + 8), vv + j + 8, label + j + 8, pathRow + j + 8,
+                                  vMin, vU, vFrom),
+                        relaxFour(_mm256_loadu_pd(row + j + 12), vv + j + 12, label + j + 12,
+                                  pathRow + j + 12, vMin, vU, vFrom)));
+      _mm256_storeu_pd(blocks + j / 4, block);
+      least = _mm256_min_pd(least, block);
+    }
     for (; j + 4 <= cols_; j += 4) {
       least = _mm256_min_pd(
           least, relaxFour(_mm256_loadu_pd(row + j), vv + j, label + j, pathRow + j, vMin, vU, vFrom));
@@ -279,6 +296,10 @@ class AugmentingPathSolver {
     _mm256_storeu_pd(lanes, least);
     double lowest = std::min(std::min(lanes[0], lanes[1]), std::min(lanes[2], lanes[3]));
     return relaxFrom(j, row, ui, minVal, i, lowest);
+  }
+
+  __attribute__((target("avx2"))) static __m256d loadFour(const std::array<double, 4>& x) {
+    return _mm256_loadu_pd(x.data());
   }
 
   // Four columns' step of both scans: label = min(label, minVal + entry - u_i - v_j) and the path
@@ -296,21 +317,48 @@ class AugmentingPathSolver {
     return now;
   }
 
+  // Right after relaxAvx2() only: it left the blocks' least labels in blockLeast_.
   __attribute__((target("avx2"))) int leastLabelledAvx2(double lowest) const {
     const double* label = label_.data();
-    const __m256d target = _mm256_set1_pd(lowest);
     int chosen = -1;
-    int j = 0;
-    for (; j + 8 <= cols_; j += 8) {  // two vectors a step: one well-predicted branch per 8 columns
-      const int mask = _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(label + j), target, _CMP_EQ_OQ)) |
-                       _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(label + j + 4), target, _CMP_EQ_OQ))
-                           << 4;
-      for (int bits = mask; bits != 0; bits &= bits - 1) consider(j + __builtin_ctz(bits), chosen);
-    }
-    for (; j < cols_; ++j) {
+    const int end = leastInBlocks(lowest, cols_, [&](int j) {
+      if (label[j] == lowest) consider(j, chosen);
+    });
+    for (int j = end; j < cols_; ++j) {
       if (label[j] == lowest) consider(j, chosen);
     }
     return chosen;
+  }
+
+  // The scans' blocks of kBlock columns (or list positions), each with the least label of each of
+  // its four lanes (lane l: positions l, l + 4, l + 8, l + 12 of the block), written by the AVX2
+  // relaxations. A search step then compares a quarter as many values to find the least label's
+  // positions: visit(p) for every position p < the returned end in a lane whose least is `lowest`
+  // (a superset of the positions labelled `lowest`); the caller checks the rest itself.
+  template <typename Visit>
+  __attribute__((target("avx2"))) int leastInBlocks(double lowest, int count, const Visit& visit) const {
+    const double* blocks = blockLeast_.data();
+    const __m256d target = _mm256_set1_pd(lowest);
+    const int end = count / kBlock * kBlock;
+    int b = 0;
+    for (; b + 2 * kBlock <= end; b += 2 * kBlock) {  // two blocks a step: one branch per 32 positions
+      const int mask =
+          _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(blocks + b / 4), target, _CMP_EQ_OQ)) |
+          _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(blocks + b / 4 + 4), target, _CMP_EQ_OQ)) << 4;
+      for (int bits = mask; bits != 0; bits &= bits - 1) {
+        const int lane = __builtin_ctz(bits);
+        const int first = b + (lane & 4) * 4 + (lane & 3);
+        for (int k = 0; k < kBlock; k += 4) visit(first + k);
+      }
+    }
+    for (; b < end; b += kBlock) {
+      const int mask = _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(blocks + b / 4), target, _CMP_EQ_OQ));
+      for (int bits = mask; bits != 0; bits &= bits - 1) {
+        const int first = b + __builtin_ctz(bits);
+        for (int k = 0; k < kBlock; k += 4) visit(first + k);
+      }
+    }
+    return end;
   }
 #endif
 
@@ -383,13 +431,28 @@ class AugmentingPathSolver {
     const double* vv = listV_.data();
     const __m256d vMin = _mm256_set1_pd(minVal), vU = _mm256_set1_pd(ui), vFrom = _mm256_set1_pd(i);
     __m256d least = _mm256_set1_pd(std::numeric_limits<double>::infinity());
+    // Four loads rather than a gather instruction (faster on the AMD Zen measured).
+    const auto entries = [row, listed](int it) {
+      return std::array<double, 4>{row[listed[it]], row[listed[it + 1]], row[listed[it + 2]],
+                                   row[listed[it + 3]]};
+    };
+    double* blocks = blockLeast_.data();
     int it = 0;
-    for (; it + 4 <= count; it += 4) {
-      // Four loads rather than a gather instruction (faster on the AMD Zen measured).
-      const __m256d entries =
-          _mm256_set_pd(row[listed[it + 3]], row[listed[it + 2]], row[listed[it + 1]], row[listed[it]]);
-      least = _mm256_min_pd(least, relaxFour(entries, vv + it, label + it, path + it, vMin, vU, vFrom));
+    for (; it + kBlock <= count; it += kBlock) {
+      const __m256d block = _mm256_min_pd(
+          _mm256_min_pd(relaxFour(loadFour(entries(it)), vv + it, label + it, path + it, vMin, vU, vFrom),
+                        relaxFour(loadFour(entries(it + 4)), vv + it + 4, label + it + 4, path + it + 4, vMin,
+                                  vU, vFrom)),
+          _mm256_min_pd(relaxFour(loadFour(entries(it + 8)), vv + it + 8, label + it + 8, path + it + 8, vMin,
+                                  vU, vFrom),
+                        relaxFour(loadFour(entries(it + 12)), vv + it + 12, label + it + 12, path + it + 12,
+                                  vMin, vU, vFrom)));
+      _mm256_storeu_pd(blocks + it / 4, block);
+      least = _mm256_min_pd(least, block);
     }
+    for (; it + 4 <= count; it += 4)
+      least = _mm256_min_pd(
+          least, relaxFour(loadFour(entries(it)), vv + it, label + it, path + it, vMin, vU, vFrom));
     double lanes[4];
     _mm256_storeu_pd(lanes, least);
     lowest = relaxListFrom(it, count, row, ui, minVal, i,
@@ -397,18 +460,13 @@ class AugmentingPathSolver {
     return leastListed(lowest, count);
   }
 
-  // leastListed()'s first positions, eight at a time; returns where the scalar steps go on.
+  // leastListed()'s first positions, through the blocks relaxRemainingAvx2() just wrote; returns
+  // where the scalar steps go on.
   __attribute__((target("avx2"))) int leastListedAvx2(double lowest, int count, int& at) const {
     const double* label = listLabel_.data();
-    const __m256d target = _mm256_set1_pd(lowest);
-    int it = 0;
-    for (; it + 8 <= count; it += 8) {
-      const int mask = _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(label + it), target, _CMP_EQ_OQ)) |
-                       _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(label + it + 4), target, _CMP_EQ_OQ))
-                           << 4;
-      for (int bits = mask; bits != 0; bits &= bits - 1) considerListed(it + __builtin_ctz(bits), at);
-    }
-    return it;
+    return leastInBlocks(lowest, count, [&](int it) {
+      if (label[it] == lowest) considerListed(it, at);
+    });
   }
 #endif
 
@@ -462,6 +520,7 @@ class AugmentingPathSolver {
   std::vector<int> tieRank_, rankHolder_;  // a column's rank; the column holding a rank
   std::vector<int> scanned_;               // settled columns in order; the last is the sink
   std::vector<double> scannedV_;           // their v before the search
+  std::vector<double> blockLeast_;         // per block of kBlock scanned positions: its lanes' least labels
 };
 
 }  // namespace detail
