@@ -140,9 +140,12 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
   // twice the queries it needs, and only log2 as many rounds and re-solves.
   std::vector<int> batchSize(static_cast<std::size_t>(rows), 1);
   // With a model that refines its bounds, an entry is refined before it is planned: a row whose
-  // assigned entry is a plain bound refines it (with its next candidates, 16, 32, ... 256 at a time:
+  // assigned entry is a plain bound refines it (with its next candidates, 16, 32, then 64 at a time:
   // refining costs a fraction of planning), and only a refined assigned entry is planned. Rounds
   // that refine plan nothing, so no pair is planned for an assignment that refining would change.
+  // A cap of 64 rather than 256: on the 1,000-robot scenario, seeds 1-4, a row that had asked for
+  // 128 was asked again in the next round 12% of the time and one that had asked for 256 only 2%,
+  // and the cap ran 7-20% faster (docs/large-swarms.md).
   std::vector<int> refineBatchSize(static_cast<std::size_t>(rows), 16);
   // For each ask {r, except, size}: the `size` cells of row r with the least reduced costs under
   // the current duals, other than column `except`, among those not yet planned and, with a
@@ -229,6 +232,12 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
     for (const MatrixCell& cell : asked) {
       if (aheadRows.empty() || aheadRows.back() != cell.row) aheadRows.push_back(cell.row);
     }
+    // Smaller next batches first: they are the likelier to be asked for (a row that has asked for
+    // 16 cells asks again in the next round about half the time, one that has asked for 64 about
+    // 30%), and the re-solve often ends before every row is done.
+    std::stable_sort(aheadRows.begin(), aheadRows.end(), [&](int a, int b) {
+      return refineBatchSize[static_cast<std::size_t>(a)] < refineBatchSize[static_cast<std::size_t>(b)];
+    });
     solver.duals(aheadU, aheadV);
     solveWhileRefining(
         [&] {
@@ -262,7 +271,7 @@ Allocation LazyAllocator::allocate(const std::vector<Vec2>& starts, const std::v
         }
         int& size = refineBatchSize[static_cast<std::size_t>(r)];
         asks.push_back({r, c, size - 1});
-        size = std::min(2 * size, 256);
+        size = std::min(2 * size, 64);
       }
       askWithCheapest(asks, false, toRefine);
     }

@@ -15,7 +15,7 @@
 /// A model whose bounds can be refined (CostModel::refinesBounds: Bug2's length bound, exact where
 /// its m-line meets only isolated convex obstacles, at a fraction of a query's price) adds a tier:
 /// an assigned entry that is a plain bound is refined first (with its row's next candidates by
-/// reduced cost, 16, 32, ... 256 at a time), and only a refined assigned entry is planned (with its
+/// reduced cost, 16, 32, then 64 at a time), and only a refined assigned entry is planned (with its
 /// row's refined candidates, as above). A round refines or plans, never both, so nothing is planned
 /// for an assignment that refining would still change. The refined bounds are bounds too, so the
 /// optimality argument is the same.
@@ -23,7 +23,8 @@
 /// Refining ahead: the solver runs on one thread, so while it runs a second thread (when the
 /// thread budget has one) refines what is likely to be asked: during the cold solve each row's
 /// cells nearest by the plain bound, during each re-solve the next batch of the rows just refined
-/// or planned (by reduced cost under the duals before the re-solve), until the solver is done. A
+/// or planned (by reduced cost under the duals before the re-solve; rows with smaller batches
+/// first, as the likelier to be asked again), until the solver is done. A
 /// refine round then takes those bounds and refines only the rest. The rounds ask for the same cells
 /// either way and a refined bound depends on its cell alone (CostModel::refinedBounds), so the
 /// allocation, its counts included, is the same whatever was computed ahead; only the time differs.
