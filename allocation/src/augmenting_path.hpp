@@ -13,7 +13,6 @@
 #include "rbso/core/error.hpp"
 
 #include <algorithm>
-#include <array>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -298,8 +297,10 @@ class AugmentingPathSolver {
     return relaxFrom(j, row, ui, minVal, i, lowest);
   }
 
-  __attribute__((target("avx2"))) static __m256d loadFour(const std::array<double, 4>& x) {
-    return _mm256_loadu_pd(x.data());
+  // The row's entries of list positions it to it + 3: four loads rather than a gather instruction
+  // (faster on the AMD Zen measured).
+  __attribute__((target("avx2"))) static __m256d listedEntries(const double* row, const int* listed, int it) {
+    return _mm256_set_pd(row[listed[it + 3]], row[listed[it + 2]], row[listed[it + 1]], row[listed[it]]);
   }
 
   // Four columns' step of both scans: label = min(label, minVal + entry - u_i - v_j) and the path
@@ -431,28 +432,24 @@ class AugmentingPathSolver {
     const double* vv = listV_.data();
     const __m256d vMin = _mm256_set1_pd(minVal), vU = _mm256_set1_pd(ui), vFrom = _mm256_set1_pd(i);
     __m256d least = _mm256_set1_pd(std::numeric_limits<double>::infinity());
-    // Four loads rather than a gather instruction (faster on the AMD Zen measured).
-    const auto entries = [row, listed](int it) {
-      return std::array<double, 4>{row[listed[it]], row[listed[it + 1]], row[listed[it + 2]],
-                                   row[listed[it + 3]]};
-    };
     double* blocks = blockLeast_.data();
     int it = 0;
     for (; it + kBlock <= count; it += kBlock) {
       const __m256d block = _mm256_min_pd(
-          _mm256_min_pd(relaxFour(loadFour(entries(it)), vv + it, label + it, path + it, vMin, vU, vFrom),
-                        relaxFour(loadFour(entries(it + 4)), vv + it + 4, label + it + 4, path + it + 4, vMin,
-                                  vU, vFrom)),
-          _mm256_min_pd(relaxFour(loadFour(entries(it + 8)), vv + it + 8, label + it + 8, path + it + 8, vMin,
-                                  vU, vFrom),
-                        relaxFour(loadFour(entries(it + 12)), vv + it + 12, label + it + 12, path + it + 12,
-                                  vMin, vU, vFrom)));
+          _mm256_min_pd(
+              relaxFour(listedEntries(row, listed, it), vv + it, label + it, path + it, vMin, vU, vFrom),
+              relaxFour(listedEntries(row, listed, it + 4), vv + it + 4, label + it + 4, path + it + 4, vMin,
+                        vU, vFrom)),
+          _mm256_min_pd(relaxFour(listedEntries(row, listed, it + 8), vv + it + 8, label + it + 8,
+                                  path + it + 8, vMin, vU, vFrom),
+                        relaxFour(listedEntries(row, listed, it + 12), vv + it + 12, label + it + 12,
+                                  path + it + 12, vMin, vU, vFrom)));
       _mm256_storeu_pd(blocks + it / 4, block);
       least = _mm256_min_pd(least, block);
     }
     for (; it + 4 <= count; it += 4)
       least = _mm256_min_pd(
-          least, relaxFour(loadFour(entries(it)), vv + it, label + it, path + it, vMin, vU, vFrom));
+          least, relaxFour(listedEntries(row, listed, it), vv + it, label + it, path + it, vMin, vU, vFrom));
     double lanes[4];
     _mm256_storeu_pd(lanes, least);
     lowest = relaxListFrom(it, count, row, ui, minVal, i,
