@@ -39,17 +39,18 @@ class AugmentingPathSolver {
         row4col(cols, -1),
         label_(cols),
         settled_(cols),
-        pathRow_(cols, -1.0),
+        step_(cols, 0),
         remaining_(cols),
         listLabel_(cols),
         listV_(cols),
-        listPath_(cols),
         tieRank_(cols),
         rankHolder_(cols),
         blockLeast_(static_cast<std::size_t>(cols / kBlock * 4)) {
     setWideVectors(true);
     scanned_.reserve(static_cast<std::size_t>(cols));
     scannedV_.reserve(static_cast<std::size_t>(cols));
+    visitedRow_.reserve(static_cast<std::size_t>(cols) + 1);
+    visitedDistance_.reserve(static_cast<std::size_t>(cols) + 1);
   }
 
   int rows() const { return rows_; }
@@ -72,6 +73,8 @@ class AugmentingPathSolver {
     constexpr double kInf = std::numeric_limits<double>::infinity();
     scanned_.clear();
     scannedV_.clear();
+    visitedRow_.assign(1, current);
+    visitedDistance_.assign(1, 0.0);
     for (int j = 0; j < cols_; ++j) tieRank_[j] = rankHolder_[j] = remaining_[j] = j;
     double minVal = 0.0;
     int sink = -1;
@@ -90,6 +93,15 @@ class AugmentingPathSolver {
       throw;
     }
 
+    // The augmenting path ending at `sink`, before the duals change (its rows are found from them).
+    path_.clear();
+    for (int j = sink;;) {
+      const int r = labelSource(c, j);
+      path_.emplace_back(j, r);
+      if (r == current) break;
+      j = col4row[r];
+    }
+
     // Dual update: keeps c - u - v >= 0 and tight on the matching and on the path. The rows the
     // search visited are `current` and the rows matched to the scanned columns before the sink.
     u[current] += minVal;
@@ -100,13 +112,27 @@ class AugmentingPathSolver {
       v[j] = scannedV_[k] - gain;
     }
 
-    // Flip the augmenting path ending at `sink`.
-    for (int j = sink;;) {
-      const int r = static_cast<int>(pathRow_[j]);
+    // Flip it.
+    for (const auto& [j, r] : path_) {
       row4col[j] = r;
-      std::swap(col4row[r], j);
-      if (r == current) break;
+      col4row[r] = j;
     }
+  }
+
+  // The row the settled column j's label came from: the first row the search reached whose entry
+  // gives that label, recomputed with the arithmetic of the scans and the duals they used (the
+  // scans keep no row per column: one store per column fewer in every step, for a walk over the
+  // rows reached, a few times per search).
+  int labelSource(const double* c, int j) const {
+    const std::size_t stride = static_cast<std::size_t>(cols_);
+    const int step = step_[j];
+    const double vj = scannedV_[static_cast<std::size_t>(step)];
+    for (int k = 0; k <= step; ++k) {
+      const int r = visitedRow_[static_cast<std::size_t>(k)];
+      if (visitedDistance_[static_cast<std::size_t>(k)] + c[r * stride + j] - u[r] - vj == settled_[j])
+        return r;
+    }
+    throw Error("hungarian: internal error (a label without a source)");
   }
 
   /// Jonker & Volgenant's column reduction, for a square problem (rows == cols, so column
@@ -168,21 +194,19 @@ class AugmentingPathSolver {
       double lowest;
       int j;
       if constexpr (kContiguous) {
-        lowest = relax(row, u[i], minVal, i);
+        lowest = relax(row, u[i], minVal);
         j = leastLabelled(lowest);
       } else {
-        const int at = relaxRemaining(row, u[i], minVal, i, numRemaining, lowest);
+        const int at = relaxRemaining(row, u[i], minVal, numRemaining, lowest);
         j = at < 0 ? -1 : remaining_[at];
         if (at >= 0) {
           // Back to the column's own entries for what follows, and out of the list (swap with the
           // last: the choices do not depend on the list's order, only on the ranks).
           label_[j] = listLabel_[at];
-          pathRow_[j] = listPath_[at];
           const int last = numRemaining - 1;
           remaining_[at] = remaining_[last];
           listLabel_[at] = listLabel_[last];
           listV_[at] = listV_[last];
-          listPath_[at] = listPath_[last];
         }
       }
       if (j < 0) throw Error("hungarian: internal error (no finite augmenting path)");
@@ -191,6 +215,7 @@ class AugmentingPathSolver {
       // the scans (every reduced cost of the column is then +inf) until augment() restores v_j.
       settled_[j] = label_[j];
       label_[j] = kInf;
+      step_[j] = static_cast<int>(scanned_.size());
       scanned_.push_back(j);
       scannedV_.push_back(v[j]);
       v[j] = -kInf;
@@ -199,6 +224,8 @@ class AugmentingPathSolver {
       rankHolder_[tieRank_[j]] = moved;
       if (row4col[j] < 0) return j;
       i = row4col[j];
+      visitedRow_.push_back(i);
+      visitedDistance_.push_back(minVal);
       if constexpr (kContiguous) {
         if (3 * numRemaining < 2 * cols_) {
           int k = 0;
@@ -213,33 +240,28 @@ class AugmentingPathSolver {
   }
 
   // One Dijkstra step from row i (`row`, potential ui) reached at distance minVal: every column's
-  // label becomes min(label, minVal + c_ij - u_i - v_j), remembering i where it fell; returns the
+  // label becomes min(label, minVal + c_ij - u_i - v_j); returns the
   // least label. All columns are scanned, settled ones too (their labels stay +inf, see augment):
   // a contiguous pass the processor runs two columns at a time, with the same arithmetic as
   // visiting a list of the remaining columns one by one (which scipy does, and this did).
   // The AVX2 clones do the same operations on each column, in the same order, so they make the
   // same choices bit for bit; only the width differs.
-  double relax(const double* row, double ui, double minVal, int i) {
+  double relax(const double* row, double ui, double minVal) {
 #if defined(RBSO_AVX2_CLONES)
-    if (avx2_) return relaxAvx2(row, ui, minVal, i);
+    if (avx2_) return relaxAvx2(row, ui, minVal);
 #endif
     double* label = label_.data();
-    double* pathRow = pathRow_.data();
     const double* vv = v.data();
-    const double from = i;
     double lowest = std::numeric_limits<double>::infinity();
     int j = 0;
 #if defined(__SSE2__)
-    const __m128d vMin = _mm_set1_pd(minVal), vU = _mm_set1_pd(ui), vFrom = _mm_set1_pd(from);
+    const __m128d vMin = _mm_set1_pd(minVal), vU = _mm_set1_pd(ui);
     auto step = [&](int k) {
       const __m128d reduced =
           _mm_sub_pd(_mm_sub_pd(_mm_add_pd(vMin, _mm_loadu_pd(row + k)), vU), _mm_loadu_pd(vv + k));
-      const __m128d old = _mm_loadu_pd(label + k);
-      const __m128d fell = _mm_cmplt_pd(reduced, old);
-      const __m128d now = _mm_or_pd(_mm_and_pd(fell, reduced), _mm_andnot_pd(fell, old));
+      // minpd returns its second operand unless the first is less: the label falls only when lower.
+      const __m128d now = _mm_min_pd(reduced, _mm_loadu_pd(label + k));
       _mm_storeu_pd(label + k, now);
-      _mm_storeu_pd(pathRow + k,
-                    _mm_or_pd(_mm_and_pd(fell, vFrom), _mm_andnot_pd(fell, _mm_loadu_pd(pathRow + k))));
       return now;
     };
     __m128d least = _mm_set1_pd(lowest);
@@ -248,53 +270,43 @@ class AugmentingPathSolver {
     _mm_storeu_pd(lanes, least);
     lowest = std::min(lanes[0], lanes[1]);
 #endif
-    return relaxFrom(j, row, ui, minVal, i, lowest);
+    return relaxFrom(j, row, ui, minVal, lowest);
   }
 
   // relax()'s scalar steps, from column j to the end; returns the least of `lowest` and their labels.
-  double relaxFrom(int j, const double* row, double ui, double minVal, int i, double lowest) {
-    const double from = i;
+  double relaxFrom(int j, const double* row, double ui, double minVal, double lowest) {
     for (; j < cols_; ++j) {
       const double reduced = minVal + row[j] - ui - v[j];
-      if (reduced < label_[j]) {
-        label_[j] = reduced;
-        pathRow_[j] = from;
-      }
+      if (reduced < label_[j]) label_[j] = reduced;
       lowest = std::min(lowest, label_[j]);
     }
     return lowest;
   }
 
 #if defined(RBSO_AVX2_CLONES)
-  __attribute__((target("avx2"))) double relaxAvx2(const double* row, double ui, double minVal, int i) {
+  __attribute__((target("avx2"))) double relaxAvx2(const double* row, double ui, double minVal) {
     double* label = label_.data();
-    double* pathRow = pathRow_.data();
     const double* vv = v.data();
-    const double from = i;
-    const __m256d vMin = _mm256_set1_pd(minVal), vU = _mm256_set1_pd(ui), vFrom = _mm256_set1_pd(from);
+    const __m256d vMin = _mm256_set1_pd(minVal), vU = _mm256_set1_pd(ui);
     __m256d least = _mm256_set1_pd(std::numeric_limits<double>::infinity());
     double* blocks = blockLeast_.data();
     int j = 0;
     for (; j + kBlock <= cols_; j += kBlock) {
       const __m256d block = _mm256_min_pd(
-          _mm256_min_pd(relaxFour(_mm256_loadu_pd(row + j), vv + j, label + j, pathRow + j, vMin, vU, vFrom),
-                        relaxFour(_mm256_loadu_pd(row + j + 4), vv + j + 4, label + j + 4, pathRow + j + 4,
-                                  vMin, vU, vFrom)),
-          _mm256_min_pd(relaxFour(_mm256_loadu_pd(row + j + 8), vv + j + 8, label + j + 8, pathRow + j + 8,
-                                  vMin, vU, vFrom),
-                        relaxFour(_mm256_loadu_pd(row + j + 12), vv + j + 12, label + j + 12,
-                                  pathRow + j + 12, vMin, vU, vFrom)));
+          _mm256_min_pd(relaxFour(_mm256_loadu_pd(row + j), vv + j, label + j, vMin, vU),
+                        relaxFour(_mm256_loadu_pd(row + j + 4), vv + j + 4, label + j + 4, vMin, vU)),
+          _mm256_min_pd(relaxFour(_mm256_loadu_pd(row + j + 8), vv + j + 8, label + j + 8, vMin, vU),
+                        relaxFour(_mm256_loadu_pd(row + j + 12), vv + j + 12, label + j + 12, vMin, vU)));
       _mm256_storeu_pd(blocks + j / 4, block);
       least = _mm256_min_pd(least, block);
     }
     for (; j + 4 <= cols_; j += 4) {
-      least = _mm256_min_pd(
-          least, relaxFour(_mm256_loadu_pd(row + j), vv + j, label + j, pathRow + j, vMin, vU, vFrom));
+      least = _mm256_min_pd(least, relaxFour(_mm256_loadu_pd(row + j), vv + j, label + j, vMin, vU));
     }
     double lanes[4];
     _mm256_storeu_pd(lanes, least);
     double lowest = std::min(std::min(lanes[0], lanes[1]), std::min(lanes[2], lanes[3]));
-    return relaxFrom(j, row, ui, minVal, i, lowest);
+    return relaxFrom(j, row, ui, minVal, lowest);
   }
 
   // The row's entries of list positions it to it + 3: four loads rather than a gather instruction
@@ -303,18 +315,15 @@ class AugmentingPathSolver {
     return _mm256_set_pd(row[listed[it + 3]], row[listed[it + 2]], row[listed[it + 1]], row[listed[it]]);
   }
 
-  // Four columns' step of both scans: label = min(label, minVal + entry - u_i - v_j) and the path
-  // row `from` where it fell, in the scalar steps' order of operations; returns the new labels.
+  // Four columns' step of both scans: label = min(label, minVal + entry - u_i - v_j), in the scalar
+  // steps' order of operations (vminpd keeps the label unless the new value is less); returns the
+  // new labels.
   __attribute__((target("avx2"))) static __m256d relaxFour(__m256d entries, const double* vv, double* label,
-                                                           double* path, __m256d vMin, __m256d vU,
-                                                           __m256d vFrom) {
+                                                           __m256d vMin, __m256d vU) {
     const __m256d reduced =
         _mm256_sub_pd(_mm256_sub_pd(_mm256_add_pd(vMin, entries), vU), _mm256_loadu_pd(vv));
-    const __m256d old = _mm256_loadu_pd(label);
-    const __m256d fell = _mm256_cmp_pd(reduced, old, _CMP_LT_OQ);
-    const __m256d now = _mm256_blendv_pd(old, reduced, fell);
+    const __m256d now = _mm256_min_pd(reduced, _mm256_loadu_pd(label));
     _mm256_storeu_pd(label, now);
-    _mm256_storeu_pd(path, _mm256_blendv_pd(_mm256_loadu_pd(path), vFrom, fell));
     return now;
   }
 
@@ -363,14 +372,13 @@ class AugmentingPathSolver {
   }
 #endif
 
-  // The list of the `count` unsettled columns in remaining_, with each one's label, v and path row
+  // The list of the `count` unsettled columns in remaining_, with each one's label and v
   // beside it, so that a list scan reads them in order and loads only the row's entries by index.
   void startList(int count) {
     for (int it = 0; it < count; ++it) {
       const int j = remaining_[it];
       listLabel_[it] = label_[j];
       listV_[it] = v[j];
-      listPath_[it] = pathRow_[j];
     }
   }
 
@@ -379,25 +387,20 @@ class AugmentingPathSolver {
   // returns the list position of the column to settle (as leastLabelled() chooses), its label in
   // `lowest`; -1 when no label is finite. The same arithmetic per column as relax(), so the same
   // labels; the AVX2 clone does the same operations four columns at a time.
-  int relaxRemaining(const double* row, double ui, double minVal, int i, int count, double& lowest) {
+  int relaxRemaining(const double* row, double ui, double minVal, int count, double& lowest) {
 #if defined(RBSO_AVX2_CLONES)
-    if (avx2_) return relaxRemainingAvx2(row, ui, minVal, i, count, lowest);
+    if (avx2_) return relaxRemainingAvx2(row, ui, minVal, count, lowest);
 #endif
-    lowest = relaxListFrom(0, count, row, ui, minVal, i, std::numeric_limits<double>::infinity());
+    lowest = relaxListFrom(0, count, row, ui, minVal, std::numeric_limits<double>::infinity());
     return leastListed(lowest, count);
   }
 
   // relaxRemaining()'s scalar steps, list positions `first` to `count`; returns the least of
   // `lowest` and their labels.
-  double relaxListFrom(int first, int count, const double* row, double ui, double minVal, int i,
-                       double lowest) {
-    const double from = i;
+  double relaxListFrom(int first, int count, const double* row, double ui, double minVal, double lowest) {
     for (int it = first; it < count; ++it) {
       const double reduced = minVal + row[remaining_[it]] - ui - listV_[it];
-      if (reduced < listLabel_[it]) {
-        listLabel_[it] = reduced;
-        listPath_[it] = from;
-      }
+      if (reduced < listLabel_[it]) listLabel_[it] = reduced;
       lowest = std::min(lowest, listLabel_[it]);
     }
     return lowest;
@@ -424,35 +427,30 @@ class AugmentingPathSolver {
   }
 
 #if defined(RBSO_AVX2_CLONES)
-  __attribute__((target("avx2"))) int relaxRemainingAvx2(const double* row, double ui, double minVal, int i,
+  __attribute__((target("avx2"))) int relaxRemainingAvx2(const double* row, double ui, double minVal,
                                                          int count, double& lowest) {
     const int* listed = remaining_.data();
     double* label = listLabel_.data();
-    double* path = listPath_.data();
     const double* vv = listV_.data();
-    const __m256d vMin = _mm256_set1_pd(minVal), vU = _mm256_set1_pd(ui), vFrom = _mm256_set1_pd(i);
+    const __m256d vMin = _mm256_set1_pd(minVal), vU = _mm256_set1_pd(ui);
     __m256d least = _mm256_set1_pd(std::numeric_limits<double>::infinity());
     double* blocks = blockLeast_.data();
     int it = 0;
     for (; it + kBlock <= count; it += kBlock) {
       const __m256d block = _mm256_min_pd(
+          _mm256_min_pd(relaxFour(listedEntries(row, listed, it), vv + it, label + it, vMin, vU),
+                        relaxFour(listedEntries(row, listed, it + 4), vv + it + 4, label + it + 4, vMin, vU)),
           _mm256_min_pd(
-              relaxFour(listedEntries(row, listed, it), vv + it, label + it, path + it, vMin, vU, vFrom),
-              relaxFour(listedEntries(row, listed, it + 4), vv + it + 4, label + it + 4, path + it + 4, vMin,
-                        vU, vFrom)),
-          _mm256_min_pd(relaxFour(listedEntries(row, listed, it + 8), vv + it + 8, label + it + 8,
-                                  path + it + 8, vMin, vU, vFrom),
-                        relaxFour(listedEntries(row, listed, it + 12), vv + it + 12, label + it + 12,
-                                  path + it + 12, vMin, vU, vFrom)));
+              relaxFour(listedEntries(row, listed, it + 8), vv + it + 8, label + it + 8, vMin, vU),
+              relaxFour(listedEntries(row, listed, it + 12), vv + it + 12, label + it + 12, vMin, vU)));
       _mm256_storeu_pd(blocks + it / 4, block);
       least = _mm256_min_pd(least, block);
     }
     for (; it + 4 <= count; it += 4)
-      least = _mm256_min_pd(
-          least, relaxFour(listedEntries(row, listed, it), vv + it, label + it, path + it, vMin, vU, vFrom));
+      least = _mm256_min_pd(least, relaxFour(listedEntries(row, listed, it), vv + it, label + it, vMin, vU));
     double lanes[4];
     _mm256_storeu_pd(lanes, least);
-    lowest = relaxListFrom(it, count, row, ui, minVal, i,
+    lowest = relaxListFrom(it, count, row, ui, minVal,
                            std::min(std::min(lanes[0], lanes[1]), std::min(lanes[2], lanes[3])));
     return leastListed(lowest, count);
   }
@@ -510,10 +508,12 @@ class AugmentingPathSolver {
 
   std::vector<double> label_;              // per column: the shortest distance found so far (+inf settled)
   std::vector<double> settled_;            // per settled column: its final distance
-  std::vector<double> pathRow_;            // per column: the row its label came from (a double, for relax)
+  std::vector<int> step_;                  // per settled column: its position in scanned_
+  std::vector<int> visitedRow_;            // the rows the search reached, in order (the first: the free row)
+  std::vector<double> visitedDistance_;    // and the distance at which each was reached
+  std::vector<std::pair<int, int>> path_;  // augment(): the path's (column, row) pairs from the sink
   std::vector<int> remaining_;             // relaxRemaining(): the unsettled columns (any order)
   std::vector<double> listLabel_, listV_;  // beside each listed column: its label and v
-  std::vector<double> listPath_;           // and the row its label came from
   std::vector<int> tieRank_, rankHolder_;  // a column's rank; the column holding a rank
   std::vector<int> scanned_;               // settled columns in order; the last is the sink
   std::vector<double> scannedV_;           // their v before the search
