@@ -69,6 +69,58 @@ TEST(DynamicHungarian, ColdSolveMatchesBruteForceOnSmallMatrices) {
   }
 }
 
+// The duals stay feasible and tight on the assignment; the row form equals the entry form, and
+// both equal the cost less the duals.
+void expectFeasibleTightDuals(const DynamicHungarian& solver, const CostMatrix& m,
+                              const std::vector<int>& assignment, double optimum) {
+  std::vector<double> reduced, u, v;
+  solver.duals(u, v);
+  ASSERT_EQ(static_cast<int>(u.size()), m.rows);
+  ASSERT_EQ(static_cast<int>(v.size()), m.cols);
+  for (int r = 0; r < m.rows; ++r) {
+    solver.reducedCosts(r, reduced);
+    ASSERT_EQ(static_cast<int>(reduced.size()), m.cols);
+    for (int c = 0; c < m.cols; ++c) {
+      ASSERT_EQ(reduced[c], solver.reducedCost(r, c));
+      ASSERT_EQ(reduced[c], m(r, c) - u[r] - v[c]);
+      ASSERT_GE(reduced[c], -tolerance(m(r, c))) << "(" << r << ", " << c << ")";
+    }
+    if (assignment[r] >= 0) {
+      ASSERT_NEAR(reduced[assignment[r]], 0.0, tolerance(optimum));
+    }
+  }
+}
+
+// Rounds of raises as lazy allocation makes them (the assigned entries, sometimes by 0, and a few
+// others), each checked against `optimumOf` the raised matrix, with the duals.
+template <typename Optimum>
+void raiseAndCheck(DynamicHungarian& solver, CostMatrix& m, int family, int rounds, Rng& rng,
+                   const Optimum& optimumOf) {
+  for (int round = 0; round < rounds; ++round) {
+    std::vector<CostRaise> raises;
+    const std::vector<int> assigned = solver.assignment();
+    for (int r = 0; r < m.rows; ++r) {
+      if (assigned[r] >= 0 && rng.uniform() < 0.6) {
+        const double by = rng.uniform() < 0.2 ? 0.0 : drawCost(family, rng);
+        raises.push_back({r, assigned[r], m(r, assigned[r]) + by});
+      }
+      const int c = static_cast<int>(rng.index(static_cast<std::uint64_t>(m.cols)));
+      raises.push_back({r, c, m(r, c) + rng.uniform(0.0, 50.0)});
+    }
+    for (const CostRaise& u : raises) m(u.row, u.col) = std::max(m(u.row, u.col), u.cost);
+    // Two raises of one entry: the larger must be applied last (costs only rise).
+    std::vector<CostRaise> ordered;
+    for (const CostRaise& u : raises) ordered.push_back({u.row, u.col, m(u.row, u.col)});
+    solver.raise(ordered);
+    const std::vector<int> assignment = solver.assignment();
+    ASSERT_TRUE(isValidAssignment(m, assignment));
+    EXPECT_EQ(solver.costs().values, m.values);
+    const double optimum = optimumOf(m);
+    ASSERT_NEAR(assignmentCost(m, assignment), optimum, tolerance(optimum)) << "round " << round;
+    expectFeasibleTightDuals(solver, m, assignment, optimum);
+  }
+}
+
 TEST(DynamicHungarian, StaysOptimalWhileEntriesRise) {
   Rng rng(11002);
   for (int trial = 0; trial < 400; ++trial) {
@@ -78,51 +130,35 @@ TEST(DynamicHungarian, StaysOptimalWhileEntriesRise) {
     DynamicHungarian solver(m);
     SCOPED_TRACE("trial " + std::to_string(trial) + ", " + std::to_string(rows) + " x " +
                  std::to_string(cols));
-    for (int round = 0; round < 6; ++round) {
-      // Raise the assigned entries (what lazy allocation does) and a few others, sometimes by 0.
-      std::vector<CostRaise> raises;
-      const std::vector<int> assigned = solver.assignment();
-      for (int r = 0; r < rows; ++r) {
-        if (assigned[r] >= 0 && rng.uniform() < 0.6) {
-          const double by = rng.uniform() < 0.2 ? 0.0 : drawCost(trial, rng);
-          raises.push_back({r, assigned[r], m(r, assigned[r]) + by});
-        }
-        const int c = static_cast<int>(rng.index(static_cast<std::uint64_t>(cols)));
-        raises.push_back({r, c, m(r, c) + rng.uniform(0.0, 50.0)});
-      }
-      for (const CostRaise& u : raises) m(u.row, u.col) = std::max(m(u.row, u.col), u.cost);
-      // Two raises of one entry: the larger must be applied last (costs only rise).
-      std::vector<CostRaise> ordered;
-      for (const CostRaise& u : raises) ordered.push_back({u.row, u.col, m(u.row, u.col)});
-      solver.raise(ordered);
-      const std::vector<int> assignment = solver.assignment();
-      ASSERT_TRUE(isValidAssignment(m, assignment));
-      EXPECT_EQ(solver.costs().values, m.values);
-      const double optimum = small ? bruteForceOptimum(m) : assignmentCost(m, solveHungarian(m));
-      ASSERT_NEAR(assignmentCost(m, assignment), optimum, tolerance(optimum)) << "round " << round;
-      // The duals stay feasible and tight on the assignment; the row form equals the entry form,
-      // and both equal the cost less the duals.
-      std::vector<double> reduced, u, v;
-      solver.duals(u, v);
-      ASSERT_EQ(static_cast<int>(u.size()), rows);
-      ASSERT_EQ(static_cast<int>(v.size()), cols);
-      for (int r = 0; r < rows; ++r) {
-        solver.reducedCosts(r, reduced);
-        ASSERT_EQ(static_cast<int>(reduced.size()), cols);
-        for (int c = 0; c < cols; ++c) {
-          ASSERT_EQ(reduced[c], solver.reducedCost(r, c));
-          ASSERT_EQ(reduced[c], m(r, c) - u[r] - v[c]);
-          ASSERT_GE(reduced[c], -tolerance(m(r, c))) << "(" << r << ", " << c << ")";
-        }
-        if (assignment[r] >= 0) {
-          ASSERT_NEAR(reduced[assignment[r]], 0.0, tolerance(optimum));
-        }
-      }
-    }
+    raiseAndCheck(solver, m, trial, 6, rng, [&](const CostMatrix& now) {
+      return small ? bruteForceOptimum(now) : assignmentCost(now, solveHungarian(now));
+    });
     const CostMatrix taken = solver.takeCosts();  // square (no padding) and rectangular alike
     EXPECT_EQ(taken.rows, rows);
     EXPECT_EQ(taken.values, m.values);
     EXPECT_TRUE(solver.costs().values.empty());
+  }
+}
+
+// From 128 columns on, the searches scan every column, and switch to the list of the remaining
+// ones once a third is settled (augmenting_path.hpp): against the plain solver, cold and through
+// raises, square and not.
+TEST(DynamicHungarian, LargeProblemsAreOptimalColdAndThroughRaises) {
+  Rng rng(11004);
+  for (int trial = 0; trial < 16; ++trial) {
+    const int rows = 120 + static_cast<int>(rng.index(140));
+    const int cols = trial % 4 == 0 ? rows : 120 + static_cast<int>(rng.index(140));
+    CostMatrix m = randomMatrix(rows, cols, trial, rng);
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", " + std::to_string(rows) + " x " +
+                 std::to_string(cols));
+    DynamicHungarian solver(m);
+    const std::vector<int> assignment = solver.assignment();
+    ASSERT_TRUE(isValidAssignment(m, assignment));
+    const double optimum = assignmentCost(m, solveHungarian(m));
+    ASSERT_NEAR(assignmentCost(m, assignment), optimum, tolerance(optimum));
+    expectFeasibleTightDuals(solver, m, assignment, optimum);
+    raiseAndCheck(solver, m, trial, 3, rng,
+                  [](const CostMatrix& now) { return assignmentCost(now, solveHungarian(now)); });
   }
 }
 
