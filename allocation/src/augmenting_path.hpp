@@ -240,12 +240,11 @@ class AugmentingPathSolver {
   }
 
   // One Dijkstra step from row i (`row`, potential ui) reached at distance minVal: every column's
-  // label becomes min(label, minVal + c_ij - u_i - v_j); returns the
-  // least label. All columns are scanned, settled ones too (their labels stay +inf, see augment):
-  // a contiguous pass the processor runs two columns at a time, with the same arithmetic as
-  // visiting a list of the remaining columns one by one (which scipy does, and this did).
-  // The AVX2 clones do the same operations on each column, in the same order, so they make the
-  // same choices bit for bit; only the width differs.
+  // label becomes min(label, minVal + c_ij - u_i - v_j); returns the least label. All columns are scanned,
+  // settled ones too (their labels stay +inf, see augment): a contiguous pass the processor runs two columns
+  // at a time, with the same arithmetic as visiting a list of the remaining columns one by one (which scipy
+  // does, and this did). The AVX2 clones do the same operations on each column, in the same order, so they
+  // make the same choices bit for bit; only the width differs.
   double relax(const double* row, double ui, double minVal) {
 #if defined(RBSO_AVX2_CLONES)
     if (avx2_) return relaxAvx2(row, ui, minVal);
@@ -506,11 +505,14 @@ class AugmentingPathSolver {
     if (chosen < 0 || preferOnTie(j, chosen)) chosen = j;
   }
 
-  std::vector<double> label_;              // per column: the shortest distance found so far (+inf settled)
-  std::vector<double> settled_;            // per settled column: its final distance
-  std::vector<int> step_;                  // per settled column: its position in scanned_
-  std::vector<int> visitedRow_;            // the rows the search reached, in order (the first: the free row)
-  std::vector<double> visitedDistance_;    // and the distance at which each was reached
+  std::vector<double> label_;    // per column: the shortest distance found so far (+inf settled)
+  std::vector<double> settled_;  // per settled column: its final distance
+  std::vector<int> step_;        // per settled column: its position in scanned_
+  // The rows the search reached, in order (the first: the free row), and the distance at which each
+  // was reached. Derivable from scanned_, row4col and settled_, but labelSource() walking those
+  // (a chain of dependent loads) made the 1,000-robot assignment 5% slower.
+  std::vector<int> visitedRow_;
+  std::vector<double> visitedDistance_;
   std::vector<std::pair<int, int>> path_;  // augment(): the path's (column, row) pairs from the sink
   std::vector<int> remaining_;             // relaxRemaining(): the unsettled columns (any order)
   std::vector<double> listLabel_, listV_;  // beside each listed column: its label and v
